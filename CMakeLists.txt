@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.20)
+project(stiffx VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(STIFFX_WERROR "Treat warnings as errors" OFF)
+option(STIFFX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STIFFX_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STIFFX_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(StiffxDeps)
+include(StiffxWarnings)
+
+# Every module includes headers as "module/file.hpp" from the project root.
+set(STIFFX_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Modules in dependency order. fem/ and analytic/ depend on core/ only; they meet in crossval/.
+foreach(module core fem meshes analytic crossval)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+if(STIFFX_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STIFFX_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+# stiffx_add_test(<name> SOURCES ... LIBS ...): one GoogleTest executable whose tests are
+# registered individually with ctest.
+function(stiffx_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  stiffx_target_defaults(${name})
+  target_compile_definitions(${name} PRIVATE STIFFX_SOURCE_DIR="${STIFFX_ROOT}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+# Test folders mirror the source tree; each is added when its module exists.
+foreach(module core fem meshes analytic crossval)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND TARGET stiffx_${module})
+    add_subdirectory(${module})
+  endif()
+endforeach()
