@@ -9,7 +9,7 @@ PKGS=(
   libvtk9-dev zlib1g-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  calculix-ccx
+  calculix-ccx chromium
   clang-format clang-tidy
 )
 missing=()

@@ -1,0 +1,12 @@
+# stiffx_fem: every .cpp under fem/ (one element type per file; new files are picked up on build).
+file(GLOB_RECURSE STIFFX_FEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER STIFFX_FEM_SOURCES EXCLUDE REGEX ".*/apps/.*")
+if(STIFFX_FEM_SOURCES)
+  add_library(stiffx_fem ${STIFFX_FEM_SOURCES})
+  add_library(stiffx::fem ALIAS stiffx_fem)
+  target_link_libraries(stiffx_fem PUBLIC stiffx::core Eigen3::Eigen stiffx::cholmod Threads::Threads)
+  if(VTK_FOUND)
+    target_link_libraries(stiffx_fem PUBLIC ${VTK_LIBRARIES})
+  endif()
+  stiffx_target_defaults(stiffx_fem)
+endif()
