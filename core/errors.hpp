@@ -76,13 +76,13 @@ class BadElement : public Error {
 }  // namespace stiffx
 
 /// Always-on check: throws `ErrType` built from the streamed message when `cond` is false.
-#define STIFFX_CHECK(cond, ErrType, msg)      \
-  do {                                        \
-    if (!(cond)) {                            \
-      std::ostringstream stiffx_check_os_;    \
-      stiffx_check_os_ << msg;                \
-      throw ErrType(stiffx_check_os_.str());  \
-    }                                         \
+#define STIFFX_CHECK(cond, ErrType, msg)     \
+  do {                                       \
+    if (!(cond)) {                           \
+      std::ostringstream stiffx_check_os_;   \
+      stiffx_check_os_ << msg;               \
+      throw ErrType(stiffx_check_os_.str()); \
+    }                                        \
   } while (false)
 
 /// Debug-only check of an internal invariant.

@@ -90,7 +90,9 @@ Mat6 stiffness_in_frame(const Mat6& K_base, const Mat3& R_base_F) {
   return Q.transpose() * K_base * Q;
 }
 
-double reciprocal_product(const Twist& t, const Wrench& w) { return t.dot(w); }
+double reciprocal_product(const Twist& t, const Wrench& w) {
+  return t.dot(w);
+}
 
 double relative_asymmetry(const MatX& A) {
   const double m = A.cwiseAbs().maxCoeff();

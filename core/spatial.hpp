@@ -47,8 +47,8 @@ Mat6 adjoint(const RigidTransform& T_parent_child);
 /// i.e. v_to = v_from + ω × (to − from). Points in metres.
 Mat6 twist_transfer(const Vec3& from_point, const Vec3& to_point);
 
-/// Wrench transfer between reference points (same frame): w_to = wrench_transfer(from, to) * w_from,
-/// i.e. m_to = m_from + (from − to) × f.
+/// Wrench transfer between reference points (same frame): w_to = wrench_transfer(from, to) *
+/// w_from, i.e. m_to = m_from + (from − to) × f.
 Mat6 wrench_transfer(const Vec3& from_point, const Vec3& to_point);
 
 /// Stiffness about another point (same frame): K_B = Tᵀ K_A T with T = twist_transfer(B, A)
