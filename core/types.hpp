@@ -7,7 +7,7 @@
 ///  - a wrench is (force; moment) = [Fx Fy Fz Mx My Mz], newtons and newton-metres;
 ///  - a 6×6 stiffness K maps a small twist at a named point to the wrench, about the same point,
 ///    that holds it; names carry frame and point, e.g. `K_base_at_P`.
-#include <Eigen/Core>
+#include <Eigen/Dense>
 
 namespace stiffx {
 
