@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// Generic assembly: any element provider → triplets → compressed sparse matrix. The loop knows
+/// no element type and never calls a solver (LehrFEM++ style, DESIGN §4).
+#include <Eigen/Sparse>
+#include <vector>
+
+#include "fem/constraints.hpp"
+#include "fem/dof_map.hpp"
+#include "fem/model.hpp"
+
+namespace stiffx::fem {
+
+/// Adds the triplets of every element of `provider`.
+///
+/// A provider has `int n_elements() const` and
+/// `void element(int e, std::vector<int>& dofs, Eigen::MatrixXd& Ke) const` filling the full
+/// dof indices of element e and its (dofs.size())² stiffness in the base frame.
+template <class Provider>
+void add_element_triplets(const Provider& provider, std::vector<Triplet>& out) {
+  std::vector<int> dofs;
+  Eigen::MatrixXd Ke;
+  const int n = provider.n_elements();
+  for (int e = 0; e < n; ++e) {
+    provider.element(e, dofs, Ke);
+    const int m = static_cast<int>(dofs.size());
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i)
+        if (Ke(i, j) != 0.0) out.emplace_back(dofs[i], dofs[j], Ke(i, j));
+  }
+}
+
+/// Element provider for the Timoshenko beams of a model.
+struct BeamProvider {
+  const Model& model;
+  const DofMap& dofs;
+  int n_elements() const { return static_cast<int>(model.beams.size()); }
+  void element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const;
+};
+
+/// Element provider for the spring components of the connectors of a model (connectors without
+/// springs give an empty element).
+struct ConnectorSpringProvider {
+  const Model& model;
+  const DofMap& dofs;
+  int n_elements() const { return static_cast<int>(model.connectors.size()); }
+  void element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const;
+};
+
+/// Full (unreduced) stiffness of the whole model, n_full × n_full, both triangles stored:
+/// beams, connector springs and solids (fem/solid_assembly.hpp).
+SparseMatrix assemble_stiffness(const Model& model, const DofMap& dofs);
+
+/// Full consistent gravity load vector (base frame) [N, N·m] for acceleration g [m/s²]:
+/// beams (timoshenko_gravity_load) and solids (fem/solid_assembly.hpp).
+VecX assemble_gravity_load(const Model& model, const DofMap& dofs, const Vec3& g);
+
+}  // namespace stiffx::fem

@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// Mechanism diagnosis before the solve (DESIGN §5).
+///
+/// A zero-energy motion of the flexible model strains no element, so every connected group of
+/// elements — a *body*, connected through beams, solids, rigid and distributing couplings — moves
+/// rigidly. The zero-energy modes are therefore exactly the null space of a small dense system
+/// with one twist (6 dofs) per body and one row per rigid or spring component of every connector
+/// and per fixed dof of every support. Its SVD gives them. A null twist of one body alone that
+/// spins it about the line through its two joint points is an *idle mode* (a spherical–spherical
+/// leg spinning): it is suppressed by making that rotation of one of its joints rigid, and
+/// reported. Anything else is a mechanism and throws SingularStiffness.
+#include <string>
+#include <vector>
+
+#include "fem/constraints.hpp"
+#include "fem/model.hpp"
+
+namespace stiffx::fem {
+
+/// Bodies of a model: connected groups of nodes.
+struct BodyPartition {
+  std::vector<int> body_of_node;  ///< per node
+  int n_bodies = 0;
+};
+
+/// Groups nodes connected by beams, solids, rigid and distributing couplings (connectors and
+/// supports do not connect). Every node belongs to exactly one body.
+BodyPartition compute_bodies(const Model& model);
+
+/// Result of the diagnosis.
+struct MechanismReport {
+  BodyPartition bodies;
+  int n_zero_modes = 0;                   ///< zero-energy modes before suppression
+  std::vector<IdleModeSuppression> idle;  ///< idle modes found and how each is suppressed
+  std::vector<double> singular_values;    ///< of the scaled rigid-body system, descending
+};
+
+/// Options of the diagnosis.
+struct MechanismOptions {
+  /// A singular value below tolerance · σ_max counts as zero (the system is scaled to be
+  /// dimensionless with the model size, so this is a relative rank tolerance).
+  double tolerance = 1e-9;
+  bool suppress_idle_modes = true;  ///< false: an idle mode is an error too
+};
+
+/// Diagnoses the model. Returns the idle modes to suppress (pass them to
+/// build_model_constraints). Throws SingularStiffness naming the joints adjacent to the moving
+/// bodies and the twist of the free motion, if a real mechanism remains.
+MechanismReport diagnose_mechanisms(const Model& model, const MechanismOptions& options = {});
+
+}  // namespace stiffx::fem

@@ -1,0 +1,204 @@
+// Solid elements (tet4, tet10) and distributing couplings (RBE3) in the generic FE pipeline.
+#include "fem/solid_assembly.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <thread>
+
+#include "core/errors.hpp"
+#include "fem/element/tet10.hpp"
+#include "fem/element/tet4.hpp"
+
+namespace stiffx::fem {
+namespace {
+
+int n_threads_for(std::size_t n_elements) {
+  // Threads pay off only above a few thousand elements (thread start ~50 µs, tet10 ~5 µs each).
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  if (n_elements < 4000) return 1;
+  return static_cast<int>(std::min<unsigned>(hw, 8));
+}
+
+std::vector<LameParameters> material_lame(const Model& model) {
+  std::vector<LameParameters> lame;
+  lame.reserve(model.materials.size());
+  for (const Material& m : model.materials) lame.push_back(lame_from_young_poisson(m.E, m.nu));
+  return lame;
+}
+
+void check_solid(const Model& model, const DofMap& dofs, std::size_t e) {
+  const SolidElement& s = model.solids[e];
+  STIFFX_CHECK(s.material >= 0 && s.material < static_cast<int>(model.materials.size()), InputError,
+               "solid element " << e << ": material index " << s.material << " out of range");
+  const int n = n_solid_nodes(s.type);
+  for (int a = 0; a < n; ++a) {
+    const int node = s.nodes[a];
+    STIFFX_CHECK(node >= 0 && node < static_cast<int>(model.nodes.size()), InputError,
+                 "solid element " << e << ": node " << node << " out of range");
+    STIFFX_CHECK(dofs.n_node_dofs[node] >= 3, InputError,
+                 "solid element " << e << ": node " << node << " has no translations");
+  }
+}
+
+// Writes the triplets of elements [begin, end) into out[offset[e] ...].
+void solid_triplet_range(const Model& model, const DofMap& dofs,
+                         const std::vector<LameParameters>& lame,
+                         const std::vector<std::size_t>& offset, std::size_t begin, std::size_t end,
+                         Triplet* out) {
+  Tet10Nodes X10;
+  Tet10Matrix K10;
+  Tet4Nodes X4;
+  Tet4Matrix K4;
+  int d[30];
+  for (std::size_t e = begin; e < end; ++e) {
+    const SolidElement& s = model.solids[e];
+    const int n = n_solid_nodes(s.type);
+    for (int a = 0; a < n; ++a)
+      for (int i = 0; i < 3; ++i) d[3 * a + i] = dofs.first_dof[s.nodes[a]] + i;
+    Triplet* o = out + offset[e];
+    if (s.type == SolidType::Tet10) {
+      for (int a = 0; a < 10; ++a) X10.col(a) = model.nodes[s.nodes[a]].x;
+      compute_tet10_stiffness(X10, lame[s.material], K10, static_cast<long>(e));
+      for (int j = 0; j < 30; ++j)
+        for (int i = 0; i < 30; ++i) *o++ = Triplet(d[i], d[j], K10(i, j));
+    } else {
+      for (int a = 0; a < 4; ++a) X4.col(a) = model.nodes[s.nodes[a]].x;
+      compute_tet4_stiffness(X4, lame[s.material], K4, static_cast<long>(e));
+      for (int j = 0; j < 12; ++j)
+        for (int i = 0; i < 12; ++i) *o++ = Triplet(d[i], d[j], K4(i, j));
+    }
+  }
+}
+
+}  // namespace
+
+void add_solid_triplets(const Model& model, const DofMap& dofs, std::vector<Triplet>& out) {
+  const std::size_t n_el = model.solids.size();
+  if (n_el == 0) return;
+  for (std::size_t e = 0; e < n_el; ++e) check_solid(model, dofs, e);
+  const std::vector<LameParameters> lame = material_lame(model);
+  // Each element owns a fixed slice of `out`, so threads write without locks or reallocation.
+  std::vector<std::size_t> offset(n_el + 1);
+  offset[0] = out.size();
+  for (std::size_t e = 0; e < n_el; ++e) {
+    const std::size_t m = 3 * static_cast<std::size_t>(n_solid_nodes(model.solids[e].type));
+    offset[e + 1] = offset[e] + m * m;
+  }
+  out.resize(offset[n_el]);
+  const int n_threads = n_threads_for(n_el);
+  if (n_threads == 1) {
+    solid_triplet_range(model, dofs, lame, offset, 0, n_el, out.data());
+    return;
+  }
+  std::vector<std::exception_ptr> errors(n_threads);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < n_threads; ++t) {
+    const std::size_t b = n_el * t / n_threads, e = n_el * (t + 1) / n_threads;
+    pool.emplace_back([&, t, b, e] {
+      try {
+        solid_triplet_range(model, dofs, lame, offset, b, e, out.data());
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    });
+  }
+  for (auto& th : pool) th.join();
+  for (auto& err : errors)
+    if (err) std::rethrow_exception(err);
+}
+
+void add_solid_gravity_load(const Model& model, const DofMap& dofs, const Vec3& g, VecX& f_full) {
+  STIFFX_CHECK(f_full.size() == dofs.n_dofs, InputError,
+               "gravity load vector has size " << f_full.size() << ", expected " << dofs.n_dofs);
+  Tet10Nodes X10;
+  Tet10Vector f10;
+  Tet4Nodes X4;
+  Tet4Vector f4;
+  for (std::size_t e = 0; e < model.solids.size(); ++e) {
+    check_solid(model, dofs, e);
+    const SolidElement& s = model.solids[e];
+    const Vec3 b = model.materials[s.material].rho * g;
+    if (s.type == SolidType::Tet10) {
+      for (int a = 0; a < 10; ++a) X10.col(a) = model.nodes[s.nodes[a]].x;
+      compute_tet10_body_force(X10, b, f10, static_cast<long>(e));
+      for (int a = 0; a < 10; ++a)
+        f_full.segment<3>(dofs.first_dof[s.nodes[a]]) += f10.segment<3>(3 * a);
+    } else {
+      for (int a = 0; a < 4; ++a) X4.col(a) = model.nodes[s.nodes[a]].x;
+      compute_tet4_body_force(X4, b, f4, static_cast<long>(e));
+      for (int a = 0; a < 4; ++a)
+        f_full.segment<3>(dofs.first_dof[s.nodes[a]]) += f4.segment<3>(3 * a);
+    }
+  }
+}
+
+Eigen::Matrix<double, 6, Eigen::Dynamic> distributing_coupling_matrix(
+    const Model& model, const DistributingCoupling& c) {
+  const int n = static_cast<int>(c.nodes.size());
+  STIFFX_CHECK(n >= 3, InputError,
+               "distributing coupling '" << c.name << "': needs at least 3 face nodes, got " << n);
+  STIFFX_CHECK(c.weights.empty() || static_cast<int>(c.weights.size()) == n, InputError,
+               "distributing coupling '" << c.name << "': " << c.weights.size() << " weights for "
+                                         << n << " nodes");
+  STIFFX_CHECK(c.reference_node >= 0 && c.reference_node < static_cast<int>(model.nodes.size()),
+               InputError, "distributing coupling '" << c.name << "': reference node out of range");
+  std::vector<double> w(n, 1.0);
+  double W = 0.0;
+  Vec3 centroid = Vec3::Zero();
+  for (int i = 0; i < n; ++i) {
+    STIFFX_CHECK(
+        c.nodes[i] >= 0 && c.nodes[i] < static_cast<int>(model.nodes.size()), InputError,
+        "distributing coupling '" << c.name << "': node " << c.nodes[i] << " out of range");
+    if (!c.weights.empty()) w[i] = c.weights[i];
+    STIFFX_CHECK(w[i] >= 0.0, InputError,
+                 "distributing coupling '" << c.name << "': negative weight " << w[i]);
+    W += w[i];
+    centroid += w[i] * model.nodes[c.nodes[i]].x;
+  }
+  STIFFX_CHECK(W > 0.0, InputError, "distributing coupling '" << c.name << "': weights sum to 0");
+  centroid /= W;
+  // S = Σ w_i (|d_i|² I − d_i d_iᵀ): the weighted "polar inertia" of the face about its centroid.
+  Mat3 S = Mat3::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Vec3 d = model.nodes[c.nodes[i]].x - centroid;
+    S += w[i] * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+  }
+  Eigen::SelfAdjointEigenSolver<Mat3> es(S);
+  STIFFX_CHECK(es.eigenvalues()(0) > 1e-12 * std::max(es.eigenvalues()(2), 1e-300), InputError,
+               "distributing coupling '" << c.name
+                                         << "': face nodes are collinear, the rotation of the "
+                                            "reference node is undetermined");
+  const Mat3 S_inv = S.inverse();
+  const Vec3 e = model.nodes[c.reference_node].x - centroid;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> G(6, 3 * n);
+  for (int i = 0; i < n; ++i) {
+    const Vec3 d = model.nodes[c.nodes[i]].x - centroid;
+    const Mat3 B_rot = w[i] * S_inv * skew(d);  // θ = Σ B_rot,i u_i
+    G.block<3, 3>(0, 3 * i) = (w[i] / W) * Mat3::Identity() - skew(e) * B_rot;
+    G.block<3, 3>(3, 3 * i) = B_rot;
+  }
+  return G;
+}
+
+void add_distributing_coupling_constraints(const Model& model, const DofMap& dofs,
+                                           ConstraintSet& set) {
+  for (const DistributingCoupling& c : model.distributing_couplings) {
+    const Eigen::Matrix<double, 6, Eigen::Dynamic> G = distributing_coupling_matrix(model, c);
+    STIFFX_CHECK(dofs.n_node_dofs[c.reference_node] == 6, InputError,
+                 "distributing coupling '" << c.name << "': reference node " << c.reference_node
+                                           << " must have 6 dofs");
+    for (int r = 0; r < 6; ++r) {
+      LinearConstraint lc;
+      lc.name = c.name;
+      lc.slave_dof = dofs.first_dof[c.reference_node] + r;
+      lc.terms.reserve(G.cols());
+      for (int i = 0; i < static_cast<int>(c.nodes.size()); ++i)
+        for (int k = 0; k < 3; ++k)
+          if (G(r, 3 * i + k) != 0.0)
+            lc.terms.push_back({dofs.first_dof[c.nodes[i]] + k, G(r, 3 * i + k)});
+      set.add(std::move(lc));
+    }
+  }
+}
+
+}  // namespace stiffx::fem

@@ -1,0 +1,37 @@
+#pragma once
+/// \file
+/// Entry points through which solid elements and distributing couplings enter the generic FE
+/// pipeline. Owned by the solid part.
+#include <vector>
+
+#include "core/spatial.hpp"
+#include "fem/constraints.hpp"
+#include "fem/dof_map.hpp"
+#include "fem/model.hpp"
+
+namespace stiffx::fem {
+
+/// Appends the stiffness triplets (full dofs, base frame) of every solid element of the model.
+void add_solid_triplets(const Model& model, const DofMap& dofs, std::vector<Triplet>& out);
+
+/// Adds the consistent gravity load of every solid element to f_full (size n_full) for
+/// acceleration g [m/s², base frame].
+void add_solid_gravity_load(const Model& model, const DofMap& dofs, const Vec3& g, VecX& f_full);
+
+/// The RBE3 relation of one distributing coupling: [u_r; θ_r] = G [u_1; …; u_n] (6 × 3n), the
+/// weighted least-squares rigid motion of the face nodes (Nastran RBE3): with weights w_i,
+/// centroid c = Σ w_i x_i / W and d_i = x_i − c,
+///   θ_r = S⁻¹ Σ w_i d_i × u_i,  S = Σ w_i (|d_i|² I − d_i d_iᵀ),
+///   u_r = Σ w_i u_i / W + θ_r × (x_r − c).
+/// G reproduces every rigid motion of the face exactly, so the nodal forces Gᵀ F it applies are
+/// statically equivalent to the reference wrench F; it adds no stiffness to the face.
+/// Throws InputError for fewer than 3 nodes, bad weights or collinear nodes.
+Eigen::Matrix<double, 6, Eigen::Dynamic> distributing_coupling_matrix(
+    const Model& model, const DistributingCoupling& coupling);
+
+/// Adds the RBE3 constraints of every distributing coupling (reference node = slave of its face
+/// nodes) to the set.
+void add_distributing_coupling_constraints(const Model& model, const DofMap& dofs,
+                                           ConstraintSet& set);
+
+}  // namespace stiffx::fem
