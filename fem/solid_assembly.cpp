@@ -72,6 +72,30 @@ void solid_triplet_range(const Model& model, const DofMap& dofs,
 
 }  // namespace
 
+int add_solid_mesh(Model& model, const std::vector<Vec3>& nodes,
+                   const std::vector<std::array<int, 10>>& tets, SolidType type, int material,
+                   int body) {
+  const int first = static_cast<int>(model.nodes.size());
+  const int n = static_cast<int>(nodes.size());
+  model.nodes.reserve(model.nodes.size() + nodes.size());
+  for (const Vec3& x : nodes) model.nodes.push_back(Node{x, 3});
+  model.solids.reserve(model.solids.size() + tets.size());
+  const int npe = n_solid_nodes(type);
+  for (std::size_t e = 0; e < tets.size(); ++e) {
+    SolidElement s;
+    s.type = type;
+    s.material = material;
+    s.body = body;
+    for (int a = 0; a < npe; ++a) {
+      STIFFX_CHECK(tets[e][a] >= 0 && tets[e][a] < n, InputError,
+                   "solid mesh element " << e << ": node " << tets[e][a] << " out of range");
+      s.nodes[a] = first + tets[e][a];
+    }
+    model.solids.push_back(s);
+  }
+  return first;
+}
+
 void add_solid_triplets(const Model& model, const DofMap& dofs, std::vector<Triplet>& out) {
   const std::size_t n_el = model.solids.size();
   if (n_el == 0) return;

@@ -11,6 +11,18 @@
 
 namespace stiffx::fem {
 
+/// Adds a tetrahedral mesh given as plain arrays (e.g. from meshes/): one 3-DOF node per entry of
+/// `nodes` and one solid element per entry of `tets`.
+/// \param nodes    node coordinates [m], base frame
+/// \param tets     connectivity in VTK = CalculiX order (first 4 entries used for Tet4), indices
+///                 into `nodes`
+/// \param type     element type of every entry
+/// \param material index into model.materials; \param body optional body label
+/// \return model index of nodes[0]; mesh node i becomes model node (return value + i).
+int add_solid_mesh(Model& model, const std::vector<Vec3>& nodes,
+                   const std::vector<std::array<int, 10>>& tets, SolidType type, int material,
+                   int body = -1);
+
 /// Appends the stiffness triplets (full dofs, base frame) of every solid element of the model.
 void add_solid_triplets(const Model& model, const DofMap& dofs, std::vector<Triplet>& out);
 
