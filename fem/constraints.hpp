@@ -53,13 +53,15 @@ class ConstraintSet {
 
   /// Adds the rigid rows "G u = 0" of a connector-like constraint, choosing the slave dofs by QR
   /// with column pivoting among the independent dofs the rows involve. Already-eliminated dofs
-  /// are substituted by their (recursively resolved) expressions first; the dofs listed in
-  /// `preferred_slaves` (in order of preference, e.g. node b then node a) are tried first.
+  /// are substituted by their (recursively resolved) expressions first. The groups of
+  /// `preferred_slaves` are tried in order (e.g. node b's 6 dofs, then node a's): within a group,
+  /// QR with column pivoting of the rows (projected off the pivots already chosen) picks the
+  /// best-conditioned dofs, so rotated joint frames work; dofs outside every group are used last.
   /// Rows made redundant by earlier constraints (consistent, since homogeneous) are dropped and
-  /// counted in n_redundant_rows(). Throws InputError naming `name` if a row has a bad dof.
-  /// \param rows each row: terms Σ c_j u_j = 0
+  /// listed in redundant_rows(). Throws InputError naming `name` if a row has a bad dof.
+  /// \param rows each row: terms Σ c_j u_j = 0 (full dofs)
   void add_rigid_rows(const std::string& name, const std::vector<std::vector<MpcTerm>>& rows,
-                      const std::vector<int>& preferred_slaves);
+                      const std::vector<std::vector<int>>& preferred_slaves);
 
   /// Number of full dofs.
   int n_full_dofs() const { return n_full_; }

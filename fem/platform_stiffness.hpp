@@ -46,6 +46,8 @@ struct PlatformStiffnessData {
   MatX displacements;
   int n_full_dofs = 0;
   int n_reduced_dofs = 0;
+  DofMap dofs;                      ///< full dof numbering of the model
+  Reduction reduction;              ///< u_full = T q used for the solve
   double residual = 0;              ///< max relative residual of the 6 load cases
   double asymmetry_C = 0;           ///< relative_asymmetry(C) before symmetrization
   double twist_path_deviation = 0;  ///< max |K_twist − K| / max |K| (0 if not computed)
