@@ -1,0 +1,91 @@
+#include "analytic/gu2020_study.hpp"
+
+#include <cmath>
+
+#include "analytic/indices.hpp"
+#include "core/errors.hpp"
+
+namespace stiffx::analytic::gu2020 {
+
+Pose trajectory_eq39(double t) {
+  STIFFX_CHECK(t >= 0 && t <= 2, InputError, "Gu 2020 eq 39: t = " << t << " outside [0, 2]");
+  return Pose{-0.15 + 0.15 * t, 1.338 * std::sin(0.3957 * t - 1.9897), 0.0};
+}
+
+std::vector<double> trajectory_parameters(int n_samples) {
+  STIFFX_CHECK(n_samples >= 2, InputError, "Gu 2020: need at least 2 trajectory samples");
+  std::vector<double> t(static_cast<std::size_t>(n_samples));
+  for (int i = 0; i < n_samples; ++i) t[i] = 2.0 * i / (n_samples - 1);
+  return t;
+}
+
+Wrench unit_wrench() {
+  return Wrench::Ones();
+}
+
+std::vector<TrajectorySample> compute_trajectory_study(const Gu2020Model& model, int n_samples,
+                                                       const Wrench& F_E) {
+  std::vector<TrajectorySample> out;
+  for (double t : trajectory_parameters(n_samples)) {
+    TrajectorySample s;
+    s.t = t;
+    s.pose = trajectory_eq39(t);
+    const Gu2020Geometry geo = compute_geometry(model, s.pose);
+    s.K = overall_stiffness(compute_overall_jacobian(model, geo));
+    s.gravity = gravity_wrench(model, geo);
+    const Mat6 C = compliance_of(s.K);
+    s.deformation = C * F_E;
+    s.deformation_with_gravity = C * (F_E + s.gravity);
+    out.push_back(s);
+  }
+  return out;
+}
+
+TrajectoryIndices compute_trajectory_indices(const Gu2020Model& model, int n_samples, double d_c) {
+  std::vector<Mat6> Ks;
+  std::vector<Vec3> pts;
+  std::vector<double> tl, ta, ks;
+  for (double t : trajectory_parameters(n_samples)) {
+    const Pose pose = trajectory_eq39(t);
+    Ks.push_back(compute_stiffness(model, pose));
+    pts.emplace_back(pose.x, pose.y, 0.0);
+    tl.push_back(tlsi(Ks.back()));
+    ta.push_back(tasi(Ks.back()));
+    ks.push_back(ksi(Ks.back()));
+  }
+  TrajectoryIndices r;
+  r.stroke = model.params.cylinder.L;
+  r.asi = asi(Ks, pts, d_c);
+  r.csi = csi(Ks, pts, d_c);
+  r.tlsi = path_average(tl, pts);
+  r.tasi = path_average(ta, pts);
+  r.ksi = path_average(ks, pts);
+  return r;
+}
+
+std::vector<TrajectoryIndices> sweep_cylinder_stroke(MechanismType type, const Gu2020Params& params,
+                                                     const std::vector<double>& strokes,
+                                                     int n_samples, double d_c) {
+  std::vector<TrajectoryIndices> out;
+  for (double L : strokes) {
+    Gu2020Params p = params;
+    p.cylinder = hydraulic_with_stroke(params.cylinder, L);
+    out.push_back(compute_trajectory_indices(make_model(type, p), n_samples, d_c));
+  }
+  return out;
+}
+
+IndexRvr compute_index_rvr(const std::vector<TrajectoryIndices>& sweep) {
+  STIFFX_CHECK(!sweep.empty(), InputError, "Gu 2020: empty sweep");
+  std::vector<double> a, c, tl, ta, k;
+  for (const TrajectoryIndices& s : sweep) {
+    a.push_back(s.asi);
+    c.push_back(s.csi);
+    tl.push_back(s.tlsi);
+    ta.push_back(s.tasi);
+    k.push_back(s.ksi);
+  }
+  return IndexRvr{rvr_percent(a), rvr_percent(c), rvr_percent(tl), rvr_percent(ta), rvr_percent(k)};
+}
+
+}  // namespace stiffx::analytic::gu2020
