@@ -1,5 +1,6 @@
 #include "analytic/gu2020_study.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "analytic/indices.hpp"
@@ -39,6 +40,44 @@ std::vector<TrajectorySample> compute_trajectory_study(const Gu2020Model& model,
     out.push_back(s);
   }
   return out;
+}
+
+std::array<DeformationStats, 6> summarize_deformation(const std::vector<TrajectorySample>& samples,
+                                                      bool with_gravity) {
+  STIFFX_CHECK(!samples.empty(), InputError, "Gu 2020: empty trajectory study");
+  std::array<DeformationStats, 6> out{};
+  const std::size_t n = samples.size();
+  auto value = [&](std::size_t i, int k) {
+    return std::abs(with_gravity ? samples[i].deformation_with_gravity(k)
+                                 : samples[i].deformation(k));
+  };
+  for (int k = 0; k < 6; ++k) {
+    DeformationStats& s = out[k];
+    s.min_abs = value(0, k);
+    s.x_at_min = samples[0].pose.x;
+    double asym = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double v = value(i, k);
+      s.mean_abs += v / static_cast<double>(n);
+      if (v > s.max_abs) {
+        s.max_abs = v;
+        s.x_at_max = samples[i].pose.x;
+      }
+      if (v < s.min_abs) {
+        s.min_abs = v;
+        s.x_at_min = samples[i].pose.x;
+      }
+      asym = std::max(asym, std::abs(v - value(n - 1 - i, k)));
+    }
+    s.mirror_asymmetry = s.max_abs > 0 ? asym / s.max_abs : 0.0;
+  }
+  return out;
+}
+
+std::vector<double> default_stroke_sweep() {
+  std::vector<double> L;
+  for (int i = 0; i <= 15; ++i) L.push_back(0.30 + 0.02 * i);
+  return L;
 }
 
 TrajectoryIndices compute_trajectory_indices(const Gu2020Model& model, int n_samples, double d_c) {

@@ -4,6 +4,7 @@
 /// it under the unit wrench (with and without the gravity wrench of eqs 35–36), and the indices
 /// ASI, CSI (eqs 40–42), TLSI, TASI (eq 44) and KSI (eq 45) swept over the cylinder stroke
 /// ("range of the hydraulic cylinder", Figs. 11–13), with their RVR (eq 43).
+#include <array>
 #include <vector>
 
 #include "analytic/gu2020.hpp"
@@ -34,6 +35,26 @@ struct TrajectorySample {
 /// \param n_samples ≥ 2; \param F_E external wrench about P, base frame [N, N·m].
 std::vector<TrajectorySample> compute_trajectory_study(const Gu2020Model& model, int n_samples,
                                                        const Wrench& F_E = unit_wrench());
+
+/// Statistics of one deformation component |Δ_k| along the trajectory.
+struct DeformationStats {
+  double mean_abs = 0;          ///< arithmetic mean of |Δ_k| over the (uniform-in-t) samples
+  double max_abs = 0;           ///< largest |Δ_k|
+  double x_at_max = 0;          ///< platform x where it occurs [m]
+  double min_abs = 0;           ///< smallest |Δ_k|
+  double x_at_min = 0;          ///< platform x where it occurs [m]
+  double mirror_asymmetry = 0;  ///< max_t ||Δ_k(t)| − |Δ_k(2 − t)|| / max |Δ_k| (0 = symmetric)
+};
+
+/// Per-direction statistics [x y z θx θy θz] of the deformation along a trajectory study.
+/// \param with_gravity true: K⁻¹(F_E + F_G) (eq 35), false: K⁻¹ F_E.
+std::array<DeformationStats, 6> summarize_deformation(const std::vector<TrajectorySample>& samples,
+                                                      bool with_gravity);
+
+/// The stroke sweep used for the RVR study: L = 0.30, 0.32, …, 0.60 m. Fig. 11's axis is not
+/// legible in the text; this band spans the printed L = 0.38 m and the 0.485 m of the turning
+/// point claim (an assumption, reported with the RVRs).
+std::vector<double> default_stroke_sweep();
 
 /// Path-averaged indices along the trajectory for one model (one stroke).
 struct TrajectoryIndices {
