@@ -1,0 +1,315 @@
+#include "fem/io/ccx.hpp"
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "fem/constraints.hpp"
+#include "fem/element/connector_spring.hpp"
+#include "fem/mechanism.hpp"
+#include "fem/solid_assembly.hpp"
+
+namespace stiffx::fem {
+namespace {
+
+struct CcxDof {
+  int node;
+  int dof;  // 1..3
+};
+
+CcxDof ccx_dof(const DofMap& dofs, const CcxDeckInfo& info, int full_dof) {
+  // Full dofs are numbered node by node; find the owning node by binary search.
+  const auto it = std::upper_bound(dofs.first_dof.begin(), dofs.first_dof.end(), full_dof);
+  const int n = static_cast<int>(it - dofs.first_dof.begin()) - 1;
+  const int i = full_dof - dofs.first_dof[n];
+  if (i < 3) return {info.ccx_node[n], i + 1};
+  return {info.ccx_rot_node[n], i - 2};
+}
+
+std::string split_dir(const std::string& path, std::string* base) {
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+  std::string file = slash == std::string::npos ? path : path.substr(slash + 1);
+  if (file.size() > 4 && file.substr(file.size() - 4) == ".inp") file.resize(file.size() - 4);
+  *base = file;
+  return dir;
+}
+
+// Writes up to 16 integers per line (ccx's limit for *NSET data lines).
+void write_id_list(std::ostream& os, const std::vector<int>& ids) {
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    os << ids[i];
+    os << ((i + 1) % 16 == 0 || i + 1 == ids.size() ? "\n" : ", ");
+  }
+}
+
+}  // namespace
+
+std::vector<CcxLoadCase> unit_wrench_load_cases(int node) {
+  static const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  std::vector<CcxLoadCase> cases;
+  for (int i = 0; i < 6; ++i) cases.push_back({names[i], {{node, Wrench::Unit(i)}}});
+  return cases;
+}
+
+CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& load_cases,
+                           const std::string& path, const CcxDeckOptions& options) {
+  STIFFX_CHECK(model.beams.empty(), InputError,
+               "CalculiX export covers solid models; the model has " << model.beams.size()
+                                                                     << " beam elements");
+  STIFFX_CHECK(!model.solids.empty(), InputError, "CalculiX export: the model has no solids");
+  validate_model(model);
+  // ccx solves unsupported models without a word (DESIGN §6): check first.
+  const MechanismReport mech = diagnose_mechanisms(model);
+  const DofMap dofs = build_dof_map(model);
+
+  CcxDeckInfo info;
+  const int n_nodes = static_cast<int>(model.nodes.size());
+  info.ccx_node.resize(n_nodes);
+  info.ccx_rot_node.assign(n_nodes, -1);
+  int next = n_nodes + 1;
+  for (int n = 0; n < n_nodes; ++n) {
+    info.ccx_node[n] = n + 1;
+    if (dofs.n_node_dofs[n] == 6) info.ccx_rot_node[n] = next++;
+  }
+
+  // Constraints of stiffx's elimination, without RBE2 when ccx's *RIGID BODY replaces it.
+  ConstraintSet set(dofs.n_dofs);
+  add_support_constraints(model, dofs, set);
+  if (options.rigid_style == CcxRigidStyle::Equation)
+    add_rigid_coupling_constraints(model, dofs, set);
+  add_distributing_coupling_constraints(model, dofs, set);
+  add_connector_constraints(model, dofs, mech.idle, set);
+
+  std::ofstream os(path);
+  STIFFX_CHECK(os.good(), InputError, "cannot write CalculiX deck '" << path << "'");
+  // ccx reads numeric fields of at most 20 characters: 13 significant digits in scientific
+  // notation (≤ 19 characters) keep the geometry to 1e-13 relative.
+  os << std::scientific << std::setprecision(12);
+  os << "*HEADING\n" << options.heading << "\n";
+  os << "*NODE, NSET=NALLMODEL\n";
+  for (int n = 0; n < n_nodes; ++n) {
+    const Vec3& x = model.nodes[n].x;
+    os << info.ccx_node[n] << ", " << x.x() << ", " << x.y() << ", " << x.z() << "\n";
+  }
+  for (int n = 0; n < n_nodes; ++n)
+    if (info.ccx_rot_node[n] > 0) {
+      const Vec3& x = model.nodes[n].x;
+      os << info.ccx_rot_node[n] << ", " << x.x() << ", " << x.y() << ", " << x.z() << "\n";
+    }
+  // Elements grouped by (type, material).
+  int element_id = 1;
+  for (std::size_t m = 0; m < model.materials.size(); ++m) {
+    for (SolidType type : {SolidType::Tet10, SolidType::Tet4}) {
+      bool header = false;
+      const std::string elset =
+          std::string(type == SolidType::Tet10 ? "ET10M" : "ET4M") + std::to_string(m);
+      for (const SolidElement& s : model.solids) {
+        if (s.type != type || s.material != static_cast<int>(m)) continue;
+        if (!header) {
+          os << "*ELEMENT, TYPE=" << (type == SolidType::Tet10 ? "C3D10" : "C3D4")
+             << ", ELSET=" << elset << "\n";
+          header = true;
+        }
+        // VTK order = C3D10 order: written as is. ccx accepts at most 16 entries per line.
+        os << element_id++;
+        for (int a = 0; a < n_solid_nodes(type); ++a) os << ", " << info.ccx_node[s.nodes[a]];
+        os << "\n";
+      }
+      if (header) {
+        const Material& mat = model.materials[m];
+        os << "*MATERIAL, NAME=MAT" << m << "\n*ELASTIC\n" << mat.E << ", " << mat.nu << "\n";
+        os << "*SOLID SECTION, ELSET=" << elset << ", MATERIAL=MAT" << m << "\n";
+      }
+    }
+  }
+  // Connector springs: SPRING2 between corresponding dofs, axis-aligned joint frames only.
+  int spring_id = 0;
+  for (const Connector& c : model.connectors) {
+    for (int i = 0; i < 6; ++i) {
+      if (c.components[i].kind != JointComponent::Kind::Spring) continue;
+      const Mat3& R = c.R_base_joint;
+      int axis = -1;
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(std::abs(R(k, i % 3)) - 1.0) < 1e-12) axis = k;
+      STIFFX_CHECK(axis >= 0, InputError,
+                   "CalculiX export: spring component " << i << " of joint '" << c.name
+                                                        << "' is not along a base axis");
+      const bool rot = i >= 3;
+      const int na = rot ? info.ccx_rot_node[c.node_a] : info.ccx_node[c.node_a];
+      const int nb = rot ? info.ccx_rot_node[c.node_b] : info.ccx_node[c.node_b];
+      const std::string elset = "SPR" + std::to_string(spring_id++);
+      os << "*ELEMENT, TYPE=SPRING2, ELSET=" << elset << "\n"
+         << element_id++ << ", " << na << ", " << nb << "\n";
+      os << "*SPRING, ELSET=" << elset << "\n"
+         << axis + 1 << ", " << axis + 1 << "\n"
+         << c.components[i].stiffness << "\n";
+    }
+  }
+  // RBE2 as ccx rigid bodies.
+  if (options.rigid_style == CcxRigidStyle::RigidBody) {
+    for (std::size_t k = 0; k < model.rigid_couplings.size(); ++k) {
+      const RigidCoupling& rc = model.rigid_couplings[k];
+      STIFFX_CHECK(info.ccx_rot_node[rc.reference_node] > 0, InputError,
+                   "rigid coupling '" << rc.name << "': reference node must have 6 dofs");
+      std::vector<int> ids;
+      for (int n : rc.nodes) {
+        STIFFX_CHECK(dofs.n_node_dofs[n] == 3, InputError,
+                     "CalculiX *RIGID BODY export: rigid coupling '"
+                         << rc.name << "' has a 6-DOF slave; use CcxRigidStyle::Equation");
+        ids.push_back(info.ccx_node[n]);
+      }
+      const std::string nset = "RB" + std::to_string(k);
+      os << "*NSET, NSET=" << nset << "\n";
+      write_id_list(os, ids);
+      os << "*RIGID BODY, NSET=" << nset << ", REF NODE=" << info.ccx_node[rc.reference_node]
+         << ", ROT NODE=" << info.ccx_rot_node[rc.reference_node] << "\n";
+    }
+  }
+  // Remaining constraints: dofs held at zero → *BOUNDARY; the rest → *EQUATION in terms of
+  // independent dofs only.
+  std::vector<std::pair<CcxDof, std::vector<std::pair<CcxDof, double>>>> equations;
+  std::vector<CcxDof> held;
+  for (const LinearConstraint& c : set.constraints()) {
+    const std::vector<MpcTerm> terms = set.resolve(c.slave_dof);
+    double cmax = 0;
+    for (const MpcTerm& t : terms) cmax = std::max(cmax, std::abs(t.coef));
+    std::vector<std::pair<CcxDof, double>> rhs;
+    for (const MpcTerm& t : terms)
+      if (std::abs(t.coef) > 1e-15 * cmax) rhs.push_back({ccx_dof(dofs, info, t.dof), t.coef});
+    if (rhs.empty())
+      held.push_back(ccx_dof(dofs, info, c.slave_dof));
+    else
+      equations.push_back({ccx_dof(dofs, info, c.slave_dof), rhs});
+  }
+  if (!held.empty()) {
+    os << "*BOUNDARY\n";
+    for (const CcxDof& d : held) os << d.node << ", " << d.dof << ", " << d.dof << "\n";
+  }
+  info.n_boundary_dofs = static_cast<int>(held.size());
+  for (const auto& [slave, rhs] : equations) {
+    os << "*EQUATION\n" << rhs.size() + 1 << "\n";
+    // Dependent term first; at most 4 terms (12 entries) per line.
+    os << slave.node << ", " << slave.dof << ", 1.";
+    int on_line = 1;
+    for (const auto& [d, coef] : rhs) {
+      os << (on_line == 4 ? "\n" : ", ");
+      if (on_line == 4) on_line = 0;
+      os << d.node << ", " << d.dof << ", " << -coef;
+      ++on_line;
+    }
+    os << "\n";
+  }
+  info.n_equations = static_cast<int>(equations.size());
+  // One static step per load case.
+  for (const CcxLoadCase& lc : load_cases) {
+    os << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n";  // OP=NEW: loads of earlier steps do not carry over
+    for (const auto& [node, w] : lc.loads) {
+      STIFFX_CHECK(node >= 0 && node < n_nodes, InputError,
+                   "load case '" << lc.name << "': node " << node << " out of range");
+      for (int i = 0; i < 6; ++i) {
+        if (w(i) == 0.0) continue;
+        STIFFX_CHECK(i < 3 || info.ccx_rot_node[node] > 0, InputError,
+                     "load case '" << lc.name << "': moment on 3-DOF node " << node);
+        const int id = i < 3 ? info.ccx_node[node] : info.ccx_rot_node[node];
+        os << id << ", " << (i % 3) + 1 << ", " << w(i) << "\n";
+      }
+    }
+    os << "*NODE PRINT, NSET=NALLMODEL\nU\n*END STEP\n";
+  }
+  info.n_steps = static_cast<int>(load_cases.size());
+  STIFFX_CHECK(os.good(), InputError, "error while writing CalculiX deck '" << path << "'");
+  return info;
+}
+
+CcxRun run_ccx(const std::string& inp_path, int n_threads) {
+  std::string job;
+  const std::string dir = split_dir(inp_path, &job);
+  CcxRun r;
+  r.log_path = dir + "/" + job + ".ccx.log";
+  r.dat_path = dir + "/" + job + ".dat";
+  std::remove(r.dat_path.c_str());
+  std::ostringstream cmd;
+  cmd << "cd '" << dir << "' && OMP_NUM_THREADS=" << n_threads
+      << " CCX_NPROC_EQUATION_SOLVER=" << n_threads << " ccx -i '" << job << "' > '" << job
+      << ".ccx.log' 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int status = std::system(cmd.str().c_str());
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ifstream log(r.log_path);
+  std::string line, errors;
+  while (std::getline(log, line))
+    if (line.find("*ERROR") != std::string::npos) errors += line + "\n";
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  STIFFX_CHECK(code != 127, SolverError,
+               "ccx not found on PATH (install calculix-ccx; scripts/setup.sh does)");
+  STIFFX_CHECK(code == 0 && errors.empty(), SolverError,
+               "ccx failed on '" << inp_path << "' (exit status " << code << ", log " << r.log_path
+                                 << ")\n"
+                                 << errors);
+  STIFFX_CHECK(std::ifstream(r.dat_path).good(), SolverError,
+               "ccx wrote no .dat file for '" << inp_path << "'");
+  return r;
+}
+
+std::vector<std::map<int, Vec3>> read_ccx_dat_displacements(const std::string& dat_path) {
+  std::ifstream in(dat_path);
+  STIFFX_CHECK(in.good(), InputError, "cannot open ccx .dat file '" << dat_path << "'");
+  std::vector<std::map<int, Vec3>> steps;
+  std::string line;
+  int line_no = 0;
+  bool in_block = false;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.find("displacements (vx,vy,vz)") != std::string::npos) {
+      steps.emplace_back();
+      in_block = true;
+      continue;
+    }
+    if (!in_block) continue;
+    std::istringstream ls(line);
+    int id;
+    Vec3 u;
+    if (!(ls >> id)) {
+      // Blank line right after the header, or the end of the block.
+      if (!steps.back().empty()) in_block = false;
+      continue;
+    }
+    if (!(ls >> u.x() >> u.y() >> u.z()))
+      throw InputError("malformed displacement line in ccx output", dat_path, line_no);
+    steps.back()[id] = u;
+  }
+  return steps;
+}
+
+MatX ccx_full_displacements(const DofMap& dofs, const CcxDeckInfo& info,
+                            const std::vector<std::map<int, Vec3>>& steps) {
+  MatX U = MatX::Zero(dofs.n_dofs, static_cast<int>(steps.size()));
+  const int n_nodes = static_cast<int>(dofs.first_dof.size());
+  for (std::size_t s = 0; s < steps.size(); ++s) {
+    for (int n = 0; n < n_nodes; ++n) {
+      const auto it = steps[s].find(info.ccx_node[n]);
+      STIFFX_CHECK(it != steps[s].end(), InputError,
+                   "ccx output lacks node " << info.ccx_node[n] << " in step " << s + 1);
+      U.block<3, 1>(dofs.first_dof[n], s) = it->second;
+      if (info.ccx_rot_node[n] > 0) {
+        const auto jt = steps[s].find(info.ccx_rot_node[n]);
+        STIFFX_CHECK(
+            jt != steps[s].end(), InputError,
+            "ccx output lacks rotation node " << info.ccx_rot_node[n] << " in step " << s + 1);
+        U.block<3, 1>(dofs.first_dof[n] + 3, s) = jt->second;
+      }
+    }
+  }
+  return U;
+}
+
+}  // namespace stiffx::fem

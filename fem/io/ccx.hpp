@@ -1,0 +1,87 @@
+#pragma once
+/// \file
+/// CalculiX (ccx 2.20) cross-check: export a deck of the same mesh and boundary conditions, run
+/// ccx, read back the nodal displacements it prints.
+///
+/// Deck layout: *NODE (every model node; a 6-DOF node n also gets a companion "rotation node"
+/// whose three translations carry θx θy θz, the CalculiX convention for rigid-body reference
+/// nodes), *ELEMENT C3D10 / C3D4 per material, *MATERIAL/*ELASTIC, *SOLID SECTION, then the
+/// constraints:
+///  - supports → *BOUNDARY;
+///  - RBE2 → *RIGID BODY,NSET=..,REF NODE=..,ROT NODE=.. (ccx's own implementation, an
+///    independent check of stiffx's elimination) or, with CcxRigidStyle::Equation, *EQUATION;
+///  - RBE3, rigid connector components and suppressed idle modes → *EQUATION, one per slave dof
+///    of stiffx's elimination, written in terms of independent dofs only (no chains, which ccx
+///    mishandles);
+///  - connector springs → SPRING2 elements between the (rotation) nodes, only for joint frames
+///    aligned with the base axes (otherwise InputError).
+/// One *STEP (*STATIC) per load case with *CLOAD and *NODE PRINT,NSET=NALLMODEL U (every node).
+/// Beams are not exported (InputError): the deck is the solid model's.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+#include "fem/dof_map.hpp"
+#include "fem/model.hpp"
+
+namespace stiffx::fem {
+
+/// How rigid couplings (RBE2) are written.
+enum class CcxRigidStyle {
+  RigidBody,  ///< *RIGID BODY (ccx's own rigid-body MPC)
+  Equation    ///< linear *EQUATION rows u_s = u_r + θ_r × (x_s − x_r)
+};
+
+/// A load case: nodal wrenches [N, N·m], base frame.
+struct CcxLoadCase {
+  std::string name;
+  std::vector<std::pair<int, Wrench>> loads;  ///< (model node, wrench); moments need 6-DOF nodes
+};
+
+/// The six unit wrenches [Fx Fy Fz Mx My Mz] = 1 N or 1 N·m at `node`, one load case each.
+std::vector<CcxLoadCase> unit_wrench_load_cases(int node);
+
+/// Deck options.
+struct CcxDeckOptions {
+  CcxRigidStyle rigid_style = CcxRigidStyle::RigidBody;
+  std::string heading = "stiffx solid model";
+};
+
+/// Node numbering of a written deck.
+struct CcxDeckInfo {
+  std::vector<int> ccx_node;      ///< per model node: ccx node id (translations)
+  std::vector<int> ccx_rot_node;  ///< per model node: ccx rotation node id, −1 for 3-DOF nodes
+  int n_steps = 0;
+  int n_equations = 0;
+  int n_boundary_dofs = 0;
+};
+
+/// Writes the deck to `path` (.inp). Runs the mechanism diagnosis first (ccx solves
+/// unsupported models silently): throws SingularStiffness for a mechanism, InputError for
+/// beams or an unsupported spring orientation.
+CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& load_cases,
+                           const std::string& path, const CcxDeckOptions& options = {});
+
+/// Result of a ccx run.
+struct CcxRun {
+  double wall_seconds = 0;  ///< wall time of the ccx process [s]
+  std::string dat_path;     ///< the .dat file with the NODE PRINT output
+  std::string log_path;     ///< ccx's stdout/stderr
+};
+
+/// Runs `ccx -i <job>` in the deck's directory with `n_threads` solver threads. Throws
+/// SolverError if ccx is missing, exits non-zero (e.g. 201 on input errors), prints *ERROR, or
+/// leaves no .dat; the message quotes the *ERROR lines.
+CcxRun run_ccx(const std::string& inp_path, int n_threads = 1);
+
+/// Displacements printed in a .dat file, one map (ccx node id → (vx, vy, vz)) per NODE PRINT
+/// block, i.e. per step. Throws InputError on malformed content.
+std::vector<std::map<int, Vec3>> read_ccx_dat_displacements(const std::string& dat_path);
+
+/// Full dof vectors (n_full × n_steps, stiffx dof order) from ccx's step displacements: node
+/// translations from the node, rotations of 6-DOF nodes from their rotation node.
+MatX ccx_full_displacements(const DofMap& dofs, const CcxDeckInfo& info,
+                            const std::vector<std::map<int, Vec3>>& steps);
+
+}  // namespace stiffx::fem
