@@ -1,0 +1,49 @@
+#pragma once
+/// \file
+/// The analytic (screw-theory) model built from a placed case: each limb's transmitted wrench
+/// system is the reciprocal complement of its passive joint twists, its compliance on that system
+/// comes from the link segments (axial, shear, bending, torsion energies), joint springs and
+/// actuators, and K = Σ_limbs W (Wᵀ C W)⁻¹ Wᵀ = Jᵀ k J with the eigen-rows of each limb
+/// (the overall-Jacobian form of Zhang 2018 eq 25, Song 2020 eq 20, Gu 2020 eq 33).
+///
+/// With a diagonal Wᵀ C W this is exactly the papers' K = Jᵀ k J (actuation EA/l, constraint
+/// force 3EI/l³, constraint couple GJ/l or EI/l, Zhang 2018 eqs 18–21). The generic model keeps
+/// the off-diagonal energy couplings the papers drop, so it is exact for rigid platforms and
+/// elastic straight links: it must equal the beam FE model with the same assumptions.
+#include <string>
+#include <vector>
+
+#include "analytic/overall_jacobian.hpp"
+#include "crossval/pose.hpp"
+
+namespace stiffx::crossval {
+
+/// Switches of the analytic model.
+struct AnalyticOptions {
+  bool shear = false;         ///< include Timoshenko shear energy of the links (papers: no)
+  bool joint_springs = true;  ///< include finite joint stiffnesses (guideways, bearings)
+};
+
+/// The analytic model at one pose.
+struct AnalyticResult {
+  analytic::OverallJacobian jacobian;  ///< rows about the reference point, base frame
+  Mat6 K = Mat6::Zero();               ///< 6×6 stiffness about the reference point, base frame
+  /// Per limb: number of transmitted wrenches (constraint + actuation) and of constraints.
+  std::vector<int> n_wrenches, n_constraints;
+  /// Limbs' wrench bases W (6×m each), about the reference point, base frame.
+  std::vector<MatX> wrench_bases;
+};
+
+/// Unit twists (v; ω) about `ref` (base frame) of the passive components of a placed joint.
+MatX passive_twists(const PlacedJoint& j, const Vec3& ref);
+
+/// Builds the analytic model of a placed case.
+/// \param pl  the mechanism placed at a pose
+/// \param c   the case (sections, materials)
+AnalyticResult build_analytic(const Case& c, const Placement& pl, const AnalyticOptions& opt = {});
+
+/// Cowper's shear factor of a section for Poisson's ratio nu (circle, tube, rectangle); the
+/// section's own kappa when given. Shared by the analytic and the beam FE model.
+double shear_factor(const SectionSpec& s, double nu);
+
+}  // namespace stiffx::crossval

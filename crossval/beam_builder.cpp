@@ -1,0 +1,117 @@
+#include "crossval/beam_builder.hpp"
+
+#include "crossval/analytic_builder.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+fem::JointType fem_type(JointType t) {
+  switch (t) {
+    case JointType::fixed:
+      return fem::JointType::Fixed;
+    case JointType::R:
+      return fem::JointType::Revolute;
+    case JointType::P:
+      return fem::JointType::Prismatic;
+    case JointType::U:
+      return fem::JointType::Universal;
+    case JointType::S:
+      return fem::JointType::Spherical;
+    case JointType::C:
+      return fem::JointType::Cylindrical;
+    case JointType::planar:
+      return fem::JointType::Planar;
+  }
+  return fem::JointType::General;
+}
+
+fem::Connector make_connector(const PlacedJoint& j, int a, int b, const BeamOptions& opt) {
+  fem::Connector con;
+  con.name = j.spec->name;
+  con.type = fem_type(j.spec->type);
+  con.node_a = a;
+  con.node_b = b;
+  con.R_base_joint = j.frame;
+  for (int k = 0; k < 6; ++k) {
+    if (j.free[k]) {
+      con.components[k] = fem::JointComponent::free();
+    } else if (k == j.actuated_component) {
+      con.components[k] = j.actuator_stiffness > 0
+                              ? fem::JointComponent::spring(j.actuator_stiffness)
+                              : fem::JointComponent::rigid();
+    } else if (opt.joint_springs && j.spec->springs[k] > 0) {
+      con.components[k] = fem::JointComponent::spring(j.spec->springs[k]);
+    } else {
+      con.components[k] = fem::JointComponent::rigid();
+    }
+  }
+  return con;
+}
+
+}  // namespace
+
+BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions& opt) {
+  BeamModel bm;
+  fem::Model& m = bm.model;
+  std::map<std::string, int> mat_index;
+  for (const auto& [name, mat] : c.materials)
+    mat_index[name] = m.add_material(fem::Material::from_E_G(name, mat.E, mat.G, mat.density));
+  bm.reference_node = m.add_node(pl.reference_point);
+  fem::RigidCoupling platform;
+  platform.name = "platform";
+  platform.reference_node = bm.reference_node;
+
+  for (std::size_t li = 0; li < pl.limbs.size(); ++li) {
+    const PlacedLimb& l = pl.limbs[li];
+    const int n_seg = static_cast<int>(l.segments.size());
+    // Walk base → platform; `cur` is the node the next element attaches to.
+    int cur = m.add_node(l.base);
+    m.add_clamp(l.spec->name + ".ground", cur);
+    auto joints_at = [&](int at, const Vec3& x) {
+      for (const auto& j : l.joints) {
+        if (j.spec->at != at) continue;
+        const int nxt = m.add_node(x);
+        m.add_connector(make_connector(j, cur, nxt, opt));
+        bm.connector_joints.push_back(&j);
+        cur = nxt;
+      }
+    };
+    joints_at(0, l.base);
+    for (int s = 0; s < n_seg; ++s) {
+      const PlacedSegment& seg = l.segments[s];
+      const auto& sec = c.sections.at(seg.spec->section);
+      const auto& mat = c.materials.at(seg.spec->material);
+      const double kap = opt.shear ? shear_factor(sec, mat.nu) : 0.0;
+      const int si = m.add_section(
+          fem::Section::general(sec.A, sec.Iy, sec.Iz, sec.J, kap * sec.A, kap * sec.A));
+      const int end = m.add_node(seg.end);
+      m.add_beam_chain(cur, end, opt.elements_per_segment, mat_index.at(seg.spec->material), si,
+                       l.section_frame.col(1), static_cast<int>(li));
+      for (int e = 0; e < opt.elements_per_segment; ++e)
+        bm.beam_limb.push_back(static_cast<int>(li));
+      cur = end;
+      joints_at(s + 1, seg.end);
+    }
+    platform.nodes.push_back(cur);
+  }
+  m.add_rigid_coupling(platform);
+  return bm;
+}
+
+BeamResult solve_beam(const BeamModel& bm, fem::PlatformStiffnessData& data) {
+  fem::PlatformStiffnessOptions o;
+  o.diagnose_mechanisms = false;  // TEMP: fem diagnosis not landed yet
+  fem::compute_platform_stiffness(bm.model, bm.reference_node, o, data);
+  BeamResult r;
+  r.K = data.K;
+  r.C = data.C;
+  r.n_dofs = data.n_full_dofs;
+  r.n_reduced_dofs = data.n_reduced_dofs;
+  r.seconds = data.seconds.total;
+  r.twist_path_deviation = data.twist_path_deviation;
+  r.displacements = data.displacements;
+  for (const auto& idle : data.mechanisms.idle) r.idle_modes.push_back(idle.description);
+  return r;
+}
+
+}  // namespace stiffx::crossval

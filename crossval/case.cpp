@@ -1,0 +1,614 @@
+#include "crossval/case.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "crossval/run.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Unit factors to SI, as chosen in the case's `units` block.
+struct Units {
+  double length = 1;   // m per file unit
+  double force = 1;    // N per file unit
+  double angle = 1;    // rad per file unit
+  double modulus = 1;  // Pa per file unit
+  double mass = 1;     // kg per file unit
+};
+
+/// A YAML node with its field path, so every error names file, line and field.
+class Field {
+ public:
+  Field(YAML::Node n, std::string path, const std::string* file)
+      : n_(std::move(n)), path_(std::move(path)), file_(file) {}
+
+  const YAML::Node& node() const { return n_; }
+  const std::string& path() const { return path_; }
+  int line() const { return n_.Mark().line >= 0 ? n_.Mark().line + 1 : 0; }
+  SourceRef src() const { return {*file_, line(), path_}; }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(what, *file_, line(), path_);
+  }
+
+  bool has(const std::string& key) const { return n_.IsMap() && n_[key].IsDefined(); }
+
+  Field operator[](const std::string& key) const {
+    if (!n_.IsMap()) fail("expected a mapping");
+    YAML::Node c = n_[key];
+    if (!c.IsDefined()) fail("missing required key '" + key + "'");
+    return Field(c, path_.empty() ? key : path_ + "." + key, file_);
+  }
+  Field at(std::size_t i) const {
+    return Field(n_[i], path_ + "[" + std::to_string(i) + "]", file_);
+  }
+  std::size_t size() const {
+    if (!n_.IsSequence()) fail("expected a list");
+    return n_.size();
+  }
+
+  /// Every key must be one of `allowed`.
+  void keys(std::initializer_list<const char*> allowed) const {
+    if (!n_.IsMap()) fail("expected a mapping");
+    std::set<std::string> ok(allowed.begin(), allowed.end());
+    for (auto it = n_.begin(); it != n_.end(); ++it) {
+      const std::string k = it->first.as<std::string>();
+      if (!ok.count(k)) {
+        std::string list;
+        for (const auto& a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        Field(it->first, path_.empty() ? k : path_ + "." + k, file_)
+            .fail("unknown key '" + k + "' (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  std::vector<std::string> map_keys() const {
+    if (!n_.IsMap()) fail("expected a mapping");
+    std::vector<std::string> out;
+    for (auto it = n_.begin(); it != n_.end(); ++it) out.push_back(it->first.as<std::string>());
+    return out;
+  }
+
+  std::string str() const {
+    if (!n_.IsScalar()) fail("expected a string");
+    return n_.as<std::string>();
+  }
+  double num() const {
+    if (!n_.IsScalar()) fail("expected a number");
+    try {
+      return n_.as<double>();
+    } catch (const YAML::Exception&) {
+      fail("expected a number, got '" + n_.as<std::string>() + "'");
+    }
+  }
+  double positive() const {
+    const double v = num();
+    if (!(v > 0)) fail("expected a positive number");
+    return v;
+  }
+  int integer() const {
+    const double v = num();
+    if (std::floor(v) != v) fail("expected an integer");
+    return static_cast<int>(v);
+  }
+  bool boolean() const {
+    if (!n_.IsScalar()) fail("expected true or false");
+    try {
+      return n_.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail("expected true or false");
+    }
+  }
+  Vec3 vec3() const {
+    if (!n_.IsSequence() || n_.size() != 3) fail("expected a list of 3 numbers");
+    return {at(0).num(), at(1).num(), at(2).num()};
+  }
+  Vec6 vec6() const {
+    if (!n_.IsSequence() || n_.size() != 6) fail("expected a list of 6 numbers");
+    Vec6 v;
+    for (int i = 0; i < 6; ++i) v[i] = at(i).num();
+    return v;
+  }
+  Vec3 unit3() const {
+    const Vec3 v = vec3();
+    if (v.norm() < 1e-12) fail("expected a non-zero axis");
+    return v.normalized();
+  }
+
+ private:
+  YAML::Node n_;
+  std::string path_;
+  const std::string* file_;
+};
+
+Units parse_units(const Field& f) {
+  Units u;
+  f.keys({"length", "force", "angle", "modulus", "mass"});
+  auto pick = [](const Field& g, std::initializer_list<std::pair<const char*, double>> table) {
+    const std::string s = g.str();
+    std::string list;
+    for (const auto& [k, v] : table) {
+      if (s == k) return v;
+      list += std::string(list.empty() ? "" : ", ") + k;
+    }
+    g.fail("unknown unit '" + s + "' (expected one of: " + list + ")");
+  };
+  if (f.has("length")) u.length = pick(f["length"], {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}});
+  if (f.has("force")) u.force = pick(f["force"], {{"N", 1.0}, {"kN", 1e3}});
+  if (f.has("angle")) u.angle = pick(f["angle"], {{"rad", 1.0}, {"deg", kPi / 180}});
+  if (f.has("modulus"))
+    u.modulus = pick(f["modulus"], {{"Pa", 1.0}, {"MPa", 1e6}, {"GPa", 1e9}, {"N/mm2", 1e6}});
+  if (f.has("mass")) u.mass = pick(f["mass"], {{"kg", 1.0}, {"g", 1e-3}, {"t", 1e3}});
+  return u;
+}
+
+/// SI factor of a paper value's printed unit.
+double paper_unit(const Field& f) {
+  static const std::map<std::string, double> table = {{"1", 1},
+                                                      {"N/m", 1},
+                                                      {"N/mm", 1e3},
+                                                      {"N/um", 1e6},
+                                                      {"N*m/rad", 1},
+                                                      {"N*mm/rad", 1e-3},
+                                                      {"m", 1},
+                                                      {"mm", 1e-3},
+                                                      {"um", 1e-6},
+                                                      {"rad", 1},
+                                                      {"m/N", 1},
+                                                      {"mm/N", 1e-3},
+                                                      {"rad/(N*m)", 1},
+                                                      {"N", 1},
+                                                      {"N*m", 1},
+                                                      {"percent", 1e-2},
+                                                      {"1e4 N*m/rad", 1e4},
+                                                      {"1e8", 1e8}};
+  const std::string s = f.str();
+  auto it = table.find(s);
+  if (it == table.end()) {
+    std::string list;
+    for (const auto& [k, v] : table) list += (list.empty() ? "" : ", ") + k;
+    f.fail("unknown unit '" + s + "' (expected one of: " + list + ")");
+  }
+  return it->second;
+}
+
+MaterialSpec parse_material(const Field& f, const std::string& name, const Units& u) {
+  f.keys({"E", "G", "nu", "density"});
+  MaterialSpec m;
+  m.name = name;
+  m.E = f["E"].positive() * u.modulus;
+  if (f.has("G") && f.has("nu")) f.fail("give either G or nu, not both");
+  if (f.has("G")) {
+    m.G = f["G"].positive() * u.modulus;
+    m.nu = m.E / (2 * m.G) - 1;
+  } else if (f.has("nu")) {
+    m.nu = f["nu"].num();
+    if (!(m.nu > -1 && m.nu < 0.5)) f["nu"].fail("expected -1 < nu < 0.5");
+    m.G = m.E / (2 * (1 + m.nu));
+  } else {
+    f.fail("missing required key 'G' or 'nu'");
+  }
+  if (f.has("density")) m.density = f["density"].positive();
+  return m;
+}
+
+SectionSpec parse_section(const Field& f, const std::string& name, const Units& u) {
+  SectionSpec s;
+  s.name = name;
+  const std::string shape = f["shape"].str();
+  const double L = u.length;
+  if (shape == "circle") {
+    f.keys({"shape", "d", "kappa"});
+    s.shape = SectionSpec::Shape::circle;
+    s.d = f["d"].positive() * L;
+    s.A = kPi * s.d * s.d / 4;
+    s.Iy = s.Iz = kPi * std::pow(s.d, 4) / 64;
+    s.J = 2 * s.Iy;
+  } else if (shape == "tube") {
+    f.keys({"shape", "d", "d_in", "kappa"});
+    s.shape = SectionSpec::Shape::tube;
+    s.d = f["d"].positive() * L;
+    s.d_in = f["d_in"].positive() * L;
+    if (s.d_in >= s.d) f["d_in"].fail("expected d_in < d");
+    s.A = kPi * (s.d * s.d - s.d_in * s.d_in) / 4;
+    s.Iy = s.Iz = kPi * (std::pow(s.d, 4) - std::pow(s.d_in, 4)) / 64;
+    s.J = 2 * s.Iy;
+  } else if (shape == "rectangle") {
+    f.keys({"shape", "b", "h", "kappa"});
+    s.shape = SectionSpec::Shape::rectangle;
+    s.b = f["b"].positive() * L;
+    s.h = f["h"].positive() * L;
+    s.A = s.b * s.h;
+    s.Iy = s.b * std::pow(s.h, 3) / 12;
+    s.Iz = s.h * std::pow(s.b, 3) / 12;
+    // Saint-Venant torsion constant of a rectangle (Roark, series truncated; <0.5% error).
+    const double a = std::max(s.b, s.h), c = std::min(s.b, s.h);
+    s.J = a * std::pow(c, 3) * (1.0 / 3 - 0.21 * c / a * (1 - std::pow(c / a, 4) / 12));
+  } else if (shape == "general") {
+    f.keys({"shape", "A", "Iy", "Iz", "J", "kappa"});
+    s.shape = SectionSpec::Shape::general;
+    s.A = f["A"].positive() * L * L;
+    s.Iy = f["Iy"].positive() * std::pow(L, 4);
+    s.Iz = f["Iz"].positive() * std::pow(L, 4);
+    s.J = f["J"].positive() * std::pow(L, 4);
+  } else {
+    f["shape"].fail("unknown shape '" + shape + "' (expected circle, tube, rectangle, general)");
+  }
+  if (f.has("kappa")) s.kappa = f["kappa"].positive();
+  return s;
+}
+
+JointType parse_joint_type(const Field& f) {
+  const std::string t = f.str();
+  if (t == "R") return JointType::R;
+  if (t == "P") return JointType::P;
+  if (t == "U") return JointType::U;
+  if (t == "S") return JointType::S;
+  if (t == "C") return JointType::C;
+  if (t == "planar") return JointType::planar;
+  if (t == "fixed") return JointType::fixed;
+  f.fail("unknown joint type '" + t + "' (expected R, P, U, S, C, planar, fixed)");
+}
+
+JointSpec parse_joint(const Field& f, const std::string& limb, int n_segments, const Units& u) {
+  f.keys({"type", "name", "at", "axis", "actuated", "actuator_stiffness", "springs"});
+  JointSpec j;
+  j.src = f.src();
+  j.type = parse_joint_type(f["type"]);
+  j.name = limb + "." + (f.has("name") ? f["name"].str() : to_string(j.type));
+  const Field at = f["at"];
+  const std::string at_s = at.str();
+  if (at_s == "base") {
+    j.at = 0;
+  } else if (at_s == "platform") {
+    j.at = n_segments;
+  } else {
+    j.at = at.integer();
+    if (j.at < 0 || j.at > n_segments)
+      at.fail("expected base, platform or a segment boundary 0.." + std::to_string(n_segments));
+  }
+  const bool needs_axis = j.type == JointType::R || j.type == JointType::P ||
+                          j.type == JointType::U || j.type == JointType::C ||
+                          j.type == JointType::planar;
+  if (f.has("axis")) {
+    const Field ax = f["axis"];
+    if (ax.node().IsScalar()) {
+      if (ax.str() != "leg") ax.fail("expected a 3-vector or 'leg'");
+      j.axis_frame = AxisFrame::leg;
+    } else {
+      j.axis = ax.unit3();
+    }
+  } else if (needs_axis) {
+    f.fail("missing required key 'axis' for a " + to_string(j.type) + " joint");
+  } else {
+    j.axis_frame = AxisFrame::leg;
+  }
+  if (f.has("actuated")) j.actuated = f["actuated"].boolean();
+  if (j.actuated && j.type != JointType::R && j.type != JointType::P)
+    f["actuated"].fail("only R and P joints can be actuated");
+  const double lin = u.force / u.length;  // linear spring units → N/m
+  const double rot = u.force * u.length;  // rotational spring units → N·m/rad
+  if (f.has("actuator_stiffness")) {
+    if (!j.actuated) f["actuator_stiffness"].fail("actuator_stiffness on a joint not actuated");
+    const Field k = f["actuator_stiffness"];
+    if (k.node().IsScalar() && k.node().as<std::string>() == "rigid") {
+      j.actuator_stiffness = -1;
+    } else {
+      j.actuator_stiffness = k.positive() * (j.type == JointType::P ? lin : rot);
+    }
+  }
+  if (f.has("springs")) {
+    const Field s = f["springs"];
+    s.keys({"tx", "ty", "tz", "rx", "ry", "rz"});
+    const char* names[6] = {"tx", "ty", "tz", "rx", "ry", "rz"};
+    for (int c = 0; c < 6; ++c)
+      if (s.has(names[c])) j.springs[c] = s[names[c]].positive() * (c < 3 ? lin : rot);
+  }
+  return j;
+}
+
+LimbSpec parse_limb(const Field& f, const Units& u) {
+  f.keys({"name", "base", "platform", "rail", "joints", "segments"});
+  LimbSpec l;
+  l.src = f.src();
+  l.name = f["name"].str();
+  l.base_point = f["base"].str();
+  l.platform_point = f["platform"].str();
+  if (f.has("rail")) {
+    const Field r = f["rail"];
+    r.keys({"axis", "sign"});
+    l.has_rail = true;
+    l.rail_axis = r["axis"].unit3();
+    if (r.has("sign")) {
+      l.rail_sign = r["sign"].num();
+      if (l.rail_sign != 1 && l.rail_sign != -1) r["sign"].fail("expected +1 or -1");
+    }
+  }
+  const Field segs = f["segments"];
+  int n_rest = 0;
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const Field s = segs.at(i);
+    s.keys({"section", "material", "length"});
+    SegmentSpec seg;
+    seg.src = s.src();
+    seg.section = s["section"].str();
+    seg.material = s["material"].str();
+    const Field len = s["length"];
+    if (len.node().IsScalar() && len.node().as<std::string>() == "rest") {
+      seg.length = -1;
+      ++n_rest;
+    } else {
+      seg.length = len.positive() * u.length;
+    }
+    l.segments.push_back(seg);
+  }
+  if (l.segments.empty()) segs.fail("a limb needs at least one segment");
+  if (n_rest > 1) segs.fail("at most one segment may have length 'rest'");
+  const Field js = f["joints"];
+  for (std::size_t i = 0; i < js.size(); ++i)
+    l.joints.push_back(parse_joint(js.at(i), l.name, static_cast<int>(l.segments.size()), u));
+  for (std::size_t i = 1; i < l.joints.size(); ++i)
+    if (l.joints[i].at < l.joints[i - 1].at)
+      js.at(i).fail("joints must be listed from base to platform");
+  if (l.has_rail && n_rest > 0)
+    f["rail"].fail("a rail limb keeps its leg length; it needs no 'rest' segment");
+  return l;
+}
+
+PoseSpec parse_pose(const Field& f, const Units& u) {
+  f.keys({"name", "x", "y", "z", "alpha", "beta", "gamma", "leg_lengths", "guess"});
+  PoseSpec p;
+  p.src = f.src();
+  p.name = f.has("name") ? f["name"].str() : "pose";
+  for (const char* k : {"x", "y", "z"})
+    if (f.has(k)) p.given[k] = f[k].num() * u.length;
+  for (const char* k : {"alpha", "beta", "gamma"})
+    if (f.has(k)) p.given[k] = f[k].num() * u.angle;
+  if (f.has("leg_lengths")) {
+    const Field ll = f["leg_lengths"];
+    for (const auto& k : ll.map_keys()) p.leg_lengths[k] = ll[k].positive() * u.length;
+  }
+  if (f.has("guess")) {
+    p.guess = f["guess"].vec6();
+    p.guess.head<3>() *= u.length;
+    p.guess.tail<3>() *= u.angle;
+  }
+  return p;
+}
+
+CheckSpec parse_check(const Field& f) {
+  f.keys({"name", "model", "quantity", "reference", "tolerance", "why"});
+  CheckSpec c;
+  c.src = f.src();
+  c.name = f["name"].str();
+  c.model = f["model"].str();
+  if (c.model != "analytic" && c.model != "beam" && c.model != "solid")
+    f["model"].fail("expected analytic, beam or solid");
+  c.quantity = f["quantity"].str();
+  try {
+    parse_quantity(c.quantity);
+  } catch (const InputError& e) {
+    f["quantity"].fail(e.what());
+  }
+  const Field r = f["reference"];
+  r.keys({"model", "paper", "value"});
+  int n = 0;
+  if (r.has("model")) {
+    c.ref_model = r["model"].str();
+    if (c.ref_model != "analytic" && c.ref_model != "beam" && c.ref_model != "solid")
+      r["model"].fail("expected analytic, beam or solid");
+    ++n;
+  }
+  if (r.has("paper")) {
+    c.ref_paper = r["paper"].str();
+    ++n;
+  }
+  if (r.has("value")) {
+    c.ref_value = r["value"].num();
+    ++n;
+  }
+  if (n != 1) r.fail("give exactly one of model, paper, value");
+  c.tolerance = f["tolerance"].positive();
+  c.why = f["why"].str();
+  if (c.why.size() < 8) f["why"].fail("justify the tolerance in a sentence");
+  return c;
+}
+
+void cross_check(const Case& c, const Field& root) {
+  for (std::size_t i = 0; i < c.limbs.size(); ++i) {
+    const auto& l = c.limbs[i];
+    const Field lf = root["limbs"].at(i);
+    if (!c.base_points.count(l.base_point))
+      lf["base"].fail("no base point named '" + l.base_point + "'");
+    if (!c.platform_points.count(l.platform_point))
+      lf["platform"].fail("no platform point named '" + l.platform_point + "'");
+    for (std::size_t s = 0; s < l.segments.size(); ++s) {
+      const Field sf = lf["segments"].at(s);
+      if (!c.sections.count(l.segments[s].section))
+        sf["section"].fail("no section named '" + l.segments[s].section + "'");
+      if (!c.materials.count(l.segments[s].material))
+        sf["material"].fail("no material named '" + l.segments[s].material + "'");
+    }
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.limbs[j].name == l.name) lf["name"].fail("duplicate limb name '" + l.name + "'");
+  }
+  for (std::size_t p = 0; p < c.poses.size(); ++p) {
+    for (const auto& [k, v] : c.poses[p].leg_lengths) {
+      bool found = false;
+      for (const auto& l : c.limbs) found = found || l.name == k;
+      if (!found) root["poses"].at(p)["leg_lengths"].fail("no limb named '" + k + "'");
+    }
+  }
+  for (std::size_t i = 0; i < c.checks.size(); ++i) {
+    const auto& ch = c.checks[i];
+    if (ch.ref_paper.empty()) continue;
+    const auto dot = ch.ref_paper.rfind('.');
+    const std::string name = ch.ref_paper.substr(0, dot);
+    const std::string col = dot == std::string::npos ? "" : ch.ref_paper.substr(dot + 1);
+    bool ok = false;
+    for (const auto& pv : c.paper)
+      if (pv.name == name && ((col == "fea" && pv.fea) || (col == "analytic" && pv.analytic)))
+        ok = true;
+    if (!ok)
+      root["checks"].at(i)["reference"]["paper"].fail("no paper value '" + ch.ref_paper +
+                                                      "' (expected <name>.analytic or <name>.fea)");
+  }
+}
+
+}  // namespace
+
+std::string to_string(JointType t) {
+  switch (t) {
+    case JointType::fixed:
+      return "fixed";
+    case JointType::R:
+      return "R";
+    case JointType::P:
+      return "P";
+    case JointType::U:
+      return "U";
+    case JointType::S:
+      return "S";
+    case JointType::C:
+      return "C";
+    case JointType::planar:
+      return "planar";
+  }
+  return "?";
+}
+
+Case load_case_from_string(const std::string& yaml_text, const std::string& file) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError("YAML syntax error: " + e.msg, file, e.mark.line + 1, "");
+  }
+  Case c;
+  c.file = file;
+  const Field root(doc, "", &c.file);
+  if (!doc.IsMap()) root.fail("a case file is a YAML mapping");
+  root.keys({"name", "title", "description", "citation", "notes", "units", "materials", "sections",
+             "base", "platform", "limbs", "poses", "loads", "mesh", "analytic", "paper", "checks"});
+  c.name = root["name"].str();
+  for (char ch : c.name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+      root["name"].fail("expected letters, digits, '_' or '-' (it names the output folder)");
+  if (root.has("title")) c.title = root["title"].str();
+  if (root.has("description")) c.description = root["description"].str();
+  if (root.has("citation")) c.citation = root["citation"].str();
+  if (root.has("notes")) {
+    const Field n = root["notes"];
+    for (std::size_t i = 0; i < n.size(); ++i) c.notes.push_back(n.at(i).str());
+  }
+  const Units u = parse_units(root["units"]);
+
+  const Field mats = root["materials"];
+  for (const auto& k : mats.map_keys()) c.materials[k] = parse_material(mats[k], k, u);
+  const Field secs = root["sections"];
+  for (const auto& k : secs.map_keys()) c.sections[k] = parse_section(secs[k], k, u);
+
+  const Field base = root["base"];
+  base.keys({"points"});
+  for (const auto& k : base["points"].map_keys())
+    c.base_points[k] = base["points"][k].vec3() * u.length;
+  const Field plat = root["platform"];
+  plat.keys({"points", "reference_point", "type"});
+  for (const auto& k : plat["points"].map_keys())
+    c.platform_points[k] = plat["points"][k].vec3() * u.length;
+  if (plat.has("reference_point")) c.reference_point = plat["reference_point"].vec3() * u.length;
+  if (plat.has("type")) {
+    const std::string t = plat["type"].str();
+    if (t != "rigid") plat["type"].fail("only 'rigid' platforms are supported by this version");
+  }
+
+  const Field limbs = root["limbs"];
+  for (std::size_t i = 0; i < limbs.size(); ++i) c.limbs.push_back(parse_limb(limbs.at(i), u));
+  if (c.limbs.empty()) limbs.fail("a case needs at least one limb");
+
+  const Field poses = root["poses"];
+  for (std::size_t i = 0; i < poses.size(); ++i) c.poses.push_back(parse_pose(poses.at(i), u));
+  if (c.poses.empty()) poses.fail("a case needs at least one pose");
+
+  if (root.has("loads")) {
+    const Field l = root["loads"];
+    l.keys({"wrench", "gravity", "platform_mass", "platform_com"});
+    c.load.given = true;
+    if (l.has("wrench")) {
+      c.load.wrench = l["wrench"].vec6();
+      c.load.wrench.head<3>() *= u.force;
+      c.load.wrench.tail<3>() *= u.force * u.length;
+    }
+    if (l.has("gravity")) c.load.gravity = l["gravity"].vec3();  // always m/s²
+    if (l.has("platform_mass")) c.load.platform_mass = l["platform_mass"].positive() * u.mass;
+    if (l.has("platform_com")) c.load.platform_com = l["platform_com"].vec3() * u.length;
+  }
+  if (root.has("mesh")) {
+    const Field m = root["mesh"];
+    m.keys({"beam_elements_per_segment", "solid_size"});
+    if (m.has("beam_elements_per_segment")) {
+      c.mesh.beam_elements_per_segment = m["beam_elements_per_segment"].integer();
+      if (c.mesh.beam_elements_per_segment < 1)
+        m["beam_elements_per_segment"].fail("expected >= 1");
+    }
+    if (m.has("solid_size")) {
+      const Field s = m["solid_size"];
+      s.keys({"quick", "default", "fine"});
+      for (const auto& k : s.map_keys()) c.mesh.solid_size[k] = s[k].positive();
+    }
+  }
+  if (root.has("analytic")) {
+    const Field a = root["analytic"];
+    a.keys({"model", "params"});
+    c.analytic.model = a["model"].str();
+    if (c.analytic.model != "generic")
+      a["model"].fail("unknown analytic model '" + c.analytic.model + "' (expected generic)");
+    if (a.has("params"))
+      for (const auto& k : a["params"].map_keys()) c.analytic.params[k] = a["params"][k].num();
+  }
+  if (root.has("paper")) {
+    const Field p = root["paper"];
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Field v = p.at(i);
+      v.keys({"name", "quantity", "unit", "analytic", "fea", "where", "note"});
+      PaperValue pv;
+      pv.name = v["name"].str();
+      pv.quantity = v["quantity"].str();
+      try {
+        parse_quantity(pv.quantity);
+      } catch (const InputError& e) {
+        v["quantity"].fail(e.what());
+      }
+      const double f = v.has("unit") ? paper_unit(v["unit"]) : 1.0;
+      if (v.has("analytic")) pv.analytic = v["analytic"].num() * f;
+      if (v.has("fea")) pv.fea = v["fea"].num() * f;
+      pv.where = v["where"].str();
+      if (v.has("note")) pv.note = v["note"].str();
+      c.paper.push_back(pv);
+    }
+  }
+  if (root.has("checks")) {
+    const Field ch = root["checks"];
+    for (std::size_t i = 0; i < ch.size(); ++i) c.checks.push_back(parse_check(ch.at(i)));
+  }
+  cross_check(c, root);
+  return c;
+}
+
+Case load_case(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open case file", path, 0, "");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_case_from_string(ss.str(), path);
+}
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,196 @@
+#pragma once
+/// \file
+/// The case: one plain-data description of a parallel manipulator from which the analytic, beam FE
+/// and solid FE models are all built (docs/case-format.md documents the YAML schema).
+///
+/// Everything here is SI (m, N, Pa, rad); the loader converts the file's `units`. Points of the
+/// base are in the base frame, points of the platform in the platform frame (origin = the
+/// platform reference point's frame origin, axes u v w).
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+
+namespace stiffx::crossval {
+
+/// Where a value came from in the case file, for error messages.
+struct SourceRef {
+  std::string file;   ///< case file path
+  int line = 0;       ///< 1-based line (0 if unknown)
+  std::string field;  ///< dotted field path, e.g. "limbs[2].joints[0].axis"
+};
+
+/// Isotropic linear elastic material.
+struct MaterialSpec {
+  std::string name;
+  double E = 0;        ///< Young's modulus [Pa]
+  double G = 0;        ///< shear modulus [Pa]
+  double nu = 0;       ///< Poisson's ratio [-]
+  double density = 0;  ///< [kg/m³], 0 if not given
+};
+
+/// Cross-section of a straight link segment; shape decides which fields are used.
+struct SectionSpec {
+  enum class Shape { circle, tube, rectangle, general };
+  std::string name;
+  Shape shape = Shape::circle;
+  double d = 0;      ///< circle diameter / tube outer diameter [m]
+  double d_in = 0;   ///< tube inner diameter [m]
+  double b = 0;      ///< rectangle width along the section y axis [m]
+  double h = 0;      ///< rectangle height along the section z axis [m]
+  double A = 0;      ///< area [m²] (all shapes after load)
+  double Iy = 0;     ///< second moment about section y [m⁴]
+  double Iz = 0;     ///< second moment about section z [m⁴]
+  double J = 0;      ///< torsion constant [m⁴]
+  double kappa = 0;  ///< shear correction factor (Timoshenko), 0 = shear-rigid (Euler–Bernoulli)
+};
+
+/// One straight piece of a link (a piston rod and its cylinder are two segments).
+struct SegmentSpec {
+  std::string section;   ///< key into Case::sections
+  std::string material;  ///< key into Case::materials
+  /// Length [m]; negative means "the rest": the leg length minus all fixed segments (exactly one
+  /// segment of a variable-length limb is "rest").
+  double length = -1;
+  SourceRef src;
+};
+
+/// Joint types of the schema; the FE connector releases the listed components in the joint frame
+/// (z = the joint axis, x = the second axis of U/planar).
+enum class JointType { fixed, R, P, U, S, C, planar };
+
+/// How the joint frame's axis is given.
+enum class AxisFrame {
+  body,  ///< fixed in the end body (base frame at the base end, platform frame at the platform end)
+  leg,   ///< along the leg (base → platform), recomputed at each pose
+};
+
+/// One joint of a limb, listed from base to platform.
+struct JointSpec {
+  std::string name;  ///< unique, e.g. "chain1.S"
+  JointType type = JointType::S;
+  /// Location along the limb: 0 = at the base point, n_segments = at the platform point,
+  /// k = between segment k and k+1 (a P actuator between cylinder and rod).
+  int at = 0;
+  AxisFrame axis_frame = AxisFrame::body;
+  Vec3 axis = Vec3::UnitZ();  ///< unit primary axis (R, P, C axis; U body-side axis; planar normal)
+  bool actuated = false;      ///< the free component of R/P carries the actuator stiffness
+  /// Actuator stiffness along the free component [N/m or N·m/rad]; <= 0 means rigid (locked).
+  double actuator_stiffness = -1;
+  /// Finite stiffness of otherwise rigid components in the joint frame, indexed
+  /// [tx ty tz rx ry rz]; <= 0 entries mean rigid. (Guideways, compliant bearings.)
+  Vec6 springs = Vec6::Constant(-1);
+  SourceRef src;
+};
+
+/// A limb: a serial chain of joints along one straight leg from a base point to a platform point.
+struct LimbSpec {
+  std::string name;
+  std::string base_point;      ///< key into Case::base_points
+  std::string platform_point;  ///< key into Case::platform_points
+  /// Prismatic base rail (a PRR chain): the base point slides along `rail_axis` (base frame) so
+  /// that the leg keeps its fixed length; `rail_sign` picks the root (+1 / -1).
+  bool has_rail = false;
+  Vec3 rail_axis = Vec3::UnitX();
+  double rail_sign = 1;
+  std::vector<JointSpec> joints;
+  std::vector<SegmentSpec> segments;
+  SourceRef src;
+};
+
+/// A platform pose to evaluate: some coordinates given, the rest solved from the limb closure
+/// and the actuator values.
+struct PoseSpec {
+  std::string name;
+  /// Given coordinates among x y z [m] and alpha beta gamma [rad] (R = Rz(γ) Ry(β) Rx(α),
+  /// Zhang 2018 eq 7).
+  std::map<std::string, double> given;
+  /// Given actuator values: leg length between base and platform point [m], keyed by limb name.
+  std::map<std::string, double> leg_lengths;
+  /// Initial guess for the solve (all six coordinates, SI).
+  Vec6 guess = Vec6::Zero();
+  SourceRef src;
+};
+
+/// A load case applied at the platform reference point.
+struct LoadSpec {
+  Wrench wrench = Wrench::Zero();    ///< (f; m) [N, N·m], base frame, about the reference point
+  Vec3 gravity = Vec3::Zero();       ///< [m/s²], base frame
+  double platform_mass = 0;          ///< [kg]
+  Vec3 platform_com = Vec3::Zero();  ///< platform frame [m]
+  bool given = false;
+};
+
+/// A value published by the paper the case reproduces, in SI.
+struct PaperValue {
+  std::string name;                ///< e.g. "k_x"
+  std::string quantity;            ///< stiffx quantity it corresponds to, e.g. "K[1,1]"
+  std::optional<double> analytic;  ///< paper's analytic/theoretical value (SI)
+  std::optional<double> fea;       ///< paper's FE value (SI)
+  std::string where;               ///< table/equation cited
+  std::string note;                ///< interpretation of garbled text, if any
+};
+
+/// A check turned into a pass/fail by `stiffx check`.
+struct CheckSpec {
+  std::string name;
+  std::string model;     ///< analytic | beam | solid
+  std::string quantity;  ///< see quantity syntax in docs/case-format.md
+  /// Reference: another model's same quantity, a paper value ("k_x.fea"), or a number (SI).
+  std::string ref_model;
+  std::string ref_paper;
+  std::optional<double> ref_value;
+  double tolerance = 0;  ///< relative deviation allowed
+  std::string why;       ///< justification of the tolerance (required)
+  SourceRef src;
+};
+
+/// FE mesh settings.
+struct MeshSpec {
+  int beam_elements_per_segment = 8;  ///< Timoshenko elements per link segment
+  /// Solid mesh size relative to the link diameter per level (quick/default/fine).
+  std::map<std::string, double> solid_size;
+};
+
+/// The analytic model to compare with.
+struct AnalyticSpec {
+  std::string model = "generic";  ///< "generic" = limb compliance on its wrench system
+  std::map<std::string, double> params;
+};
+
+/// The whole case.
+struct Case {
+  std::string file;  ///< path it was loaded from
+  std::string name;
+  std::string title;
+  std::string description;
+  std::string citation;
+  std::map<std::string, MaterialSpec> materials;
+  std::map<std::string, SectionSpec> sections;
+  std::map<std::string, Vec3> base_points;      ///< base frame [m]
+  std::map<std::string, Vec3> platform_points;  ///< platform frame [m]
+  Vec3 reference_point = Vec3::Zero();          ///< platform frame [m] (usually the origin)
+  bool platform_rigid = true;
+  std::vector<LimbSpec> limbs;
+  std::vector<PoseSpec> poses;
+  LoadSpec load;
+  MeshSpec mesh;
+  AnalyticSpec analytic;
+  std::vector<PaperValue> paper;
+  std::vector<CheckSpec> checks;
+  std::vector<std::string> notes;  ///< interpretations stated by the case author
+};
+
+/// Loads and validates a case file; converts to SI.
+/// \throws InputError with file, line and field path for every malformed, unknown or missing key.
+Case load_case(const std::string& path);
+
+/// Parses a case from YAML text (`file` is used in error messages only).
+Case load_case_from_string(const std::string& yaml_text, const std::string& file);
+
+/// Name of a joint type as written in case files ("R", "P", ...).
+std::string to_string(JointType t);
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,313 @@
+#include "crossval/pose.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+[[noreturn]] void fail_at(const SourceRef& s, const std::string& what) {
+  throw InputError(what, s.file, s.line, s.field);
+}
+
+/// World direction of a joint's body-fixed axis.
+Vec3 world_axis(const JointSpec& j, int n_segments, const Mat3& R, const Vec3& leg) {
+  if (j.axis_frame == AxisFrame::leg) return leg;
+  if (j.at == 0) return j.axis;
+  if (j.at == n_segments) return R * j.axis;
+  // A body-fixed axis in the middle of a leg has no body to be fixed to: the schema requires
+  // 'leg' there, so reaching this is a case error.
+  fail_at(j.src, "a joint between two segments needs axis: leg");
+}
+
+/// Closure residuals of one limb at the pose (each zero when the limb can be assembled).
+void limb_residuals(const LimbSpec& l, const Vec3& B, const Vec3& A, const Mat3& R,
+                    std::vector<double>& r) {
+  const Vec3 leg = (A - B).normalized();
+  const int n = static_cast<int>(l.segments.size());
+  const JointSpec* base_rot = nullptr;  // R/C at the base end with a body axis
+  const JointSpec* plat_rot = nullptr;
+  const JointSpec* base_u = nullptr;
+  const JointSpec* plat_u = nullptr;
+  for (const auto& j : l.joints) {
+    if (j.axis_frame == AxisFrame::leg) continue;
+    const bool at_base = j.at == 0, at_plat = j.at == n;
+    if (j.type == JointType::R || j.type == JointType::C) {
+      // A link turning about an R axis sweeps a plane normal to it.
+      r.push_back(leg.dot(world_axis(j, n, R, leg)));
+      if (at_base) base_rot = &j;
+      if (at_plat) plat_rot = &j;
+    } else if (j.type == JointType::U) {
+      if (at_base) base_u = &j;
+      if (at_plat) plat_u = &j;
+    }
+  }
+  // A U at one end and an R at the other: the U's link-side axis (normal to the leg) must be
+  // parallel to the R axis, so the U's body-side axis is normal to the R axis.
+  if (base_u && plat_rot) r.push_back(base_u->axis.dot(R * plat_rot->axis));
+  if (plat_u && base_rot) r.push_back((R * plat_u->axis).dot(base_rot->axis));
+  // R at both ends: both axes normal to the leg and parallel to each other.
+  if (base_rot && plat_rot) {
+    const Vec3 c = base_rot->axis.cross(R * plat_rot->axis);
+    r.push_back(c.dot(leg));
+  }
+}
+
+double fixed_length(const LimbSpec& l, bool* has_rest) {
+  double s = 0;
+  *has_rest = false;
+  for (const auto& seg : l.segments) {
+    if (seg.length < 0)
+      *has_rest = true;
+    else
+      s += seg.length;
+  }
+  return s;
+}
+
+/// Base-end point of a limb, sliding along its rail so that the leg keeps its length.
+Vec3 base_end(const Case& c, const LimbSpec& l, const Vec3& A, double* slide, bool* ok) {
+  const Vec3 B0 = c.base_points.at(l.base_point);
+  *ok = true;
+  *slide = 0;
+  if (!l.has_rail) return B0;
+  bool rest = false;
+  const double L = fixed_length(l, &rest);
+  // |A − B0 − s u| = L  →  s² − 2 s (u·d) + |d|² − L² = 0 with d = A − B0.
+  const Vec3 d = A - B0;
+  const double b = l.rail_axis.dot(d);
+  const double disc = b * b - (d.squaredNorm() - L * L);
+  if (disc < 0) {
+    *ok = false;
+    return B0;
+  }
+  *slide = b + l.rail_sign * std::sqrt(disc);
+  return B0 + *slide * l.rail_axis;
+}
+
+void residuals(const Case& c, const PoseSpec& p, const Vec6& q, std::vector<double>& r) {
+  r.clear();
+  static const char* names[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
+  for (int k = 0; k < 6; ++k) {
+    auto it = p.given.find(names[k]);
+    if (it != p.given.end()) r.push_back(q[k] - it->second);
+  }
+  const Mat3 R = rotation_zyx(q[3], q[4], q[5]);
+  const Vec3 t = q.head<3>();
+  for (const auto& l : c.limbs) {
+    const Vec3 A = t + R * c.platform_points.at(l.platform_point);
+    double slide = 0;
+    bool ok = true;
+    const Vec3 B = base_end(c, l, A, &slide, &ok);
+    if (!ok) {
+      r.push_back(1.0);  // unreachable rail: a large residual steers the solve away
+      continue;
+    }
+    bool rest = false;
+    const double L = fixed_length(l, &rest);
+    auto it = p.leg_lengths.find(l.name);
+    if (it != p.leg_lengths.end()) r.push_back((A - B).norm() - it->second);
+    if (!rest && !l.has_rail) r.push_back((A - B).norm() - L);
+    limb_residuals(l, B, A, R, r);
+  }
+}
+
+}  // namespace
+
+Mat3 rotation_zyx(double alpha, double beta, double gamma) {
+  return rotation_about(Vec3::UnitZ(), gamma) * rotation_about(Vec3::UnitY(), beta) *
+         rotation_about(Vec3::UnitX(), alpha);
+}
+
+Placement place_at(const Case& c, const Vec6& q, const std::string& pose_name) {
+  Placement pl;
+  pl.pose_name = pose_name;
+  pl.coordinates = q;
+  pl.T_base_platform.R = rotation_zyx(q[3], q[4], q[5]);
+  pl.T_base_platform.p = q.head<3>();
+  const Mat3& R = pl.T_base_platform.R;
+  pl.reference_point = pl.T_base_platform.apply(c.reference_point);
+  for (const auto& l : c.limbs) {
+    PlacedLimb pli;
+    pli.spec = &l;
+    pli.platform = pl.T_base_platform.apply(c.platform_points.at(l.platform_point));
+    bool ok = true;
+    pli.base = base_end(c, l, pli.platform, &pli.rail_position, &ok);
+    if (!ok) fail_at(l.src, "limb '" + l.name + "': the rail cannot reach the platform point");
+    const Vec3 d = pli.platform - pli.base;
+    pli.length = d.norm();
+    if (pli.length < 1e-9) fail_at(l.src, "limb '" + l.name + "' has zero length at the pose");
+    pli.direction = d / pli.length;
+    bool rest = false;
+    const double Lfix = fixed_length(l, &rest);
+    const double Lrest = pli.length - Lfix;
+    if (rest && Lrest <= 1e-6 * pli.length) {
+      std::ostringstream os;
+      os << "limb '" << l.name << "': leg length " << pli.length
+         << " m is not longer than its fixed segments (" << Lfix << " m)";
+      fail_at(l.src, os.str());
+    }
+    // Section frame: y taken from the first body-fixed joint axis not along the leg, so that a
+    // rectangular section is oriented by the joint that holds it.
+    Vec3 hint = Vec3::UnitX();
+    for (const auto& j : l.joints) {
+      if (j.axis_frame == AxisFrame::leg) continue;
+      const Vec3 a = j.at == 0 ? j.axis : R * j.axis;
+      if (a.cross(pli.direction).norm() > 1e-3) {
+        hint = a;
+        break;
+      }
+    }
+    const Mat3 F = frame_from_z(pli.direction, hint);  // z = leg
+    pli.section_frame.col(0) = F.col(2);
+    pli.section_frame.col(1) = F.col(0);
+    pli.section_frame.col(2) = F.col(1);
+
+    Vec3 cur = pli.base;
+    std::vector<Vec3> boundary{cur};
+    for (const auto& seg : l.segments) {
+      PlacedSegment ps;
+      ps.spec = &seg;
+      ps.length = seg.length < 0 ? Lrest : seg.length;
+      ps.start = cur;
+      ps.end = cur + ps.length * pli.direction;
+      cur = ps.end;
+      boundary.push_back(cur);
+      pli.segments.push_back(ps);
+    }
+    const int n = static_cast<int>(l.segments.size());
+    for (const auto& j : l.joints) {
+      PlacedJoint pj;
+      pj.spec = &j;
+      pj.point = boundary[j.at];
+      const Vec3 z = j.type == JointType::S ? pli.direction : world_axis(j, n, R, pli.direction);
+      if (j.type == JointType::U) {
+        const Vec3 x = z.cross(pli.direction);
+        if (x.norm() < 1e-6)
+          fail_at(j.src, "U joint '" + j.name + "': body-side axis is along the leg");
+        pj.frame.col(2) = z;
+        pj.frame.col(0) = x.normalized();
+        pj.frame.col(1) = z.cross(pj.frame.col(0));
+      } else {
+        pj.frame = frame_from_z(z, pli.section_frame.col(1));
+      }
+      auto& f = pj.free;
+      switch (j.type) {
+        case JointType::fixed:
+          break;
+        case JointType::R:
+          f[5] = true;
+          break;
+        case JointType::P:
+          f[2] = true;
+          break;
+        case JointType::U:
+          f[3] = f[5] = true;
+          break;
+        case JointType::S:
+          f[3] = f[4] = f[5] = true;
+          break;
+        case JointType::C:
+          f[2] = f[5] = true;
+          break;
+        case JointType::planar:
+          f[0] = f[1] = f[5] = true;
+          break;
+      }
+      if (j.actuated) {
+        pj.actuated_component = j.type == JointType::P ? 2 : 5;
+        pj.actuator_stiffness = j.actuator_stiffness;
+        f[pj.actuated_component] = false;
+      }
+      pli.joints.push_back(pj);
+    }
+    pl.limbs.push_back(std::move(pli));
+  }
+  return pl;
+}
+
+Placement solve_pose(const Case& c, const PoseSpec& p) {
+  Vec6 q = p.guess;
+  static const char* names[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
+  for (int k = 0; k < 6; ++k) {
+    auto it = p.given.find(names[k]);
+    if (it != p.given.end()) q[k] = it->second;
+  }
+  std::vector<double> r, r2;
+  residuals(c, p, q, r);
+  auto norm = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x * x;
+    return std::sqrt(s);
+  };
+  double lambda = 1e-6;
+  Eigen::MatrixXd Jm;
+  for (int it = 0; it < 200 && norm(r) > 1e-13; ++it) {
+    const int m = static_cast<int>(r.size());
+    Jm.resize(m, 6);
+    for (int k = 0; k < 6; ++k) {
+      Vec6 qh = q;
+      const double h = 1e-7;
+      qh[k] += h;
+      residuals(c, p, qh, r2);
+      qh[k] -= 2 * h;
+      std::vector<double> r3;
+      residuals(c, p, qh, r3);
+      for (int i = 0; i < m; ++i) Jm(i, k) = (r2[i] - r3[i]) / (2 * h);
+    }
+    Eigen::VectorXd rv = Eigen::Map<Eigen::VectorXd>(r.data(), m);
+    const Eigen::MatrixXd H = Jm.transpose() * Jm;
+    bool improved = false;
+    for (int tries = 0; tries < 20 && !improved; ++tries) {
+      const Vec6 dq =
+          -(H + lambda * Eigen::MatrixXd::Identity(6, 6)).ldlt().solve(Jm.transpose() * rv);
+      const Vec6 qn = q + dq;
+      residuals(c, p, qn, r2);
+      if (r2.size() == r.size() && norm(r2) < norm(r)) {
+        q = qn;
+        r = r2;
+        lambda = std::max(lambda / 10, 1e-12);
+        improved = true;
+      } else {
+        lambda *= 10;
+      }
+    }
+    if (!improved) break;
+  }
+  const double res = norm(r);
+  if (!(res < 1e-8)) {
+    std::ostringstream os;
+    os << "pose '" << p.name << "' has no solution: closure residual " << res
+       << " (check given coordinates, leg lengths and joint axes)";
+    fail_at(p.src, os.str());
+  }
+  // Determinacy: the residual Jacobian must have full rank 6 at the solution.
+  {
+    const int m = static_cast<int>(r.size());
+    Jm.resize(m, 6);
+    for (int k = 0; k < 6; ++k) {
+      Vec6 qh = q;
+      qh[k] += 1e-7;
+      residuals(c, p, qh, r2);
+      qh[k] -= 2e-7;
+      std::vector<double> r3;
+      residuals(c, p, qh, r3);
+      for (int i = 0; i < m; ++i) Jm(i, k) = (r2[i] - r3[i]) / 2e-7;
+    }
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jm);
+    const auto& s = svd.singularValues();
+    if (m < 6 || s[5] < 1e-8 * s[0]) {
+      std::ostringstream os;
+      os << "pose '" << p.name << "' is under-determined (" << m
+         << " independent conditions found, 6 needed): give more coordinates or leg lengths";
+      fail_at(p.src, os.str());
+    }
+  }
+  Placement pl = place_at(c, q, p.name);
+  pl.closure_residual = res;
+  return pl;
+}
+
+}  // namespace stiffx::crossval

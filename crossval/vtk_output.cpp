@@ -1,0 +1,161 @@
+#include "crossval/vtk_output.hpp"
+
+#include <fstream>
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <vtkCellData.h>
+#include "core/errors.hpp"
+#include "crossval/eigenscrew_view.hpp"
+#include "fem/dof_map.hpp"
+
+#include "fem/io/vtk.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+void write_eigenscrews(const CaseRun& run, const std::string& path) {
+  const auto& K =
+      run.models.at("beam").available ? run.models.at("beam").K : run.models.at("analytic").K;
+  const auto es = eigenscrews(K, run.placement.reference_point);
+  // Axis segments as long as the mechanism, centred on the axis point.
+  double span = 0;
+  for (const auto& l : run.placement.limbs) span = std::max(span, l.length);
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkDoubleArray> lam, pitch, dir;
+  lam->SetName("eigenstiffness");
+  pitch->SetName("pitch");
+  dir->SetName("direction");
+  dir->SetNumberOfComponents(3);
+  for (const auto& e : es) {
+    const Vec3 a = e.point - 0.5 * span * e.direction, b = e.point + 0.5 * span * e.direction;
+    const vtkIdType ia = pts->InsertNextPoint(a.data());
+    const vtkIdType ib = pts->InsertNextPoint(b.data());
+    vtkIdType ids[2] = {ia, ib};
+    lines->InsertNextCell(2, ids);
+    for (int k = 0; k < 2; ++k) {
+      lam->InsertNextValue(e.eigenvalue);
+      pitch->InsertNextValue(e.pitch);
+      dir->InsertNextTuple(e.direction.data());
+    }
+  }
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(pts);
+  grid->SetCells(VTK_LINE, lines);
+  grid->GetPointData()->AddArray(lam);
+  grid->GetPointData()->AddArray(pitch);
+  grid->GetPointData()->AddArray(dir);
+  grid->GetPointData()->SetActiveVectors("direction");
+  vtkNew<vtkXMLUnstructuredGridWriter> w;
+  w->SetFileName(path.c_str());
+  w->SetInputData(grid);
+  w->SetDataModeToAppended();
+  w->SetCompressorTypeToZLib();
+  if (w->Write() != 1) throw Error("cannot write " + path);
+}
+
+/// The beam model deformed by u (full dofs; empty = undeformed): VTK_LINE per beam element,
+/// VTK_VERTEX per connector (at node a) carrying the joint axes.
+void write_beam_vtu(const std::string& path, const BeamModel& bm, const fem::DofMap& dofs,
+                    const VecX& u) {
+  const auto& m = bm.model;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkDoubleArray> disp, rot;
+  disp->SetName("displacement");
+  rot->SetName("rotation");
+  disp->SetNumberOfComponents(3);
+  rot->SetNumberOfComponents(3);
+  for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+    pts->InsertNextPoint(m.nodes[n].x.data());
+    double d[3] = {0, 0, 0}, r[3] = {0, 0, 0};
+    if (u.size() == dofs.n_dofs)
+      for (int k = 0; k < 3; ++k) {
+        d[k] = u[dofs.first_dof[n] + k];
+        if (dofs.n_node_dofs[n] == 6) r[k] = u[dofs.first_dof[n] + 3 + k];
+      }
+    disp->InsertNextTuple(d);
+    rot->InsertNextTuple(r);
+  }
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(pts);
+  grid->Allocate(static_cast<vtkIdType>(m.beams.size() + m.connectors.size()));
+  vtkNew<vtkDoubleArray> kind, az, ax, limb;
+  kind->SetName("cell_kind");
+  limb->SetName("limb");
+  az->SetName("joint_axis_z");
+  ax->SetName("joint_axis_x");
+  az->SetNumberOfComponents(3);
+  ax->SetNumberOfComponents(3);
+  const double zero[3] = {0, 0, 0};
+  for (std::size_t e = 0; e < m.beams.size(); ++e) {
+    vtkIdType ids[2] = {m.beams[e].node_a, m.beams[e].node_b};
+    grid->InsertNextCell(VTK_LINE, 2, ids);
+    kind->InsertNextValue(0);
+    limb->InsertNextValue(e < bm.beam_limb.size() ? bm.beam_limb[e] : -1);
+    az->InsertNextTuple(zero);
+    ax->InsertNextTuple(zero);
+  }
+  for (std::size_t c = 0; c < m.connectors.size(); ++c) {
+    vtkIdType id = m.connectors[c].node_a;
+    grid->InsertNextCell(VTK_VERTEX, 1, &id);
+    kind->InsertNextValue(2);
+    limb->InsertNextValue(-1);
+    const Mat3& F = bm.connector_joints[c]->frame;
+    const Vec3 z = F.col(2), x = F.col(0);
+    az->InsertNextTuple(z.data());
+    ax->InsertNextTuple(x.data());
+  }
+  grid->GetPointData()->AddArray(disp);
+  grid->GetPointData()->AddArray(rot);
+  grid->GetPointData()->SetActiveVectors("displacement");
+  grid->GetCellData()->AddArray(kind);
+  grid->GetCellData()->AddArray(limb);
+  grid->GetCellData()->AddArray(az);
+  grid->GetCellData()->AddArray(ax);
+  vtkNew<vtkXMLUnstructuredGridWriter> w;
+  w->SetFileName(path.c_str());
+  w->SetInputData(grid);
+  w->SetDataModeToAppended();
+  w->SetCompressorTypeToZLib();
+  if (w->Write() != 1) throw Error("cannot write " + path);
+}
+
+}  // namespace
+
+int write_vtk_outputs(const CaseRun& run, const std::string& dir) {
+  if (!run.beam || !run.beam_model) return 0;
+  const auto& bm = *run.beam_model;
+  const fem::DofMap dofs = fem::build_dof_map(bm.model);
+  const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  std::vector<fem::PvdEntry> entries;
+  int n = 0;
+  for (int k = 0; k < 6; ++k) {
+    const std::string file = std::string("beam_") + names[k] + ".vtu";
+    VecX u = run.beam->displacements.cols() == 6 ? VecX(run.beam->displacements.col(k)) : VecX();
+    write_beam_vtu(dir + "/" + file, bm, dofs, u);
+    entries.push_back({static_cast<double>(k), 0, file});
+    ++n;
+  }
+  write_eigenscrews(run, dir + "/eigenscrews.vtu");
+  entries.push_back({0.0, 2, "eigenscrews.vtu"});
+  ++n;
+  // The .pvd collection: timestep = unit load case, part 0 = beam model, 2 = eigenscrews.
+  std::ofstream pvd(dir + "/" + run.c->name + ".pvd");
+  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+      << "  <Collection>\n";
+  for (const auto& e : entries)
+    pvd << "    <DataSet timestep=\"" << e.timestep << "\" part=\"" << e.part << "\" file=\""
+        << e.file << "\"/>\n";
+  pvd << "  </Collection>\n</VTKFile>\n";
+  if (!pvd) throw Error("cannot write the .pvd in " + dir);
+  return n + 1;
+}
+
+}  // namespace stiffx::crossval
