@@ -159,10 +159,11 @@ TEST(Zhang2018, ExactD30AreaAndLiteralCoupleRowsReproduceEq27ToPrintedDigits) {
 }
 
 TEST(Zhang2018, ReportsEveryOtherEntryAndTableIIBesideThePaper) {
-  // Recorded, not asserted against the paper: K66 (= Table II k_w) and the small couplings
-  // K26, K46 depend on the garbled eqs 20–22. What the text does support is checked: the
-  // zero pattern of eq 27 where both the paper and the symmetry of the home pose (mirror x ↔ −x
-  // and y ↔ −y of the square layout) force zeros.
+  // Recorded beside the paper, asserted only against what the text supports. K66 (= Table II
+  // k_w) depends on the garbled eqs 20–22 and is pinned to a hand computation below. The mirror
+  // x ↔ −x of the home pose (swaps chains 1 and 3, keeps 2 and 4; y and θx are even, θy and θz
+  // odd under it) forces K26 = K46 = 0 for the stated geometry: the paper's −0.0006 and −0.0005
+  // break that symmetry, so they are reported, and our zeros are asserted as a symmetry check.
   const Mat6 K = compute_zhang2018_stiffness({}, {});
   Zhang2018Params lit;
   lit.couple_model = Zhang2018CoupleModel::kTwoRowsLiteral;
@@ -182,16 +183,34 @@ TEST(Zhang2018, ReportsEveryOtherEntryAndTableIIBesideThePaper) {
       "Table II: k_x %.2f (32.97) k_y %.2f (32.97) k_z %.2f (581.36) N/um, k_w %.3f (8) e4 "
       "N m/rad\n",
       K(0, 0) / 1e6, K(1, 1) / 1e6, K(2, 2) / 1e6, K(5, 5) / 1e4);
-  // Symmetry-forced zeros (x-z mirror decouples {x, z, θy} from {y, θx, θz}; z-axis also
-  // decouples from the rest because the legs are symmetric in pairs).
+  // Zeros forced by the mirror x ↔ −x or the mirror y ↔ −y of the home pose (each entry pairs
+  // an even with an odd component under one of them); the paper prints zeros there too.
   const double scale = K.cwiseAbs().maxCoeff();
   for (const auto& ij :
        {std::pair{0, 1}, {0, 3}, {0, 5}, {1, 2}, {1, 4}, {2, 3}, {2, 4}, {2, 5}, {3, 4}, {4, 5}}) {
     EXPECT_LT(std::abs(K(ij.first, ij.second)), 1e-12 * scale);
     EXPECT_EQ(P(ij.first, ij.second), 0.0);
   }
-  // k_w sits between the two readings' sum of couple terms and is positive.
-  EXPECT_GT(K(5, 5), 0);
+  EXPECT_LT(std::abs(K(1, 5)), 1e-12 * scale);
+  EXPECT_LT(std::abs(K(3, 5)), 1e-12 * scale);
+  // Table II's analytic column is K11, K22, K33 (N/µm) and K66 (1e4 N·m/rad), eq 26.
+  EXPECT_NEAR(K(0, 0) / 1e6, 32.97, 0.005 * 32.97);
+  EXPECT_NEAR(K(1, 1) / 1e6, 32.97, 0.005 * 32.97);
+  EXPECT_NEAR(K(2, 2) / 1e6, 581.36, 0.005 * 581.36);
+  RecordProperty("k_w_stiffx_1e4", std::to_string(K(5, 5) / 1e4));
+  RecordProperty("k_w_dev_percent", std::to_string(100 * (K(5, 5) / 8e4 - 1)));
+  // k_w = K66 is pinned against a hand computation instead of the paper: at home the z-moment
+  // arms are r_b (SPR forces ∥ y through Bᵢ), r_a (RPU forces ∥ x through Aᵢ) and the couples
+  // are ∥ z, so K66 = 2 k_r (r_b² + r_a²) + 2 k_τ with 1/k_τ = cos²φ/k_m + sin²φ/k_n,
+  // cos φ = z / l (the leg's angle to τ̂ = z).
+  const Zhang2018Params prm;
+  const double l = std::hypot(prm.r_b - prm.r_a, 0.853);
+  const double kr = 3 * prm.E * prm.Iz / (l * l * l);
+  const double km = prm.G * prm.Ip / l, kn = prm.E * prm.Iz / l;
+  const double c2 = 0.853 * 0.853 / (l * l);
+  const double ktau = 1 / (c2 / km + (1 - c2) / kn);
+  const double k66 = 2 * kr * (prm.r_b * prm.r_b + prm.r_a * prm.r_a) + 2 * ktau;
+  EXPECT_NEAR(K(5, 5), k66, 1e-12 * k66);
 }
 
 TEST(Zhang2018, EigenscrewsOfPaperEq27ReproduceEq29Pairs) {
