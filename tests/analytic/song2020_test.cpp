@@ -184,13 +184,16 @@ TEST(Song2020, DeformationUnderSection5WrenchAgainstTable1) {
   RecordProperty("dXo_mm", std::to_string(dX));
   RecordProperty("dYo_mm", std::to_string(dY));
   RecordProperty("dZo_mm", std::to_string(dZ));
-  // Signs agree with the paper in every component; magnitudes: dY and dZ within 10 %, dX 64 %
-  // larger (see the report: the paper's own eqs 12–16 do not reproduce its Table 1).
+  // Against Table 1 only the signs are asserted; the magnitudes are reported (dY 5 % and dZ 6 %
+  // off, dX 64 % larger: solving Table 1's three components for the three soft chain stiffnesses
+  // gives k_c2 within 0.1 % of eq 16 but k₂ and k₁ far from eqs 12–15, so the printed equations do
+  // not reproduce the printed table; see the report).
   EXPECT_LT(dX, 0);
   EXPECT_LT(dY, 0);
   EXPECT_GT(dZ, 0);
-  EXPECT_NEAR(dY, -0.2547, 0.10 * 0.2547);
-  EXPECT_NEAR(dZ, 0.0534, 0.10 * 0.0534);
+  RecordProperty("dXo_dev_percent", std::to_string(100 * (dX / -0.8550 - 1)));
+  RecordProperty("dYo_dev_percent", std::to_string(100 * (dY / -0.2547 - 1)));
+  RecordProperty("dZo_dev_percent", std::to_string(100 * (dZ / 0.0534 - 1)));
   // The torque reading barely matters: every placement of the two printed components (with
   // either sign of the second) moves d by < 4 % of |d|.
   const double tx[][3] = {{-0.3, -0.31, 0}, {0, -0.3, -0.31}, {-0.3, 0, -0.31},
@@ -200,6 +203,70 @@ TEST(Song2020, DeformationUnderSection5WrenchAgainstTable1) {
     wt.tail<3>() = Vec3(T[0], T[1], T[2]);
     EXPECT_LT((K.ldlt().solve(wt) - d).head<3>().norm(), 0.04 * d.head<3>().norm());
   }
+}
+
+TEST(Song2020, Table1DeformationImpliesEq16ButNotEqs12To15) {
+  // Diagnostic of the dX deviation: keep the geometry and the stiff leg rows, and solve the three
+  // theoretical components of Table 1 for the three soft chain stiffnesses (k₁ of the motor row,
+  // k₂ of F_c1, k_c2 of F_c2) by Newton on their logarithms. The solution reproduces eq 16's
+  // k_c2 = 3EI/r₂³ to 0.1 %, while k₂ and k₁ differ from eqs 12–15 by factors ≈ 2.7 and 0.55.
+  const Song2020Params prm = exact_area();
+  const Song2020Geometry g = table1_pose(prm);
+  const Song2020ChainStiffness k = song2020_chain_stiffness(prm, g);
+  const Wrench w = song2020_section5_wrench();
+  const Vec3 target(-0.8550e-3, -0.2547e-3, 0.0534e-3);
+  const auto deformation = [&](const Vec3& lk) {
+    OverallJacobian J = compute_song2020_jacobian(prm, g);
+    J.rows[3].stiffness = std::exp(lk(0)) * g.s.squaredNorm();
+    J.rows[4].stiffness = std::exp(lk(1));
+    J.rows[5].stiffness = std::exp(lk(2));
+    return Vec3(overall_stiffness(J).ldlt().solve(w).head<3>());
+  };
+  Vec3 lk(std::log(k.k1), std::log(k.k2), std::log(k.k_c2));
+  for (int it = 0; it < 30; ++it) {
+    Mat3 Jf;
+    for (int j = 0; j < 3; ++j) {
+      Vec3 a = lk, b = lk;
+      a(j) += 1e-6;
+      b(j) -= 1e-6;
+      Jf.col(j) = (deformation(a) - deformation(b)) / 2e-6;
+    }
+    lk -= Jf.colPivHouseholderQr().solve(deformation(lk) - target);
+  }
+  ASSERT_LT((deformation(lk) - target).norm(), 1e-12);
+  const Vec3 kf = lk.array().exp();
+  std::printf(
+      "Song 2020 soft stiffnesses implied by Table 1: k1 %.4g (eq 12: %.4g), k2 %.4g "
+      "(eq 15: %.4g), kc2 %.4g (eq 16: %.4g)\n",
+      kf(0), k.k1, kf(1), k.k2, kf(2), k.k_c2);
+  EXPECT_NEAR(kf(2), k.k_c2, 2e-3 * k.k_c2);
+  EXPECT_GT(kf(1) / k.k2, 2.0);
+  EXPECT_LT(kf(0) / k.k1, 0.7);
+}
+
+TEST(Song2020, StiffnessInMovingFrameEqualsDirectComputationFromPlatformCoordinates) {
+  // K about O in {B}, moved to {m} (origin o, axes ᴮR) by the frame transform, against K built
+  // directly from the same chain wrenches written in {m} coordinates about o.
+  const Song2020Params prm;
+  const Song2020Geometry g = table1_pose(prm);
+  const OverallJacobian J = compute_song2020_jacobian(prm, g);  // about o, base axes
+  OverallJacobian J_O = J, J_m = J;
+  J_O.reference_point = Vec3::Zero();
+  for (std::size_t i = 0; i < J.rows.size(); ++i) {
+    J_O.rows[i].wrench = wrench_at_point(J.rows[i].wrench, g.o, Vec3::Zero());
+    J_m.rows[i].wrench << g.R.transpose() * J.rows[i].wrench.head<3>(),
+        g.R.transpose() * J.rows[i].wrench.tail<3>();
+  }
+  const Mat6 K_B_at_O = overall_stiffness(J_O);
+  const Mat6 K_m_direct = overall_stiffness(J_m);
+  RigidTransform T_B_m;
+  T_B_m.R = g.R;
+  T_B_m.p = g.o;
+  const Mat6 K_m = stiffness_to_frame(K_B_at_O, T_B_m);
+  EXPECT_LT((K_m - K_m_direct).cwiseAbs().maxCoeff(), 1e-12 * K_m_direct.cwiseAbs().maxCoeff());
+  // And back: {m} → {B} at O.
+  EXPECT_LT((stiffness_to_frame(K_m_direct, T_B_m.inverse()) - K_B_at_O).cwiseAbs().maxCoeff(),
+            1e-12 * K_B_at_O.cwiseAbs().maxCoeff());
 }
 
 TEST(Song2020, InvalidInputIsRejected) {
