@@ -279,6 +279,42 @@ TEST(Zhang2018, RedundantMechanismIsStifferThanNonRedundantAtTheSamePoses) {
   }
 }
 
+TEST(Zhang2018, WorkspaceMapsFollowTheClaimsOfFigs4To7) {
+  // Fig. 4 (−40° ≤ α, β ≤ 40°, z = 853 mm): k_x and k_y axis-symmetric, k_z larger than both and
+  // decreasing away from home, k_w varying contrary to k_z. Figs. 6–7: the largest and smallest
+  // eigenvalues of K fall as z grows. Symmetries: the mirror y ↔ −y maps (α, β) to (−α, β) and
+  // x ↔ −x maps it to (α, −β); the diagonal entries are even under both, to round-off.
+  const Zhang2018Params prm;
+  const double d2r = M_PI / 180;
+  const Mat6 K0 = compute_zhang2018_stiffness(prm, {});
+  for (double a = -40; a <= 40; a += 10) {
+    for (double b = -40; b <= 40; b += 10) {
+      const Mat6 K = compute_zhang2018_stiffness(prm, {a * d2r, b * d2r, 0.853});
+      const Mat6 Ka = compute_zhang2018_stiffness(prm, {-a * d2r, b * d2r, 0.853});
+      const Mat6 Kb = compute_zhang2018_stiffness(prm, {a * d2r, -b * d2r, 0.853});
+      for (int i = 0; i < 6; ++i) {
+        EXPECT_NEAR(K(i, i), Ka(i, i), 1e-10 * K(i, i));
+        EXPECT_NEAR(K(i, i), Kb(i, i), 1e-10 * K(i, i));
+      }
+      EXPECT_GT(K(2, 2), K(0, 0));
+      EXPECT_GT(K(2, 2), K(1, 1));
+      EXPECT_LE(K(2, 2), K0(2, 2) * (1 + 1e-12));  // k_z largest at home ...
+      EXPECT_GE(K(5, 5), K0(5, 5) * (1 - 1e-12));  // ... where k_w is smallest
+    }
+  }
+  for (const Zhang2018Pose q : {Zhang2018Pose{0, 0, 0}, Zhang2018Pose{0.3, -0.4, 0}}) {
+    double last_max = 1e300, last_min = 1e300;
+    for (double z : {0.8, 0.853, 0.9, 1.0}) {
+      const Eigen::SelfAdjointEigenSolver<Mat6> es(
+          compute_zhang2018_stiffness(prm, {q.alpha, q.beta, z}));
+      EXPECT_LT(es.eigenvalues()(5), last_max);
+      EXPECT_LT(es.eigenvalues()(0), last_min);
+      last_max = es.eigenvalues()(5);
+      last_min = es.eigenvalues()(0);
+    }
+  }
+}
+
 TEST(Zhang2018, InvalidPosesAreRejected) {
   EXPECT_THROW(compute_zhang2018_geometry({}, {0, 0, -1}), InputError);
   EXPECT_THROW(compute_zhang2018_geometry({}, {2.0, 0, 0.853}), InputError);
