@@ -189,6 +189,20 @@ LegStiffness compute_leg_stiffness(const Gu2020Model& model, const Gu2020Geometr
   return s;
 }
 
+std::vector<LinkSegment> leg_segments(const Gu2020Model& model, const Gu2020Geometry& geo,
+                                      int leg) {
+  STIFFX_CHECK(leg >= 0 && leg < 8, InputError, "Gu 2020: leg index " << leg << " not in 0..7");
+  const Gu2020Params& p = model.params;
+  const LegGeometry& L = geo.legs[leg];
+  if (model.type == MechanismType::type_I_4_2PRR) {
+    return {LinkSegment{"leg", L.C, L.B, p.leg_radius, 0.0, p.E, p.G}};
+  }
+  const Vec3 gland = L.C + L.barrel_length * L.q;
+  return {LinkSegment{"barrel", L.C, gland, p.cylinder.barrel_outer_radius,
+                      hydraulic_bore_radius(p.cylinder), p.cylinder.E, p.G},
+          LinkSegment{"rod", gland, L.B, p.cylinder.rod_radius, 0.0, p.cylinder.E, p.G}};
+}
+
 OverallJacobian compute_overall_jacobian(const Gu2020Model& model, const Gu2020Geometry& geo) {
   OverallJacobian J;
   J.reference_point = geo.P;

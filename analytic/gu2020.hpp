@@ -162,6 +162,17 @@ struct LegStiffness {
   double k_al = 0;    ///< I: leg axial EA/L0 [N/m]
 };
 
+/// One straight link segment of a leg, for building beam / solid FE models of the same geometry.
+struct LinkSegment {
+  std::string name;           ///< "leg", "barrel" or "rod"
+  Vec3 start = Vec3::Zero();  ///< base-side end, base frame [m]
+  Vec3 end = Vec3::Zero();    ///< platform-side end, base frame [m]
+  double outer_radius = 0;    ///< [m]
+  double inner_radius = 0;    ///< [m], 0 for a solid round
+  double E = 0;               ///< Young's modulus [Pa]
+  double G = 0;               ///< shear modulus [Pa]
+};
+
 /// Model: parameters plus the base geometry derived from them (rails, pivots). Built once per
 /// parameter set / stroke; never mutated by the compute functions.
 struct Gu2020Model {
@@ -187,6 +198,12 @@ std::array<double, 8> actuator_coordinates(const Gu2020Model& model, const Pose&
 
 /// Chain stiffnesses of leg i at the geometry (eqs 14–26, App. A, App. B).
 LegStiffness compute_leg_stiffness(const Gu2020Model& model, const Gu2020Geometry& geo, int leg);
+
+/// The link segments of leg i from its base-side joint to the platform hinge: type I one solid
+/// round leg C → B (radius `leg_radius`); type II the barrel tube C → C + l_cyl q (outer radius
+/// b, bore √(A_BC/π)) then the solid rod (radius R) to B. The oil column is not a segment: it is
+/// the axial spring hydraulic_oil_stiffness(cylinder, piston_travel) of the P joint.
+std::vector<LinkSegment> leg_segments(const Gu2020Model& model, const Gu2020Geometry& geo, int leg);
 
 /// The overall Jacobian at the geometry: per leg, the actuation wrench then the three constraint
 /// wrenches (32 rows), unit wrenches about P in the base frame, with their chain stiffnesses.

@@ -329,3 +329,25 @@ TEST(Gu2020, UnreachablePoseIsAnInputErrorNamingTheLeg) {
   bad.home_offset_x[0] = 0.5;  // longer than L0 = 0.392
   EXPECT_THROW(make_model(MechanismType::type_I_4_2PRR, bad), InputError);
 }
+
+TEST(Gu2020, LegSegmentsSpanEachLegFromBaseJointToPlatformHinge) {
+  for (MechanismType type : kTypes) {
+    const Gu2020Model m = make_model(type);
+    const Gu2020Geometry geo = compute_geometry(m, Pose{0.04, -1.28, 0.02});
+    for (int i = 0; i < 8; ++i) {
+      const auto seg = leg_segments(m, geo, i);
+      ASSERT_EQ(seg.size(), type == MechanismType::type_I_4_2PRR ? 1u : 2u);
+      EXPECT_LT((seg.front().start - geo.legs[i].C).norm(), 1e-15);
+      EXPECT_LT((seg.back().end - geo.legs[i].B).norm(), 1e-12);
+      double total = 0;
+      for (std::size_t k = 0; k < seg.size(); ++k) {
+        total += (seg[k].end - seg[k].start).norm();
+        if (k > 0) {
+          EXPECT_LT((seg[k].start - seg[k - 1].end).norm(), 1e-15);
+        }
+        EXPECT_GT(seg[k].outer_radius, seg[k].inner_radius);
+      }
+      EXPECT_NEAR(total, geo.legs[i].length, 1e-12);
+    }
+  }
+}
