@@ -24,9 +24,10 @@ void add_element_triplets(const Provider& provider, std::vector<Triplet>& out) {
   for (int e = 0; e < n; ++e) {
     provider.element(e, dofs, Ke);
     const int m = static_cast<int>(dofs.size());
+    // Zeros are kept: the pattern must not depend on the pose (an entry that happens to vanish
+    // at one orientation would change it and defeat the reuse of the symbolic analysis).
     for (int j = 0; j < m; ++j)
-      for (int i = 0; i < m; ++i)
-        if (Ke(i, j) != 0.0) out.emplace_back(dofs[i], dofs[j], Ke(i, j));
+      for (int i = 0; i < m; ++i) out.emplace_back(dofs[i], dofs[j], Ke(i, j));
   }
 }
 

@@ -11,7 +11,9 @@
 namespace stiffx::fem {
 
 namespace {
-/// Sorts terms by dof, merges duplicates, drops exact zeros.
+/// Sorts terms by dof and merges duplicates. Zero coefficients are kept on purpose: which terms
+/// exist must depend on the topology only, not on the pose, so that the sparsity pattern of
+/// Tᵀ K T (and CHOLMOD's symbolic analysis) survives a pose change.
 void compress(std::vector<MpcTerm>& terms) {
   std::sort(terms.begin(), terms.end(),
             [](const MpcTerm& a, const MpcTerm& b) { return a.dof < b.dof; });
@@ -22,8 +24,6 @@ void compress(std::vector<MpcTerm>& terms) {
     else
       out.push_back(t);
   }
-  out.erase(std::remove_if(out.begin(), out.end(), [](const MpcTerm& t) { return t.coef == 0.0; }),
-            out.end());
   terms.swap(out);
 }
 }  // namespace
@@ -177,7 +177,7 @@ void ConstraintSet::add_rigid_rows(const std::string& name,
     c.name = name;
     c.slave_dof = dof_of_column[pivots[i]];
     for (std::size_t j = 0; j < others.size(); ++j)
-      if (X(i, j) != 0.0) c.terms.push_back({dof_of_column[others[j]], -X(i, j)});
+      c.terms.push_back({dof_of_column[others[j]], -X(i, j)});
     add(std::move(c));
   }
 }
@@ -206,7 +206,7 @@ void add_rigid_coupling_constraints(const Model& model, const DofMap& dofs, Cons
       for (int i = 0; i < 3; ++i) {
         LinearConstraint lc{c.name, s0 + i, {{r0 + i, 1.0}}};
         for (int j = 0; j < 3; ++j)
-          if (A(i, j) != 0.0) lc.terms.push_back({r0 + 3 + j, A(i, j)});
+          if (j != i) lc.terms.push_back({r0 + 3 + j, A(i, j)});  // skew: zero diagonal
         set.add(std::move(lc));
       }
       if (dofs.n_node_dofs[s] == 6)
@@ -224,11 +224,13 @@ void add_connector_constraints(const Model& model, const DofMap& dofs,
     std::vector<std::vector<MpcTerm>> rows;
     auto add_row = [&](const Vec6& s) {
       std::vector<MpcTerm> row;
-      for (int j = 0; j < 6; ++j)
-        if (s(j) != 0.0) {
-          row.push_back({b0 + j, s(j)});
-          row.push_back({a0 + j, -s(j)});
-        }
+      // Rotation rows touch only rotation dofs, translation rows only translations; within a
+      // block every entry is kept (zero or not) so the pattern is pose-independent.
+      const int j0 = s.head<3>().isZero(0) ? 3 : 0, j1 = s.tail<3>().isZero(0) ? 3 : 6;
+      for (int j = j0; j < j1; ++j) {
+        row.push_back({b0 + j, s(j)});
+        row.push_back({a0 + j, -s(j)});
+      }
       rows.push_back(std::move(row));
     };
     for (int i = 0; i < 6; ++i)

@@ -174,44 +174,79 @@ MechanismReport diagnose_mechanisms(const Model& model, const MechanismOptions& 
   if (Z.cols() == 0) return report;
   const double a_scale = A.rows() > 0 ? std::max(1.0, A.cwiseAbs().maxCoeff()) : 1.0;
 
-  // Idle modes: a body spinning about the line through its two joint points.
+  // Idle modes: a chain of bodies whose joint points all lie on one line (a leg between two
+  // spherical joints, possibly split by a prismatic joint) spinning about that line.
   if (options.suppress_idle_modes) {
+    const double tol_len = 1e-9 * L;
+    std::vector<std::vector<Vec3>> points(bodies.n_bodies);
+    auto add_point = [&](int k, const Vec3& x) {
+      for (const Vec3& p : points[k])
+        if ((p - x).norm() <= tol_len) return;
+      points[k].push_back(x);
+    };
+    for (const Connector& c : model.connectors) {
+      const int ka = bodies.body_of_node[c.node_a], kb = bodies.body_of_node[c.node_b];
+      if (ka == kb) continue;
+      add_point(ka, model.nodes[c.node_a].x);
+      add_point(kb, model.nodes[c.node_b].x);
+    }
+    for (const Support& s : model.supports)
+      add_point(bodies.body_of_node[s.node], model.nodes[s.node].x);
+    // Candidate line per body: all its joint points collinear (at least two of them).
+    std::vector<bool> candidate(bodies.n_bodies, false);
+    std::vector<Vec3> line_p(bodies.n_bodies), line_d(bodies.n_bodies);
     for (int k = 0; k < bodies.n_bodies; ++k) {
-      if (sys.n_cols[k] != 6) continue;
-      std::vector<Vec3> points;
-      std::vector<int> adjacent;  // connectors touching body k
-      auto add_point = [&](const Vec3& x) {
-        for (const Vec3& p : points)
-          if ((p - x).norm() <= 1e-9 * L) return;
-        points.push_back(x);
-      };
+      const auto& P = points[k];
+      if (sys.n_cols[k] != 6 || P.size() < 2) continue;
+      std::size_t far = 1;
+      for (std::size_t i = 1; i < P.size(); ++i)
+        if ((P[i] - P[0]).norm() > (P[far] - P[0]).norm()) far = i;
+      const Vec3 d = (P[far] - P[0]).normalized();
+      bool collinear = true;
+      for (const Vec3& x : P) collinear &= ((x - P[0]) - (x - P[0]).dot(d) * d).norm() <= tol_len;
+      if (!collinear) continue;
+      candidate[k] = true;
+      line_p[k] = P[0];
+      line_d[k] = d;
+    }
+    auto same_line = [&](int i, int j) {
+      const Vec3 w = line_p[j] - line_p[i];
+      return line_d[i].cross(line_d[j]).norm() <= 1e-9 &&
+             (w - w.dot(line_d[i]) * line_d[i]).norm() <= tol_len;
+    };
+    UnionFind chains(bodies.n_bodies);
+    for (const Connector& c : model.connectors) {
+      const int ka = bodies.body_of_node[c.node_a], kb = bodies.body_of_node[c.node_b];
+      if (ka != kb && candidate[ka] && candidate[kb] && same_line(ka, kb)) chains.unite(ka, kb);
+    }
+    for (int root = 0; root < bodies.n_bodies; ++root) {
+      if (!candidate[root] || chains.find(root) != root) continue;
+      std::vector<bool> in(bodies.n_bodies, false);
+      for (int k = 0; k < bodies.n_bodies; ++k) in[k] = candidate[k] && chains.find(k) == root;
+      if (options.reference_node >= 0 &&
+          options.reference_node < static_cast<int>(model.nodes.size()) &&
+          in[bodies.body_of_node[options.reference_node]])
+        continue;
+      const Vec3 d = line_d[root], p0 = line_p[root];
+      // Spin of the whole chain about the line: ω = d, v(centroid) = ω × (centroid − p0).
+      VecX t = VecX::Zero(sys.n_total);
+      for (int k = 0; k < bodies.n_bodies; ++k)
+        if (in[k]) {
+          t.segment<3>(sys.col0[k]) = d.cross(sys.centroid[k] - p0);
+          t.segment<3>(sys.col0[k] + 3) = L * d;
+        }
+      if (A.rows() > 0 && (A * t).norm() > options.tolerance * a_scale * t.norm()) continue;
+      // Suppress it at the first joint from the chain to the rest whose rotation about d is free.
       for (std::size_t j = 0; j < model.connectors.size(); ++j) {
         const Connector& c = model.connectors[j];
-        const bool at_a = bodies.body_of_node[c.node_a] == k;
-        const bool at_b = bodies.body_of_node[c.node_b] == k;
-        if (at_a == at_b) continue;  // not adjacent, or internal to the body
-        adjacent.push_back(static_cast<int>(j));
-        add_point(model.nodes[at_a ? c.node_a : c.node_b].x);
-      }
-      for (const Support& s : model.supports)
-        if (bodies.body_of_node[s.node] == k) add_point(model.nodes[s.node].x);
-      if (points.size() != 2) continue;
-      const Vec3 d = (points[1] - points[0]).normalized();
-      // Spin about the axis through points[0]: ω = d, v(centroid) = ω × (centroid − p0).
-      VecX t = VecX::Zero(sys.n_total);
-      t.segment<3>(sys.col0[k]) = d.cross(sys.centroid[k] - points[0]);
-      t.segment<3>(sys.col0[k] + 3) = L * d;
-      if (A.rows() > 0 && (A * t).norm() > options.tolerance * a_scale * t.norm()) continue;
-      // Suppress it at the first adjacent joint whose rotation about d is free.
-      for (int j : adjacent) {
-        const Connector& c = model.connectors[j];
-        if (!rotation_is_free(c, d)) continue;
+        const int ka = bodies.body_of_node[c.node_a], kb = bodies.body_of_node[c.node_b];
+        if (in[ka] == in[kb] || !rotation_is_free(c, d)) continue;
         IdleModeSuppression s;
-        s.connector = j;
-        s.body = k;
+        s.connector = static_cast<int>(j);
+        s.body = in[ka] ? ka : kb;
         s.axis = d;
         std::ostringstream os;
-        os << body_name(model, bodies, k) << " spins about its axis (" << d.transpose()
+        os << body_name(model, bodies, s.body) << " spins about its axis (" << d.transpose()
            << ") through its joints; suppressed at joint '" << c.name << "'";
         s.description = os.str();
         report.idle.push_back(s);
@@ -236,24 +271,42 @@ MechanismReport diagnose_mechanisms(const Model& model, const MechanismOptions& 
   const double m_max = *std::max_element(motion.begin(), motion.end());
   const int k_max =
       static_cast<int>(std::max_element(motion.begin(), motion.end()) - motion.begin());
-  // Joints ranked by how much their free components move in this mode.
-  std::vector<std::pair<double, int>> joints;
+  // The joints responsible: those whose locking (making their free components rigid) removes
+  // a free motion. Then the other joints whose free components move in the first motion.
+  const int rank0 = sys.n_total - static_cast<int>(Z.cols());
+  std::vector<int> critical;
+  std::vector<std::pair<double, int>> moving;
   for (std::size_t j = 0; j < model.connectors.size(); ++j) {
     const Connector& c = model.connectors[j];
-    const int ka = bodies.body_of_node[c.node_a], kb = bodies.body_of_node[c.node_b];
-    if (motion[ka] <= 1e-6 * m_max && motion[kb] <= 1e-6 * m_max) continue;
     const Mat6 S = rotate6(c.R_base_joint).transpose();
+    std::vector<Eigen::RowVectorXd> extra;
     double rel = 0;
     for (int i = 0; i < 6; ++i)
-      if (c.components[i].kind == JointComponent::Kind::Free)
-        rel = std::max(rel,
-                       std::abs(sys.relative_row(S.row(i).transpose(), c.node_a, c.node_b).dot(z)));
-    if (rel > 1e-6 * m_max) joints.push_back({rel, static_cast<int>(j)});
+      if (c.components[i].kind == JointComponent::Kind::Free) {
+        extra.push_back(sys.relative_row(S.row(i).transpose(), c.node_a, c.node_b));
+        rel = std::max(rel, std::abs(extra.back().dot(z)));
+      }
+    if (extra.empty()) continue;
+    MatX Aj(A.rows() + static_cast<int>(extra.size()), sys.n_total);
+    Aj.topRows(A.rows()) = A;
+    for (std::size_t i = 0; i < extra.size(); ++i) Aj.row(A.rows() + i) = extra[i];
+    const MatX Zj = null_space(Aj, sys.n_total, options.tolerance, nullptr);
+    if (sys.n_total - Zj.cols() > rank0)
+      critical.push_back(static_cast<int>(j));
+    else if (rel > 1e-6 * m_max)
+      moving.push_back({rel, static_cast<int>(j)});
   }
-  std::sort(joints.begin(), joints.end(), std::greater<>());
+  std::sort(moving.begin(), moving.end(), std::greater<>());
   std::ostringstream os;
   os << "mechanism: " << Z.cols() << " unrestrained zero-energy motion(s)";
   if (!report.idle.empty()) os << " (after suppressing " << report.idle.size() << " idle mode(s))";
+  os << ". Locking any of these joints would remove a free motion: ";
+  if (critical.empty()) os << "none (bodies without supports or joints)";
+  for (std::size_t i = 0; i < critical.size() && i < 12; ++i) {
+    const Connector& c = model.connectors[critical[i]];
+    os << (i ? ", " : "") << "'" << c.name << "' (" << to_string(c.type) << ")";
+  }
+  if (critical.size() > 12) os << " and " << (critical.size() - 12) << " more";
   os << ". Free motion 1 moves ";
   int n_moving = 0;
   for (int k = 0; k < bodies.n_bodies; ++k)
@@ -261,11 +314,10 @@ MechanismReport diagnose_mechanisms(const Model& model, const MechanismOptions& 
       if (n_moving++ < 6) os << (n_moving > 1 ? ", " : "") << body_name(model, bodies, k);
     }
   if (n_moving > 6) os << " and " << (n_moving - 6) << " more";
-  os << "; joints whose free components move: ";
-  if (joints.empty()) os << "none (the bodies are unsupported)";
-  for (std::size_t i = 0; i < joints.size() && i < 8; ++i) {
-    const Connector& c = model.connectors[joints[i].second];
-    os << (i ? ", " : "") << "'" << c.name << "' (" << to_string(c.type) << ")";
+  if (!moving.empty()) {
+    os << "; other joints that articulate in it: ";
+    for (std::size_t i = 0; i < moving.size() && i < 6; ++i)
+      os << (i ? ", " : "") << "'" << model.connectors[moving[i].second].name << "'";
   }
   const VecX tk = z.segment(sys.col0[k_max], sys.n_cols[k_max]);
   const Vec3 v = tk.head<3>();

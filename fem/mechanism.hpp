@@ -42,6 +42,10 @@ struct MechanismOptions {
   /// dimensionless with the model size, so this is a relative rank tolerance).
   double tolerance = 1e-9;
   bool suppress_idle_modes = true;  ///< false: an idle mode is an error too
+  /// A node whose body must never be treated as idle (the platform reference node: a platform
+  /// turning about the line through two of its joints is a real mechanism). −1 = none;
+  /// compute_platform_stiffness sets it.
+  int reference_node = -1;
 };
 
 /// Diagnoses the model. Returns the idle modes to suppress (pass them to

@@ -18,11 +18,13 @@ double since(Clock::time_point t0) {
 /// Diagnosis, constraints, assembly, reduction and factorization shared by both entry points.
 /// Returns the reduced stiffness.
 SparseMatrix prepare(const Model& model, const PlatformStiffnessOptions& options,
-                     PlatformStiffnessData& data) {
+                     int reference_node, PlatformStiffnessData& data) {
   validate_model(model);
   auto t0 = Clock::now();
-  data.mechanisms = options.diagnose_mechanisms ? diagnose_mechanisms(model, options.mechanism)
-                                                : MechanismReport{};
+  MechanismOptions mo = options.mechanism;
+  if (mo.reference_node < 0) mo.reference_node = reference_node;
+  data.mechanisms =
+      options.diagnose_mechanisms ? diagnose_mechanisms(model, mo) : MechanismReport{};
   data.seconds.diagnose = since(t0);
 
   t0 = Clock::now();
@@ -89,7 +91,7 @@ void compute_platform_stiffness(const Model& model, int reference_node,
                InputError, "reference node " << reference_node << " is not a 6-DOF node");
   data.reference_node = reference_node;
   data.reference_point = model.nodes[reference_node].x;
-  const SparseMatrix K = prepare(model, options, data);
+  const SparseMatrix K = prepare(model, options, reference_node, data);
   const int r0 = data.dofs.first_dof[reference_node];
 
   MatX F_full = MatX::Zero(data.n_full_dofs, 6);
@@ -153,7 +155,7 @@ void compute_platform_stiffness(const Model& model, int reference_node,
 MatX compute_static_response(const Model& model, const MatX& f_full,
                              const PlatformStiffnessOptions& options, PlatformStiffnessData& data) {
   const auto t_start = Clock::now();
-  const SparseMatrix K = prepare(model, options, data);
+  const SparseMatrix K = prepare(model, options, -1, data);
   STIFFX_CHECK(f_full.rows() == data.n_full_dofs, InputError,
                "static response: load has " << f_full.rows() << " rows, model has "
                                             << data.n_full_dofs << " dofs");
