@@ -180,6 +180,55 @@ AnalyticResult build_analytic(const Case& c, const Placement& pl, const Analytic
     }
   }
   res.K = analytic::overall_stiffness(res.jacobian);
+
+  // Mechanism check: the transmitted wrenches of all limbs must span R⁶. Moments are scaled by
+  // the largest leg length so that the rank test is dimensionless.
+  double L = 0;
+  for (const auto& l : pl.limbs) L = std::max(L, l.length);
+  MatX Ws(6, 0);
+  for (const auto& W : res.wrench_bases) {
+    MatX n(6, Ws.cols() + W.cols());
+    n << Ws, W;
+    Ws = n;
+  }
+  Mat6 S = Mat6::Identity();
+  S.bottomRightCorner<3, 3>() *= L;  // twist scaling: (v; ω L)
+  Eigen::JacobiSVD<MatX> svd(Ws.transpose() * S.inverse(), Eigen::ComputeFullV);
+  const auto& sv = svd.singularValues();
+  const int n_sv = static_cast<int>(sv.size());
+  if (n_sv < 6 || sv[n_sv - 1] < 1e-9 * sv[0]) {
+    // The free platform twist t: every limb follows it with its passive joints (t = T q); the
+    // joints with non-zero rate are the ones the motion uses.
+    const Twist t = S.inverse() * svd.matrixV().col(5);
+    std::ostringstream os;
+    os << "mechanism: the platform can move along the twist (v; ω) = (" << t.transpose()
+       << ") about the reference point without straining any link; joints that move:";
+    for (const auto& l : pl.limbs) {
+      std::vector<const PlacedJoint*> owner;
+      std::vector<MatX> parts;
+      int n = 0;
+      for (const auto& j : l.joints) {
+        parts.push_back(passive_twists(j, P));
+        for (int k = 0; k < parts.back().cols(); ++k) owner.push_back(&j);
+        n += static_cast<int>(parts.back().cols());
+      }
+      if (n == 0) continue;
+      MatX T(6, n);
+      int col = 0;
+      for (const auto& p : parts) {
+        T.middleCols(col, p.cols()) = p;
+        col += static_cast<int>(p.cols());
+      }
+      const VecX q = T.completeOrthogonalDecomposition().solve(t);
+      std::string last;
+      for (int k = 0; k < n; ++k)
+        if (std::abs(q[k]) > 1e-6 * q.cwiseAbs().maxCoeff() && owner[k]->spec->name != last) {
+          last = owner[k]->spec->name;
+          os << " '" << last << "'";
+        }
+    }
+    throw SingularStiffness(os.str());
+  }
   return res;
 }
 

@@ -100,7 +100,6 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
 
 BeamResult solve_beam(const BeamModel& bm, fem::PlatformStiffnessData& data) {
   fem::PlatformStiffnessOptions o;
-  o.diagnose_mechanisms = false;  // TEMP: fem diagnosis not landed yet
   fem::compute_platform_stiffness(bm.model, bm.reference_node, o, data);
   BeamResult r;
   r.K = data.K;

@@ -1,0 +1,22 @@
+# crossval tests: loader errors, model agreement, CLI behaviour, VTK read-back, report rendering.
+file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+stiffx_add_test(crossval_tests SOURCES ${_sources} LIBS stiffx::crossval)
+add_dependencies(crossval_tests stiffx)
+target_compile_definitions(crossval_tests PRIVATE STIFFX_BIN="$<TARGET_FILE:stiffx>")
+
+# Every case in cases/ is checked at the quick mesh level (this is how CI gates on the cases).
+file(GLOB _cases CONFIGURE_DEPENDS ${STIFFX_ROOT}/cases/*.yaml)
+foreach(_case ${_cases})
+  get_filename_component(_name ${_case} NAME_WE)
+  add_test(NAME case_check.${_name}
+           COMMAND stiffx check ${_case} --mesh quick
+                   --junit ${CMAKE_CURRENT_BINARY_DIR}/junit_${_name}.xml)
+  set_tests_properties(case_check.${_name} PROPERTIES TIMEOUT 300 LABELS case)
+endforeach()
+
+# report.html renders in headless Chromium without console errors (skipped if chromium is absent
+# only when STIFFX_SKIP_HEAVY is set; otherwise a missing chromium fails the test).
+add_test(NAME report_html_renders_in_headless_chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:stiffx>
+                 ${STIFFX_ROOT}/cases/zhang2018_2rpu2spr_home.yaml ${CMAKE_CURRENT_BINARY_DIR}/render)
+set_tests_properties(report_html_renders_in_headless_chromium PROPERTIES TIMEOUT 120 LABELS heavy)

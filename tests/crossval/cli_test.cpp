@@ -1,0 +1,161 @@
+// The stiffx command line: check gating, atomic outputs, mechanism and input errors, VTK files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCases = std::string(STIFFX_SOURCE_DIR) + "/cases/";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// A fresh scratch directory per test.
+fs::path scratch(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("stiffx_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// Writes the case `file` with `from` replaced by `to` into dir/name.
+fs::path mutated_case(const std::string& file, const std::string& from, const std::string& to,
+                      const fs::path& dir, const std::string& name) {
+  std::string t = read(kCases + file);
+  const auto pos = t.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) t.replace(pos, from.size(), to);
+  const fs::path p = dir / name;
+  std::ofstream(p) << t;
+  return p;
+}
+
+/// Runs stiffx with `args` in `dir`; returns the exit status, stdout+stderr in *out.
+int stiffx(const std::string& args, const fs::path& dir, std::string* out) {
+  const fs::path log = dir / "log.txt";
+  const std::string cmd =
+      "cd '" + dir.string() + "' && '" + STIFFX_BIN + "' " + args + " >'" + log.string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  *out = read(log);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+}  // namespace
+
+TEST(Cli, CheckPassesWithCaseTolerancesAndFailsWithJUnitWhenOneIsTightenedBelowTheDeviation) {
+  const fs::path d = scratch("tight");
+  std::string out;
+  EXPECT_EQ(stiffx("check '" + kCases + "zhang2018_2rpu2spr_home.yaml' --junit ok.xml", d, &out), 0)
+      << out;
+  EXPECT_EQ(read(d / "ok.xml").find("<failure"), std::string::npos);
+  // beam K33 deviates 0.51% from Table II's FEA k_z; a 0.1% tolerance must fail.
+  const fs::path c = mutated_case("zhang2018_2rpu2spr_home.yaml", "tolerance: 0.02",
+                                  "tolerance: 0.001", d, "tight.yaml");
+  EXPECT_EQ(stiffx("check tight.yaml --mesh quick --junit tight.xml", d, &out), 1) << out;
+  const std::string junit = read(d / "tight.xml");
+  EXPECT_NE(junit.find("<failure"), std::string::npos) << junit;
+  EXPECT_NE(junit.find("beam_k_z_vs_paper_fea"), std::string::npos);
+  EXPECT_NE(junit.find("failures=\"1\""), std::string::npos) << junit;
+  EXPECT_NE(out.find("FAIL zhang2018_2rpu2spr_home beam_k_z_vs_paper_fea"), std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST(Cli, MechanismCaseFailsNamingTheFreeJointAndWritesNothing) {
+  const fs::path d = scratch("mech");
+  // leg1's prismatic joint left passive: the platform can move along leg1's line.
+  mutated_case("stewart_6sps.yaml",
+               "{type: P, at: 1, axis: leg, actuated: true, actuator_stiffness: 20000}",
+               "{type: P, at: 1, axis: leg}", d, "free.yaml");
+  std::string out;
+  EXPECT_EQ(stiffx("run free.yaml --out out", d, &out), 1) << out;
+  EXPECT_NE(out.find("leg1.P"), std::string::npos) << out;
+  EXPECT_NE(out.find("mechanism"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "out" / "stewart_6sps"));
+  // No temporary directory is left behind either.
+  if (fs::exists(d / "out"))
+    for (const auto& e : fs::directory_iterator(d / "out")) ADD_FAILURE() << e.path();
+  fs::remove_all(d);
+}
+
+TEST(Cli, BadInputPrintsFileLineFieldAndExitsNonZero) {
+  const fs::path d = scratch("bad");
+  mutated_case("stewart_6sps.yaml", "beam_elements_per_segment: 4", "beam_elements: 4", d,
+               "bad.yaml");
+  std::string out;
+  EXPECT_EQ(stiffx("run bad.yaml --out out", d, &out), 1) << out;
+  const std::string text = read(d / "bad.yaml");
+  const auto pos = text.find("beam_elements: 4");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+  EXPECT_NE(out.find("bad.yaml:" + std::to_string(line) + ": field 'mesh.beam_elements'"),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(d / "out" / "stewart_6sps"));
+  fs::remove_all(d);
+}
+
+TEST(Cli, VtuAndPvdOutputsLoadInVtkWithDisplacementEqualToComplianceColumn) {
+  const fs::path d = scratch("vtk");
+  std::string out;
+  ASSERT_EQ(stiffx("run '" + kCases + "stewart_6sps.yaml' --out out --mesh quick", d, &out), 0)
+      << out;
+  const fs::path cd = d / "out" / "stewart_6sps";
+  const nlohmann::json j = nlohmann::json::parse(read(cd / "results.json"));
+  const auto& C = j["models"]["beam"]["C"];
+  // The .pvd lists 6 load cases of the beam model and the eigenscrew axes; every file loads.
+  const std::string pvd = read(cd / "stewart_6sps.pvd");
+  int n_sets = 0;
+  for (auto p = pvd.find("<DataSet"); p != std::string::npos; p = pvd.find("<DataSet", p + 1))
+    ++n_sets;
+  EXPECT_EQ(n_sets, 7);
+  const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  for (int k = 0; k < 6; ++k) {
+    const fs::path f = cd / (std::string("beam_") + names[k] + ".vtu");
+    ASSERT_NE(pvd.find(f.filename().string()), std::string::npos);
+    auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+    r->SetFileName(f.c_str());
+    r->Update();
+    vtkUnstructuredGrid* g = r->GetOutput();
+    ASSERT_GT(g->GetNumberOfPoints(), 0);
+    vtkDataArray* disp = g->GetPointData()->GetArray("displacement");
+    ASSERT_NE(disp, nullptr);
+    EXPECT_EQ(disp->GetNumberOfComponents(), 3);
+    ASSERT_NE(g->GetPointData()->GetArray("rotation"), nullptr);
+    vtkDataArray* az = g->GetCellData()->GetArray("joint_axis_z");
+    ASSERT_NE(az, nullptr);
+    EXPECT_EQ(az->GetNumberOfComponents(), 3);
+    // Node 0 is the platform reference node: its displacement under unit load k is column k of
+    // C in results.json (written by a different code path), to round-off.
+    double u[3];
+    disp->GetTuple(0, u);
+    for (int i = 0; i < 3; ++i) {
+      const double c = C[i][k].get<double>();
+      EXPECT_NEAR(u[i], c, 1e-9 * std::abs(C[k][k].get<double>()) + 1e-300) << names[k] << i;
+    }
+  }
+  auto r = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  r->SetFileName((cd / "eigenscrews.vtu").c_str());
+  r->Update();
+  EXPECT_EQ(r->GetOutput()->GetNumberOfCells(), 6);
+  EXPECT_NE(r->GetOutput()->GetPointData()->GetArray("eigenstiffness"), nullptr);
+  EXPECT_NE(r->GetOutput()->GetPointData()->GetArray("pitch"), nullptr);
+  fs::remove_all(d);
+}
