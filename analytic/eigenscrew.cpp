@@ -18,19 +18,15 @@ EigenscrewDecomposition compute_eigenscrews(const Mat6& K) {
                "compute_eigenscrews: K is not positive definite");
   const Mat6 L = llt.matrixL();
   const Mat6 D = delta_exchange();
-  // K Δ e = λ e with e = L u  ⇔  Lᵀ Δ L u = λ u (symmetric).
+  // K Δ e = λ e with e = L u  ⇔  Lᵀ Δ L u = λ u (symmetric). Orthonormal u give
+  // eᵢᵀ Δ eⱼ = λ δᵢⱼ, so the eigenscrews are Δ-orthogonal even for repeated λ, and
+  // k w wᵀ = e eᵀ (k = |n|², see below) sums to L Lᵀ = K.
   const Eigen::SelfAdjointEigenSolver<Mat6> es(L.transpose() * D * L);
   STIFFX_CHECK(es.info() == Eigen::Success, SolverError,
                "compute_eigenscrews: eigen-solver failed on Lᵀ Δ L");
   EigenscrewDecomposition out;
-  const double lmax = es.eigenvalues().cwiseAbs().maxCoeff();
   for (int m = 0; m < 6; ++m) {
     const double lambda = es.eigenvalues()(m);
-    if (m > 0) {
-      STIFFX_CHECK(
-          std::abs(lambda - es.eigenvalues()(m - 1)) > 1e-10 * lmax, Error,
-          "compute_eigenscrews: repeated eigenvalue " << lambda << " (eigenscrews not unique)");
-    }
     Vec6 e = L * es.eigenvectors().col(m);
     const double nf = e.head<3>().norm();
     STIFFX_CHECK(nf > 1e-9 * e.norm(), Error,

@@ -31,9 +31,10 @@ struct EigenscrewDecomposition {
 
 /// Eigenscrew decomposition of a symmetric positive-definite K (6×6, twist (v; ω) → wrench (f; m)
 /// about one point). K Δ is similar to the symmetric Lᵀ Δ L (K = L Lᵀ), so the eigenvalues are
-/// real, three positive and three negative. Throws SingularStiffness if K is not positive definite
-/// and Error if an eigenscrew has (numerically) infinite pitch (|n| ≈ 0) or if two eigenvalues
-/// coincide so that the eigenvectors are not Δ-orthogonal.
+/// real, three positive and three negative. Repeated eigenvalues (e.g. an isotropic K) are
+/// accepted: the eigenscrews are then one Δ-orthogonal choice among many and K = Σ k w wᵀ still
+/// holds. Throws SingularStiffness if K is not positive definite and Error if an eigenscrew has
+/// (numerically) infinite pitch (|n| ≈ 0).
 EigenscrewDecomposition compute_eigenscrews(const Mat6& K);
 
 }  // namespace stiffx::analytic

@@ -15,6 +15,10 @@
 /// pure couples first, then pure forces through the limb's joint points (platform end first), then
 /// pure forces through intersections of the limb's rotation axes; only a remainder that is none of
 /// these (a wrench of non-zero pitch) falls back to the SVD basis and is flagged `general`.
+/// An actuation wrench is the actuator's natural wrench (the force along a slide through the
+/// joint point, the couple about a revolute axis) when that is reciprocal to the limb's other
+/// twists; otherwise the first couple, force or general screw of the same geometric search that
+/// lies outside the constraint span (e.g. the couple ∥ R₂ × R₃ for Song 2020's motor R₁).
 #include <string>
 #include <vector>
 

@@ -54,6 +54,20 @@ TEST(Eigenscrew, EigenvectorsSatisfyEq29AndReconstructK) {
   EXPECT_LT((R - K).cwiseAbs().maxCoeff(), 1e-9 * K.cwiseAbs().maxCoeff());
 }
 
+TEST(Eigenscrew, RepeatedEigenvaluesStillReconstructK) {
+  // K = diag(k, k, k, c, c, c): λ = ±√(kc) three times each and pitch ±√(c/k); any Δ-orthogonal
+  // choice must still sum to K.
+  Vec6 d;
+  d << 1e8, 1e8, 1e8, 1e4, 1e4, 1e4;
+  const Mat6 K = d.asDiagonal();
+  const EigenscrewDecomposition es = compute_eigenscrews(K);
+  EXPECT_LT(es.reconstruction_residual, 1e-12);
+  for (const Eigenscrew& s : es.screws) {
+    EXPECT_NEAR(std::abs(s.eigenvalue), 1e6, 1e-6);
+    EXPECT_NEAR(std::abs(s.pitch), 1e-2, 1e-14);
+  }
+}
+
 TEST(Eigenscrew, NonPositiveDefiniteStiffnessIsRejected) {
   Mat6 K = Mat6::Identity();
   K(5, 5) = 0;

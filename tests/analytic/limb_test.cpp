@@ -138,6 +138,26 @@ TEST(Limb, EveryJointTypeGivesReciprocalSystems) {
       1e-12);
 }
 
+TEST(Limb, SkewRevoluteChainFallsBackToGeneralScrewsThatAreStillReciprocal) {
+  // Five revolute joints on mutually skew axes: no couple, no force through a joint point or an
+  // axis intersection is reciprocal, so the one constraint wrench and the actuation wrench are
+  // general screws of non-zero pitch.
+  Limb limb{"5R",
+            {joint(JointType::kRevolute, Vec3(0, 0, 0), Vec3(0, 0, 1), Vec3::UnitX(), 0, "R1"),
+             joint(JointType::kRevolute, Vec3(0.3, 0, 0.1), Vec3(1, 0.2, 0)),
+             joint(JointType::kRevolute, Vec3(0.3, 0.4, 0.2), Vec3(0.1, 1, 0.3)),
+             joint(JointType::kRevolute, Vec3(0, 0.5, 0.6), Vec3(0.7, -0.2, 1)),
+             joint(JointType::kRevolute, Vec3(-0.2, 0.3, 0.9), Vec3(1, 1, 0.1))}};
+  const LimbWrenchSystem sys = compute_limb_wrenches(limb, Vec3(0, 0.2, 1));
+  ASSERT_EQ(sys.constraints.size(), 1u);
+  EXPECT_EQ(sys.constraints[0].kind, WrenchKind::kGeneral);
+  EXPECT_NEAR(sys.constraints[0].wrench.head<3>().norm(), 1.0, 1e-12);
+  EXPECT_GT(std::abs(screw_of_wrench(sys.constraints[0].wrench).pitch), 1e-6);
+  ASSERT_EQ(sys.actuations.size(), 1u);
+  EXPECT_EQ(sys.actuations[0].kind, WrenchKind::kGeneral);
+  expect_reciprocal_system(sys);
+}
+
 TEST(Limb, InvalidLimbsAreRejected) {
   EXPECT_THROW(compute_limb_wrenches(Limb{"empty", {}}, Vec3::Zero()), InputError);
   Limb bad{"bad", {joint(JointType::kRevolute, Vec3::Zero(), Vec3::UnitZ(), Vec3::UnitX(), 1)}};
