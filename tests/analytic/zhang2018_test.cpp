@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "analytic/eigenscrew.hpp"
 #include "analytic/screw.hpp"
@@ -213,15 +215,57 @@ TEST(Zhang2018, ReportsEveryOtherEntryAndTableIIBesideThePaper) {
   EXPECT_NEAR(K(5, 5), k66, 1e-12 * k66);
 }
 
-TEST(Zhang2018, EigenscrewsOfPaperEq27ReproduceEq29Pairs) {
+TEST(Zhang2018, EigenscrewsOfPaperEq27ReproduceEq29WithinItsPrintingPrecision) {
   // Independent check of the decomposition code against the paper's own numbers: run it on the
-  // printed K. The largest pair depends on well-printed entries (K33, K11, K15, K55): the printed
-  // rounding moves λ by ≤ 0.1 %, so 0.2 % is asserted; the others involve K66 = 0.0008 (one
-  // significant digit, ±6 %) and are only reported.
+  // printed K. Eq 27 carries 4 decimals of 1e8, so each entry is known to ±0.5e4; the
+  // eigenscrews are sensitive to that (K66 = 0.0008 has one significant digit). The envelope of
+  // the decomposition over 500 perturbations within ±half a unit of the last printed digit must
+  // contain every λ, h and k of eq 29 / Table III (sorted by λ as our decomposition is).
   const EigenscrewDecomposition es = compute_eigenscrews(paper_eq27());
-  EXPECT_NEAR(es.screws[5].eigenvalue, 7.1231e6, 2e-3 * 7.1231e6);
-  EXPECT_NEAR(es.screws[0].eigenvalue, -7.1231e6, 2e-3 * 7.1231e6);
-  EXPECT_NEAR(std::abs(es.screws[5].pitch), 0.0135, 0.0135 * 0.02);
+  const double lam[6] = {-7.1231e6, -1.4493e6, -1.3614e6, 1.3614e6, 1.4493e6, 7.1231e6};
+  const double pitch[6] = {-0.0135, -0.0431, -0.0159, 0.0159, 0.0431, 0.0135};
+  const double k[6] = {2.6401e8, 0.1679e8, 0.4286e8, 0.4286e8, 0.1679e8, 2.6401e8};
+  std::array<double, 6> lam_lo, lam_hi, h_lo, h_hi, k_lo, k_hi;
+  lam_lo.fill(1e300), h_lo.fill(1e300), k_lo.fill(1e300);
+  lam_hi.fill(-1e300), h_hi.fill(-1e300), k_hi.fill(-1e300);
+  double max_axis_angle = 0;  // of the stiffest eigenscrew, against the printed K's
+  std::mt19937 rng(20180321);
+  std::uniform_real_distribution<double> half_unit(-0.5e4, 0.5e4);
+  for (int n = 0; n < 500; ++n) {
+    Mat6 K = paper_eq27();
+    for (int i = 0; i < 6; ++i) {
+      for (int j = i; j < 6; ++j) {
+        const double d = half_unit(rng);
+        K(i, j) += d;
+        if (i != j) K(j, i) += d;
+      }
+    }
+    const EigenscrewDecomposition ep = compute_eigenscrews(K);
+    max_axis_angle = std::max(
+        max_axis_angle,
+        std::acos(std::min(1.0, std::abs(ep.screws[5].direction.dot(es.screws[5].direction)))));
+    for (std::size_t m = 0; m < 6; ++m) {
+      const Eigenscrew& s = ep.screws[m];
+      lam_lo[m] = std::min(lam_lo[m], s.eigenvalue), lam_hi[m] = std::max(lam_hi[m], s.eigenvalue);
+      h_lo[m] = std::min(h_lo[m], s.pitch), h_hi[m] = std::max(h_hi[m], s.pitch);
+      k_lo[m] = std::min(k_lo[m], s.spring_stiffness);
+      k_hi[m] = std::max(k_hi[m], s.spring_stiffness);
+    }
+  }
+  for (std::size_t m = 0; m < 6; ++m) {
+    EXPECT_GE(lam[m], lam_lo[m]) << m;
+    EXPECT_LE(lam[m], lam_hi[m]) << m;
+    EXPECT_GE(pitch[m], h_lo[m]) << m;
+    EXPECT_LE(pitch[m], h_hi[m]) << m;
+    EXPECT_GE(k[m], k_lo[m]) << m;
+    EXPECT_LE(k[m], k_hi[m]) << m;
+  }
+  // The stiffest spring's axis: Table III's lies within the same envelope (angle to the printed
+  // K's axis no larger than the perturbations produce).
+  const double paper_angle =
+      std::acos(std::abs(es.screws[5].direction.dot(Vec3(0.0780, 0.0096, -0.9969).normalized())));
+  EXPECT_LE(paper_angle, max_axis_angle);
+  RecordProperty("stiffest_axis_angle_deg", std::to_string(paper_angle * 180 / M_PI));
   std::printf("Eigenscrews of printed eq 27 (paper eq 29: ±7.1231e6, ±1.4493e6, ±1.3614e6):\n");
   for (const Eigenscrew& s : es.screws) {
     std::printf(
@@ -237,7 +281,6 @@ TEST(Zhang2018, EigenscrewsOfPaperEq27ReproduceEq29Pairs) {
     EXPECT_NEAR(lo.spring_stiffness, hi.spring_stiffness, 1e-9 * hi.spring_stiffness);
     EXPECT_NEAR(lo.pitch, -hi.pitch, 1e-9);
   }
-  EXPECT_NEAR(es.screws[5].spring_stiffness, 2.6401e8, 0.015 * 2.6401e8);
 }
 
 TEST(Zhang2018, EigenscrewsOfOurHomeStiffnessComeInOppositePitchPairs) {
