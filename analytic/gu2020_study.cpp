@@ -81,21 +81,22 @@ std::vector<double> default_stroke_sweep() {
 }
 
 TrajectoryIndices compute_trajectory_indices(const Gu2020Model& model, int n_samples, double d_c) {
-  std::vector<Mat6> Ks;
   std::vector<Vec3> pts;
-  std::vector<double> tl, ta, ks;
+  std::vector<double> am, cm, tl, ta, ks;
   for (double t : trajectory_parameters(n_samples)) {
     const Pose pose = trajectory_eq39(t);
-    Ks.push_back(compute_stiffness(model, pose));
+    const StiffnessIndices ix = compute_indices(compute_stiffness(model, pose), d_c);
     pts.emplace_back(pose.x, pose.y, 0.0);
-    tl.push_back(tlsi(Ks.back()));
-    ta.push_back(tasi(Ks.back()));
-    ks.push_back(ksi(Ks.back()));
+    am.push_back(ix.active_measure);
+    cm.push_back(ix.constraint_measure);
+    tl.push_back(ix.tlsi);
+    ta.push_back(ix.tasi);
+    ks.push_back(ix.ksi);
   }
   TrajectoryIndices r;
   r.stroke = model.params.cylinder.L;
-  r.asi = asi(Ks, pts, d_c);
-  r.csi = csi(Ks, pts, d_c);
+  r.asi = path_average(am, pts);  // eq 41
+  r.csi = path_average(cm, pts);  // eq 42
   r.tlsi = path_average(tl, pts);
   r.tasi = path_average(ta, pts);
   r.ksi = path_average(ks, pts);

@@ -17,6 +17,21 @@ const char* const kDirectionNames[6] = {"x", "y", "z", "θx", "θy", "θz"};
 // the mechanisms modelled here (≥1e-8).
 constexpr double kFreeMotionRelTol = 1e-12;
 
+PlanarCompliance planar_from_compliance(const Mat6& C, double d_c) {
+  const int act[3] = {0, 1, 5};
+  const int con[3] = {2, 3, 4};
+  PlanarCompliance out;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      out.C_act(r, c) = C(act[r], act[c]);
+      out.C_con(r, c) = C(con[r], con[c]);
+    }
+  }
+  out.C_act.col(2) *= d_c;
+  out.C_con.col(0) /= d_c;
+  return out;
+}
+
 }  // namespace
 
 Mat6 compliance_of(const Mat6& K) {
@@ -79,19 +94,7 @@ double tasi(const Mat6& K) {
 
 PlanarCompliance planar_compliance(const Mat6& K, double d_c) {
   STIFFX_CHECK(d_c > 0, InputError, "characteristic length d_c must be > 0, got " << d_c);
-  const Mat6 C = compliance_of(K);
-  const int act[3] = {0, 1, 5};
-  const int con[3] = {2, 3, 4};
-  PlanarCompliance out;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      out.C_act(r, c) = C(act[r], act[c]);
-      out.C_con(r, c) = C(con[r], con[c]);
-    }
-  }
-  out.C_act.col(2) *= d_c;
-  out.C_con.col(0) /= d_c;
-  return out;
+  return planar_from_compliance(compliance_of(K), d_c);
 }
 
 double active_compliance_measure(const Mat6& K, double d_c) {
@@ -135,6 +138,24 @@ double rvr_percent(const std::vector<double>& values) {
   const auto [mn, mx] = std::minmax_element(values.begin(), values.end());
   STIFFX_CHECK(*mn > 0, InputError, "rvr_percent needs a positive minimum, got " << *mn);
   return (*mx - *mn) / *mn * 100.0;
+}
+
+StiffnessIndices compute_indices(const Mat6& K, double d_c) {
+  STIFFX_CHECK(d_c > 0, InputError, "characteristic length d_c must be > 0, got " << d_c);
+  StiffnessIndices r;
+  r.C = compliance_of(K);
+  r.K_diagonal = K.diagonal();
+  r.single_load = r.C.diagonal().cwiseInverse();
+  r.eigenvalues = stiffness_eigenvalues(K);
+  r.translational_eigenvalues = translational_block_eigenvalues(K);
+  r.rotational_eigenvalues = rotational_block_eigenvalues(K);
+  r.ksi = std::sqrt(r.eigenvalues(0) / r.eigenvalues(5));
+  r.tlsi = 1.0 / std::cbrt(r.C.topLeftCorner<3, 3>().determinant());
+  r.tasi = 1.0 / std::cbrt(r.C.bottomRightCorner<3, 3>().determinant());
+  const PlanarCompliance pc = planar_from_compliance(r.C, d_c);
+  r.active_measure = std::cbrt(pc.C_act.determinant());
+  r.constraint_measure = std::cbrt(pc.C_con.determinant());
+  return r;
 }
 
 Twist deflection_under(const Mat6& K, const Wrench& w) {

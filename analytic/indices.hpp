@@ -83,6 +83,26 @@ double csi(const std::vector<Mat6>& K_along_path, const std::vector<Vec3>& point
 /// \param values at least one, min > 0.
 double rvr_percent(const std::vector<double>& values);
 
+/// Every per-pose index of a stiffness matrix, from one eigen-decomposition of K.
+struct StiffnessIndices {
+  Vec6 K_diagonal = Vec6::Zero();                 ///< K_ii
+  Vec6 single_load = Vec6::Zero();                ///< 1/C_ii
+  Vec6 eigenvalues = Vec6::Zero();                ///< of K, ascending
+  Vec3 translational_eigenvalues = Vec3::Zero();  ///< of K_tt, ascending [N/m]
+  Vec3 rotational_eigenvalues = Vec3::Zero();     ///< of K_rr, ascending [N·m/rad]
+  double ksi = 0;                                 ///< eq 45
+  double tlsi = 0;                                ///< eq 44 [N/m]
+  double tasi = 0;                                ///< eq 44 [N·m/rad]
+  double active_measure = 0;                      ///< ∛det(C_act), integrand of ASI (eq 41)
+  double constraint_measure = 0;                  ///< ∛det(C_con), integrand of CSI (eq 42)
+  Mat6 C = Mat6::Zero();                          ///< K⁻¹
+};
+
+/// All the per-pose indices above in one call (one eigen-decomposition of K); each field equals
+/// the result of its single-index function. \param K 6×6 SPD; \param d_c [m] > 0.
+/// 	hrows SingularStiffness when K is not positive definite.
+StiffnessIndices compute_indices(const Mat6& K, double d_c = 1.0);
+
 /// Deflection (twist at the same point, same frame) under a wrench: Δx = K⁻¹ w [m, rad]
 /// (Gu 2020 eq 37). \param K 6×6 SPD; \param w wrench (f; m) [N, N·m].
 Twist deflection_under(const Mat6& K, const Wrench& w);

@@ -27,27 +27,51 @@ const MechanismType kII = MechanismType::type_II_4_2RPR;
 // locates extrema to ±1.5 mm, far finer than the "near x = 0" / "at the boundary" of the claims.
 constexpr int kSamples = 201;
 // 81 samples per stroke for the path averages: the trapezoidal rule (error ∝ h²) on this smooth
-// integrand is then converged to < 1e-4 relative (41 samples measured 1.2e-4 against 201), i.e.
-// < 0.01 percentage points of any RVR; checked in IndicesAreConvergedInSamples.
+// integrand is then converged to < 1e-4 relative (41 samples measured 1.2e-4 against 201; 81 is
+// checked against 321), i.e. < 0.01 percentage points of any RVR; checked in
+// IndicesAreConvergedInSamples.
 constexpr int kIndexSamples = 81;
-
-std::vector<TrajectoryIndices> sweep(MechanismType type) {
-  return sweep_cylinder_stroke(type, Gu2020Params{}, default_stroke_sweep(), kIndexSamples);
-}
 
 }  // namespace
 
-TEST(Gu2020Claims, IndicesAreConvergedInSamples) {
+// The sweeps and trajectory studies are shared by the claims (computed once per suite: under
+// ASan+UBSan every pose costs milliseconds).
+class Gu2020Claims : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    for (int t = 0; t < 2; ++t) {
+      const MechanismType type = t == 0 ? kI : kII;
+      sweeps_[t] =
+          sweep_cylinder_stroke(type, Gu2020Params{}, default_stroke_sweep(), kIndexSamples);
+      studies_[t] = compute_trajectory_study(make_model(type), kSamples);
+    }
+  }
+  static const std::vector<TrajectoryIndices>& sweep(MechanismType type) {
+    return sweeps_[type == kI ? 0 : 1];
+  }
+  static const std::vector<TrajectorySample>& study(MechanismType type) {
+    return studies_[type == kI ? 0 : 1];
+  }
+
+ private:
+  static std::vector<TrajectoryIndices> sweeps_[2];
+  static std::vector<TrajectorySample> studies_[2];
+};
+
+std::vector<TrajectoryIndices> Gu2020Claims::sweeps_[2];
+std::vector<TrajectorySample> Gu2020Claims::studies_[2];
+
+TEST_F(Gu2020Claims, IndicesAreConvergedInSamples) {
   for (MechanismType type : {kI, kII}) {
     const Gu2020Model m = make_model(type);
     const TrajectoryIndices a = compute_trajectory_indices(m, kIndexSamples);
-    const TrajectoryIndices b = compute_trajectory_indices(m, 201);
+    const TrajectoryIndices b = compute_trajectory_indices(m, 321);
     EXPECT_NEAR(a.asi, b.asi, 1e-4 * b.asi);
     EXPECT_NEAR(a.csi, b.csi, 1e-4 * b.csi);
   }
 }
 
-TEST(Gu2020Claims, RvrDoesNotDependOnTheCharacteristicLength) {
+TEST_F(Gu2020Claims, RvrDoesNotDependOnTheCharacteristicLength) {
   // d_c scales one column of C_act / C_con, so ∛det scales by a constant and RVR is unchanged.
   const auto a = sweep_cylinder_stroke(kII, Gu2020Params{}, {0.3, 0.45, 0.6}, 11, 1.0);
   const auto b = sweep_cylinder_stroke(kII, Gu2020Params{}, {0.3, 0.45, 0.6}, 11, 0.25);
@@ -56,14 +80,13 @@ TEST(Gu2020Claims, RvrDoesNotDependOnTheCharacteristicLength) {
   EXPECT_NEAR(b[0].asi / a[0].asi, std::cbrt(0.25), 1e-12);
 }
 
-TEST(Gu2020Claims, DeformationOfTypeOneIsSmallerThanTypeTwoExceptInY) {
+TEST_F(Gu2020Claims, DeformationOfTypeOneIsSmallerThanTypeTwoExceptInY) {
   // Claim 1, with the paper's F_W = F_E + F_G (eq 35) and also F_E alone; compared by the mean
   // |Δ| along the trajectory per direction.
   std::ostringstream contradictions;
   for (bool grav : {true, false}) {
-    const auto sI = summarize_deformation(compute_trajectory_study(make_model(kI), kSamples), grav);
-    const auto sII =
-        summarize_deformation(compute_trajectory_study(make_model(kII), kSamples), grav);
+    const auto sI = summarize_deformation(study(kI), grav);
+    const auto sII = summarize_deformation(study(kII), grav);
     std::cout << (grav ? "F_E + F_G" : "F_E only") << ": mean |Δ| type I / type II\n";
     for (int k = 0; k < 6; ++k) {
       ASSERT_TRUE(std::isfinite(sI[k].mean_abs) && std::isfinite(sII[k].mean_abs));
@@ -84,15 +107,15 @@ TEST(Gu2020Claims, DeformationOfTypeOneIsSmallerThanTypeTwoExceptInY) {
   }
 }
 
-TEST(Gu2020Claims, PlanarDeformationUnderGravityIsLargestAtTheTrajectoryEndsAndSmallestNearXZero) {
+TEST_F(Gu2020Claims,
+       PlanarDeformationUnderGravityIsLargestAtTheTrajectoryEndsAndSmallestNearXZero) {
   // Claim 2. Under F_E + F_G the gravity wrench dominates (≈ 5e3 N against 1 N) and the planar
   // deformations x and θz are driven by the yaw moment of the weights about P, which grows with
   // |x|: these must peak at the ends (|x| ≥ 0.1 m) and vanish near x = 0 (|x| ≤ 0.01 m) for both
   // types. The other directions are reported and, where they contradict, recorded.
   std::ostringstream contradictions;
   for (MechanismType type : {kI, kII}) {
-    const auto s =
-        summarize_deformation(compute_trajectory_study(make_model(type), kSamples), true);
+    const auto s = summarize_deformation(study(type), true);
     for (int k : {0, 5}) {
       EXPECT_GE(std::abs(s[k].x_at_max), 0.1) << type_name(type) << " " << kDir[k];
       EXPECT_LE(std::abs(s[k].x_at_min), 0.01) << type_name(type) << " " << kDir[k];
@@ -112,7 +135,7 @@ TEST(Gu2020Claims, PlanarDeformationUnderGravityIsLargestAtTheTrajectoryEndsAndS
   }
 }
 
-TEST(Gu2020Claims, MirrorSymmetricDesignDeformsSymmetricallyUnderGravity) {
+TEST_F(Gu2020Claims, MirrorSymmetricDesignDeformsSymmetricallyUnderGravity) {
   // Claim 2, "linear deformation symmetric about x = 0". The paper's design is only nearly
   // symmetric (L0 = 0.443 vs 0.482 m for chains 2/3; eq 39 has y(−0.15) ≠ y(0.15)), so the
   // symmetry itself is checked on the mirror-symmetric variant L0 = (0.392, 0.443, 0.443, 0.392)
@@ -134,15 +157,14 @@ TEST(Gu2020Claims, MirrorSymmetricDesignDeformsSymmetricallyUnderGravity) {
   }
   // The paper's own geometry: report how far from symmetric it is.
   for (MechanismType type : {kI, kII}) {
-    const auto s =
-        summarize_deformation(compute_trajectory_study(make_model(type), kSamples), true);
+    const auto s = summarize_deformation(study(type), true);
     std::cout << type_name(type) << " mirror asymmetry of |Δ| along eq 39 (F_E + F_G): x "
               << s[0].mirror_asymmetry << ", y " << s[1].mirror_asymmetry << ", z "
               << s[2].mirror_asymmetry << "\n";
   }
 }
 
-TEST(Gu2020Claims, AsiOfTypeOneIsLowerThanTypeTwoAndBothRiseWithCylinderStroke) {
+TEST_F(Gu2020Claims, AsiOfTypeOneIsLowerThanTypeTwoAndBothRiseWithCylinderStroke) {
   // Claim 3, active part: asserted at every stroke of the sweep.
   const auto a = sweep(kI), b = sweep(kII);
   ASSERT_EQ(a.size(), b.size());
@@ -155,7 +177,7 @@ TEST(Gu2020Claims, AsiOfTypeOneIsLowerThanTypeTwoAndBothRiseWithCylinderStroke) 
   }
 }
 
-TEST(Gu2020Claims, CsiOfTypeOneIsLowerThanTypeTwoAndBothRiseWithCylinderStroke) {
+TEST_F(Gu2020Claims, CsiOfTypeOneIsLowerThanTypeTwoAndBothRiseWithCylinderStroke) {
   // Claim 3, constraint part. Model facts asserted: type II CSI rises with the stroke (longer
   // barrel, eqs 24–26), and type I CSI does not depend on the stroke at all, because no
   // hydraulic element is in a type I constraint chain (eqs 18–23: guideway + leg) — any change
@@ -176,7 +198,7 @@ TEST(Gu2020Claims, CsiOfTypeOneIsLowerThanTypeTwoAndBothRiseWithCylinderStroke) 
   GTEST_SKIP() << "claim partly contradicted: " << contradictions.str();
 }
 
-TEST(Gu2020Claims, TypeTwoAsiHasATurningPointNearRodExtension0485) {
+TEST_F(Gu2020Claims, TypeTwoAsiHasATurningPointNearRodExtension0485) {
   // Claim 4: look for an interior extremum of type II ASI over a wide stroke band.
   std::vector<double> strokes;
   for (int i = 0; i <= 30; ++i) strokes.push_back(0.30 + 0.02 * i);  // 0.30 … 0.90 m
@@ -201,7 +223,7 @@ TEST(Gu2020Claims, TypeTwoAsiHasATurningPointNearRodExtension0485) {
   EXPECT_NEAR(L_turn, 0.485, 0.05);
 }
 
-TEST(Gu2020Claims, KsiChangesLessThanAsiWhileTlsiAndTasiFallWithCylinderStroke) {
+TEST_F(Gu2020Claims, KsiChangesLessThanAsiWhileTlsiAndTasiFallWithCylinderStroke) {
   // Claim 5: TLSI and TASI fall monotonically for both types (asserted); KSI "changes little":
   // asserted as the paper argues it, RVR(KSI) below RVR(ASI) of the same type.
   for (MechanismType type : {kI, kII}) {
@@ -217,7 +239,7 @@ TEST(Gu2020Claims, KsiChangesLessThanAsiWhileTlsiAndTasiFallWithCylinderStroke) 
   }
 }
 
-TEST(Gu2020Claims, RvrOfAsiAndCsiAgainstThePaper) {
+TEST_F(Gu2020Claims, RvrOfAsiAndCsiAgainstThePaper) {
   // Paper (Fig. 11, §6): type I ASI 23.5%, CSI 9.4%; type II ASI 263.5%, CSI 18.1%. The stroke
   // band of Fig. 11 is not legible (default_stroke_sweep is an assumption) and the geometry is
   // reconstructed, so the values are reported, not fitted; a deviation above 10% is recorded.

@@ -136,3 +136,21 @@ TEST(Indices, SingularStiffnessIsReportedWithTheFreeDirection) {
   }
   EXPECT_THROW(planar_compliance(diag6(1, 1, 1, 1, 1, 1), 0.0), InputError);
 }
+
+TEST(Indices, AllInOneIndicesEqualTheSingleIndexFunctions) {
+  // Second route to every field: the single-index functions (each with its own decomposition).
+  Mat6 K = diag6(3e7, 2e7, 1e7, 4e4, 5e4, 6e4);
+  K(0, 4) = K(4, 0) = 2e5;
+  K(1, 5) = K(5, 1) = -3e5;
+  const StiffnessIndices r = compute_indices(K, 0.7);
+  EXPECT_NEAR(r.ksi, ksi(K), kRel);
+  EXPECT_NEAR(r.tlsi, tlsi(K), kRel * tlsi(K));
+  EXPECT_NEAR(r.tasi, tasi(K), kRel * tasi(K));
+  EXPECT_NEAR(r.active_measure, active_compliance_measure(K, 0.7),
+              kRel * active_compliance_measure(K, 0.7));
+  EXPECT_NEAR(r.constraint_measure, constraint_compliance_measure(K, 0.7),
+              kRel * constraint_compliance_measure(K, 0.7));
+  EXPECT_LT((r.single_load - single_load_stiffness(K)).cwiseAbs().maxCoeff(), kRel * 3e7);
+  EXPECT_LT((r.eigenvalues - stiffness_eigenvalues(K)).cwiseAbs().maxCoeff(), kRel * 3e7);
+  EXPECT_LT((K * r.C - Mat6::Identity()).cwiseAbs().maxCoeff(), 1e-10);
+}
