@@ -7,6 +7,13 @@ if(STIFFX_FEM_SOURCES)
   target_link_libraries(stiffx_fem PUBLIC stiffx::core Eigen3::Eigen stiffx::cholmod Threads::Threads)
   if(VTK_FOUND)
     target_link_libraries(stiffx_fem PUBLIC ${VTK_LIBRARIES})
+    # fem/io/vtk.cpp writes .vtu through VTK's XML writer only when VTK is there.
+    target_compile_definitions(stiffx_fem PUBLIC STIFFX_HAVE_VTK)
   endif()
   stiffx_target_defaults(stiffx_fem)
+
+  # The beam examples (README main job until the stiffx CLI exists): FE vs closed form table.
+  add_executable(stiffx_beam_examples apps/beam_examples.cpp)
+  target_link_libraries(stiffx_beam_examples PRIVATE stiffx::fem)
+  stiffx_target_defaults(stiffx_beam_examples)
 endif()
