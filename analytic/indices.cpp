@@ -34,7 +34,10 @@ PlanarCompliance planar_from_compliance(const Mat6& C, double d_c) {
 
 }  // namespace
 
-Mat6 compliance_of(const Mat6& K) {
+namespace {
+
+// One eigen-decomposition of K → C = K⁻¹ and the eigenvalues; throws on a free motion.
+Mat6 compliance_and_eigenvalues(const Mat6& K, Vec6* eigenvalues) {
   Eigen::SelfAdjointEigenSolver<Mat6> es(0.5 * (K + K.transpose()));
   const Vec6 lam = es.eigenvalues();
   const double lam_max = std::max(std::abs(lam(5)), std::abs(lam(0)));
@@ -47,7 +50,14 @@ Mat6 compliance_of(const Mat6& K) {
                      << lam(0) << " (largest " << lam_max << "), free motion mainly along "
                      << kDirectionNames[imax] << ", mode [" << v.transpose() << "]");
   }
+  if (eigenvalues != nullptr) *eigenvalues = lam;
   return es.eigenvectors() * lam.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+}
+
+}  // namespace
+
+Mat6 compliance_of(const Mat6& K) {
+  return compliance_and_eigenvalues(K, nullptr);
 }
 
 Vec6 diagonal_stiffness(const Mat6& K) {
@@ -143,10 +153,9 @@ double rvr_percent(const std::vector<double>& values) {
 StiffnessIndices compute_indices(const Mat6& K, double d_c) {
   STIFFX_CHECK(d_c > 0, InputError, "characteristic length d_c must be > 0, got " << d_c);
   StiffnessIndices r;
-  r.C = compliance_of(K);
+  r.C = compliance_and_eigenvalues(K, &r.eigenvalues);
   r.K_diagonal = K.diagonal();
   r.single_load = r.C.diagonal().cwiseInverse();
-  r.eigenvalues = stiffness_eigenvalues(K);
   r.translational_eigenvalues = translational_block_eigenvalues(K);
   r.rotational_eigenvalues = rotational_block_eigenvalues(K);
   r.ksi = std::sqrt(r.eigenvalues(0) / r.eigenvalues(5));
