@@ -38,11 +38,11 @@ SparseMatrix prepare(const Model& model, const PlatformStiffnessOptions& options
                "every dof of the model is constrained; nothing to solve");
 
   t0 = Clock::now();
-  const SparseMatrix K_full = assemble_stiffness(model, data.dofs);
+  std::vector<Triplet> triplets = assemble_triplets(model, data.dofs);
   data.seconds.assemble = since(t0);
 
   t0 = Clock::now();
-  SparseMatrix K = reduce_matrix(data.reduction, K_full);
+  SparseMatrix K = reduce_triplets(std::move(triplets), data.reduction);
   data.seconds.reduce = since(t0);
 
   data.reused_analysis = data.solver.has_pattern_of(K);
