@@ -2,8 +2,13 @@
 #include "fem/solid_assembly.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <exception>
 #include <thread>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "core/errors.hpp"
 #include "fem/element/tet10.hpp"
@@ -70,6 +75,24 @@ void solid_triplet_range(const Model& model, const DofMap& dofs,
   }
 }
 
+// A tet10 mesh emits 900 triplets (14.4 kB) per element: 10⁵ elements touch 1.4 GB of fresh
+// pages. On this VM a 4 kB page fault costs ~6 µs, more than the element kernel (~2 µs), so ask
+// for transparent huge pages (THP is in "madvise" mode on Debian), 512× fewer faults.
+template <class T>
+void advise_huge_pages(T* begin, std::size_t n) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = 2u << 20;
+  const std::size_t bytes = n * sizeof(T);
+  if (bytes < 4 * kHuge) return;
+  const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(begin) + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(begin) + bytes) & ~(kHuge - 1);
+  if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);  // advisory only
+#else
+  (void)begin;
+  (void)n;
+#endif
+}
+
 }  // namespace
 
 int add_solid_mesh(Model& model, const std::vector<Vec3>& nodes,
@@ -108,6 +131,8 @@ void add_solid_triplets(const Model& model, const DofMap& dofs, std::vector<Trip
     const std::size_t m = 3 * static_cast<std::size_t>(n_solid_nodes(model.solids[e].type));
     offset[e + 1] = offset[e] + m * m;
   }
+  if (out.capacity() < offset[n_el]) out.reserve(offset[n_el]);
+  advise_huge_pages(out.data() + offset[0], offset[n_el] - offset[0]);
   out.resize(offset[n_el]);
   const int n_threads = n_threads_for(n_el);
   if (n_threads == 1) {

@@ -107,6 +107,11 @@ SolidMesh mesh_and_extract(const std::vector<NamedFaces>& faces, const MeshOptio
   }
   gmsh::model::mesh::generate(3);
   if (o.order == 2) gmsh::model::mesh::setOrder(2);
+  if (!o.write_msh_path.empty()) {
+    gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+    gmsh::option::setNumber("Mesh.Binary", 0);
+    gmsh::write(o.write_msh_path);
+  }
 
   SolidMesh mesh;
   mesh.order = o.order;

@@ -37,6 +37,9 @@ struct MeshOptions {
   int n_threads = 1;  ///< gmsh threads (HXT only)
   /// Rigid placement of the link: x_base = placement.apply(x_local).
   RigidTransform placement;
+  /// If not empty, gmsh also writes the mesh (local frame, .msh 4.1 ASCII with the physical
+  /// groups) to this path.
+  std::string write_msh_path;
 };
 
 /// One cylindrical segment of a stepped rod, along +z.
@@ -75,10 +78,12 @@ SolidMesh mesh_plate(double size_x, double size_y, double thickness,
                      const std::vector<PlatePad>& pads, const MeshOptions& options);
 
 /// Selects the CAD faces whose area centroid lies within `tolerance` of `point` (local frame).
+/// OpenCASCADE's centroid of an imported face is only accurate to ~1e-3 of its size (measured:
+/// 0.024 mm off on a Ø40 mm disc), so use a tolerance of about 1% of the face size.
 struct FaceSelector {
   std::string name;
-  Vec3 point = Vec3::Zero();  ///< [m], in the units of the STEP file after `scale`
-  double tolerance = 1e-6;    ///< [m]
+  Vec3 point = Vec3::Zero();  ///< [m], after `scale`
+  double tolerance = 1e-3;    ///< [m]
 };
 
 /// Meshes the solids of a STEP file. `scale` converts file units to metres (STEP from CAD is

@@ -147,6 +147,32 @@ TEST(Meshes, ConcurrentCallsAreSerialisedAndGiveIdenticalMeshes) {
   EXPECT_EQ(dmax, 0.0);
 }
 
+TEST(Meshes, StepFileIsImportedScaledToMetresWithSelectedJointFaces) {
+  // Fixture meshes/fixtures/link.step (from link.geo): barrel Ø40 × 60 mm fused with a rod
+  // Ø20 × 50 mm, written by OpenCASCADE in millimetres.
+  const std::string step = std::string(STIFFX_SOURCE_DIR) + "/meshes/fixtures/link.step";
+  const SolidMesh m = mesh_step_file(
+      step, {{"base", Vec3(0, 0, 0), 1e-3}, {"tip", Vec3(0, 0, 0.11), 1e-3}}, opts(0.008), 1e-3);
+  const double v = M_PI * (0.02 * 0.02 * 0.06 + 0.01 * 0.01 * 0.05);
+  // The mesh itself is accurate: its isoparametric volume is within the curved-boundary error.
+  EXPECT_NEAR(mesh_volume(m), v, 3e-3 * v);
+  EXPECT_GT(min_scaled_jacobian(m), 0.0);
+  // OpenCASCADE's mass properties of imported STEP faces are approximate (measured here: volume
+  // +0.85%, disc areas −0.16%), unlike those of native OCC primitives (exact to 1e-9 above).
+  EXPECT_NEAR(m.volume, v, 1e-2 * v);
+  EXPECT_NEAR(m.face("base").area, M_PI * 0.02 * 0.02, 5e-3 * M_PI * 0.02 * 0.02);
+  EXPECT_NEAR(m.face("tip").area, M_PI * 0.01 * 0.01, 5e-3 * M_PI * 0.01 * 0.01);
+  for (int n : m.face("tip").nodes) EXPECT_NEAR(m.nodes[n].z(), 0.11, 1e-9);
+  // A selector that matches nothing names itself and the file.
+  try {
+    mesh_step_file(step, {{"nowhere", Vec3(1, 1, 1), 1e-3}}, opts(0.01), 1e-3);
+    FAIL() << "unmatched selector accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "faces.nowhere");
+    EXPECT_EQ(e.file(), step);
+  }
+}
+
 TEST(Meshes, MissingStepFileIsAnInputError) {
   EXPECT_THROW(mesh_step_file("/nonexistent/link.step", {}, opts(0.01)), InputError);
 }

@@ -1,0 +1,221 @@
+// stiffx vs CalculiX for the 6×6 tip compliance of a clamped tet10 rod (RBE2 tip).
+//
+//   solid_bench mesh  --size H --out rod.msh [--length L --diameter D]
+//       meshes the rod with gmsh (not timed against ccx) and writes .msh 4.1;
+//   solid_bench solve rod.msh --ccx-steps N [--ccx-single] [--threads T] [--workdir DIR]
+//       reads the mesh, solves the 6 unit wrenches with stiffx (CHOLMOD), then writes the same
+//       model as a CalculiX deck with N steps (0 = skip ccx) and runs ccx; with --ccx-single also
+//       a 1-step deck. Prints one JSON object per run on stdout.
+//
+// Each `solve` runs in its own process, so VmHWM is the peak of that mesh size alone (ccx is a
+// child: its peak is getrusage(RUSAGE_CHILDREN).ru_maxrss).
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "fem/dof_map.hpp"
+#include "fem/io/ccx.hpp"
+#include "fem/io/msh.hpp"
+#include "fem/platform_stiffness.hpp"
+#include "fem/solid_assembly.hpp"
+#include "meshes/shapes.hpp"
+
+using namespace stiffx;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double cpu_seconds() {
+  rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + 1e-6 * ru.ru_utime.tv_usec + ru.ru_stime.tv_sec +
+         1e-6 * ru.ru_stime.tv_usec;
+}
+
+double vm_hwm_mib() {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while (in >> key) {
+    if (key == "VmHWM:") {
+      double kb;
+      in >> kb;
+      return kb / 1024.0;
+    }
+    std::string rest;
+    std::getline(in, rest);
+  }
+  return 0;
+}
+
+std::string arg(int argc, char** argv, const std::string& name, const std::string& def) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (argv[i] == name) return argv[i + 1];
+  return def;
+}
+bool flag(int argc, char** argv, const std::string& name) {
+  for (int i = 1; i < argc; ++i)
+    if (argv[i] == name) return true;
+  return false;
+}
+
+struct RodModel {
+  fem::Model model;
+  int tip = -1;
+  double length = 0;
+};
+
+RodModel build_model(const fem::MshSolidMesh& m) {
+  RodModel r;
+  const int mat = r.model.add_material(fem::Material::from_E_nu("steel", 210e9, 0.3, 7850));
+  const int first = fem::add_solid_mesh(r.model, m.nodes, m.tets, m.type, mat);
+  for (int n : m.face_nodes.at("end_a")) {
+    fem::Support s;
+    s.name = "clamp";
+    s.node = first + n;
+    r.model.add_support(s);
+  }
+  double zmax = 0;
+  fem::RigidCoupling c;
+  c.name = "tip";
+  for (int n : m.face_nodes.at("end_b")) {
+    c.nodes.push_back(first + n);
+    zmax = m.nodes[n].z();
+  }
+  r.length = zmax;
+  r.tip = r.model.add_node(Vec3(0, 0, zmax), 6);
+  c.reference_node = r.tip;
+  r.model.add_rigid_coupling(c);
+  return r;
+}
+
+int cmd_mesh(int argc, char** argv) {
+  meshes::MeshOptions o;
+  o.size = std::stod(arg(argc, argv, "--size", "0.01"));
+  o.write_msh_path = arg(argc, argv, "--out", "rod.msh");
+  const double L = std::stod(arg(argc, argv, "--length", "0.5"));
+  const double D = std::stod(arg(argc, argv, "--diameter", "0.05"));
+  const auto t0 = Clock::now();
+  const meshes::SolidMesh mesh = meshes::mesh_rod(L, D, o);
+  std::printf(
+      "{\"mesh\": \"%s\", \"size\": %g, \"n_nodes\": %zu, \"n_tets\": %zu, "
+      "\"straightened\": %d, \"mesh_seconds\": %.2f}\n",
+      o.write_msh_path.c_str(), o.size, mesh.nodes.size(), mesh.tets.size(),
+      mesh.n_straightened_elements, since(t0));
+  return 0;
+}
+
+int cmd_solve(int argc, char** argv) {
+  const std::string msh = argv[2];
+  const int ccx_steps = std::stoi(arg(argc, argv, "--ccx-steps", "6"));
+  const bool ccx_single = flag(argc, argv, "--ccx-single");
+  const int threads = std::stoi(arg(argc, argv, "--threads", "2"));
+  const std::string workdir = arg(argc, argv, "--workdir", "/tmp");
+
+  // stiffx end to end: read mesh, build model, 6 unit wrenches.
+  const auto t_start = Clock::now();
+  const fem::MshSolidMesh mesh = fem::extract_solid_mesh(fem::read_msh(msh));
+  RodModel rod = build_model(mesh);
+  const double t_read = since(t_start);
+  fem::PlatformStiffnessOptions opt;
+  opt.twist_path = false;
+  fem::PlatformStiffnessData data;
+  fem::compute_platform_stiffness(rod.model, rod.tip, opt, data);
+  const double t_stiffx = since(t_start);
+  const double hwm_stiffx = vm_hwm_mib();
+
+  // Element kernel + triplet throughput alone (the assembly target: 1e5 tet10/s on 2 cores).
+  const fem::DofMap dofs = fem::build_dof_map(rod.model);
+  double t_triplets, cpu_triplets;
+  {
+    std::vector<fem::Triplet> trip;
+    const auto t0 = Clock::now();
+    const double c0 = cpu_seconds();
+    fem::add_solid_triplets(rod.model, dofs, trip);
+    t_triplets = since(t0);
+    cpu_triplets = cpu_seconds() - c0;
+  }
+  // Single load case through the same pipeline (fresh workspace: analyze + factor + 1 solve).
+  double t_single;
+  {
+    const auto t0 = Clock::now();
+    MatX f = MatX::Zero(dofs.n_dofs, 1);
+    f(dofs.first_dof[rod.tip], 0) = 1.0;
+    fem::PlatformStiffnessData d1;
+    fem::compute_static_response(rod.model, f, opt, d1);
+    t_single = since(t0) + t_read;
+  }
+  const size_t n_el = rod.model.solids.size();
+  std::printf("{\"mesh\": \"%s\", \"n_tets\": %zu, \"n_dofs\": %d, \"n_reduced\": %d,\n",
+              msh.c_str(), n_el, data.n_full_dofs, data.n_reduced_dofs);
+  std::printf(
+      " \"stiffx\": {\"read_build\": %.3f, \"diagnose\": %.3f, \"constraints\": %.3f, "
+      "\"assemble\": %.3f, \"reduce\": %.3f, \"analyze\": %.3f, \"factorize\": %.3f, "
+      "\"solve6\": %.3f, \"total6\": %.3f, \"total1\": %.3f,\n",
+      t_read, data.seconds.diagnose, data.seconds.constraints, data.seconds.assemble,
+      data.seconds.reduce, data.seconds.analyze, data.seconds.factorize, data.seconds.solve,
+      t_stiffx, t_single);
+  std::printf(
+      "  \"triplet_seconds\": %.3f, \"triplet_cpu_seconds\": %.3f, \"elements_per_s\": %.0f, "
+      "\"nnz_L\": %.0f, "
+      "\"factor_gflop\": %.2f, \"factor_gflops\": %.2f, \"ordering\": \"%s\", "
+      "\"peak_mib\": %.0f, \"residual\": %.2e},\n",
+      t_triplets, cpu_triplets, n_el / t_triplets, data.solver_stats.nnz_L,
+      data.solver_stats.flops * 1e-9, data.solver_stats.flops * 1e-9 / data.seconds.factorize,
+      data.solver_stats.ordering.c_str(), hwm_stiffx, data.residual);
+  std::printf(" \"C_tip\": [%.6e, %.6e, %.6e, %.6e, %.6e, %.6e]", data.C(0, 0), data.C(1, 1),
+              data.C(2, 2), data.C(3, 3), data.C(4, 4), data.C(5, 5));
+
+  auto run_ccx = [&](int n_steps, const char* tag) {
+    std::vector<fem::CcxLoadCase> cases = fem::unit_wrench_load_cases(rod.tip);
+    cases.resize(n_steps);
+    const std::string inp = workdir + "/bench_" + tag + ".inp";
+    const fem::CcxDeckInfo info = fem::write_ccx_deck(rod.model, cases, inp);
+    const fem::CcxRun run = fem::run_ccx(inp, threads);
+    rusage ru;
+    getrusage(RUSAGE_CHILDREN, &ru);
+    const auto steps = fem::read_ccx_dat_displacements(run.dat_path);
+    const MatX U = fem::ccx_full_displacements(dofs, info, steps);
+    double du = 0, umax = 0;
+    for (int s = 0; s < n_steps; ++s) {
+      du = std::max(du, (U.col(s) - data.displacements.col(s)).cwiseAbs().maxCoeff());
+      umax = std::max(umax, data.displacements.col(s).cwiseAbs().maxCoeff());
+    }
+    std::printf(
+        ",\n \"ccx_%s\": {\"steps\": %d, \"wall\": %.2f, \"peak_mib_children\": %.0f, "
+        "\"max_rel_diff\": %.2e}",
+        tag, n_steps, run.wall_seconds, ru.ru_maxrss / 1024.0, du / umax);
+    std::fflush(stdout);
+    std::remove(run.dat_path.c_str());
+    std::remove((workdir + "/bench_" + tag + ".frd").c_str());
+  };
+  if (ccx_steps > 0) run_ccx(ccx_steps, ccx_steps == 6 ? "six" : "steps");
+  if (ccx_single && ccx_steps != 1) run_ccx(1, "single");
+  std::printf("}\n");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc >= 2 && std::string(argv[1]) == "mesh") return cmd_mesh(argc, argv);
+    if (argc >= 3 && std::string(argv[1]) == "solve") return cmd_solve(argc, argv);
+    std::fprintf(stderr,
+                 "usage: solid_bench mesh --size H --out F.msh | solve F.msh "
+                 "[--ccx-steps N] [--ccx-single] [--threads T] [--workdir D]\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "solid_bench: %s\n", e.what());
+    return 1;
+  }
+}
