@@ -33,32 +33,25 @@ constexpr int kIndexSamples = 41;
 
 }  // namespace
 
-// The sweeps and trajectory studies are shared by the claims (computed once per suite: under
-// ASan+UBSan every pose costs milliseconds).
+// The sweeps and trajectory studies are computed lazily, once per process and type: ctest runs
+// every test in its own process, and under ASan+UBSan every pose costs milliseconds.
 class Gu2020Claims : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    for (int t = 0; t < 2; ++t) {
-      const MechanismType type = t == 0 ? kI : kII;
-      sweeps_[t] =
-          sweep_cylinder_stroke(type, Gu2020Params{}, default_stroke_sweep(), kIndexSamples);
-      studies_[t] = compute_trajectory_study(make_model(type), kSamples);
-    }
-  }
   static const std::vector<TrajectoryIndices>& sweep(MechanismType type) {
-    return sweeps_[type == kI ? 0 : 1];
+    static std::vector<TrajectoryIndices> cache[2];
+    std::vector<TrajectoryIndices>& c = cache[type == kI ? 0 : 1];
+    if (c.empty()) {
+      c = sweep_cylinder_stroke(type, Gu2020Params{}, default_stroke_sweep(), kIndexSamples);
+    }
+    return c;
   }
   static const std::vector<TrajectorySample>& study(MechanismType type) {
-    return studies_[type == kI ? 0 : 1];
+    static std::vector<TrajectorySample> cache[2];
+    std::vector<TrajectorySample>& c = cache[type == kI ? 0 : 1];
+    if (c.empty()) c = compute_trajectory_study(make_model(type), kSamples);
+    return c;
   }
-
- private:
-  static std::vector<TrajectoryIndices> sweeps_[2];
-  static std::vector<TrajectorySample> studies_[2];
 };
-
-std::vector<TrajectoryIndices> Gu2020Claims::sweeps_[2];
-std::vector<TrajectorySample> Gu2020Claims::studies_[2];
 
 TEST_F(Gu2020Claims, IndicesAreConvergedInSamples) {
   // Richardson: with error ∝ h², err(n) ≈ (a_n − a_2n−1)·4/3 (the 2n−1 grid halves h).
