@@ -259,7 +259,7 @@ JointType parse_joint_type(const Field& f) {
 }
 
 JointSpec parse_joint(const Field& f, const std::string& limb, int n_segments, const Units& u) {
-  f.keys({"type", "name", "at", "axis", "actuated", "actuator_stiffness", "springs"});
+  f.keys({"type", "name", "at", "axis", "actuated", "actuator_stiffness", "springs", "link_axis"});
   JointSpec j;
   j.src = f.src();
   j.type = parse_joint_type(f["type"]);
@@ -292,8 +292,15 @@ JointSpec parse_joint(const Field& f, const std::string& limb, int n_segments, c
     j.axis_frame = AxisFrame::leg;
   }
   if (f.has("actuated")) j.actuated = f["actuated"].boolean();
-  if (j.actuated && j.type != JointType::R && j.type != JointType::P)
-    f["actuated"].fail("only R and P joints can be actuated");
+  if (j.actuated && j.type != JointType::R && j.type != JointType::P && j.type != JointType::U)
+    f["actuated"].fail("only R, P and U (body-side axis) joints can be actuated");
+  if (f.has("link_axis")) {
+    if (j.type != JointType::U) f["link_axis"].fail("link_axis applies to U joints only");
+    const std::string la = f["link_axis"].str();
+    if (la != "normal" && la != "parallel")
+      f["link_axis"].fail("expected normal or parallel (to the R axis at the other end)");
+    j.u_link_normal = la == "normal";
+  }
   const double lin = u.force / u.length;  // linear spring units → N/m
   const double rot = u.force * u.length;  // rotational spring units → N·m/rad
   if (f.has("actuator_stiffness")) {

@@ -76,7 +76,11 @@ struct JointSpec {
   int at = 0;
   AxisFrame axis_frame = AxisFrame::body;
   Vec3 axis = Vec3::UnitZ();  ///< unit primary axis (R, P, C axis; U body-side axis; planar normal)
-  bool actuated = false;      ///< the free component of R/P carries the actuator stiffness
+  bool actuated =
+      false;  ///< the free component of R/P (U: its body-side axis) carries the actuator
+  /// U only: its link-side axis is normal (true) or parallel (false) to the R axis at the other
+  /// end of the leg (Song 2020's RRPR: R2 ⊥ R3; Zhang 2018's RPU: parallel).
+  bool u_link_normal = false;
   /// Actuator stiffness along the free component [N/m or N·m/rad]; <= 0 means rigid (locked).
   double actuator_stiffness = -1;
   /// Finite stiffness of otherwise rigid components in the joint frame, indexed

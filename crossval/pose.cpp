@@ -46,8 +46,14 @@ void limb_residuals(const LimbSpec& l, const Vec3& B, const Vec3& A, const Mat3&
   }
   // A U at one end and an R at the other: the U's link-side axis (normal to the leg) must be
   // parallel to the R axis, so the U's body-side axis is normal to the R axis.
-  if (base_u && plat_rot) r.push_back(base_u->axis.dot(R * plat_rot->axis));
-  if (plat_u && base_rot) r.push_back((R * plat_u->axis).dot(base_rot->axis));
+  if (base_u && plat_rot) {
+    const Vec3 ar = R * plat_rot->axis;
+    r.push_back(base_u->u_link_normal ? ar.dot(base_u->axis.cross(leg)) : base_u->axis.dot(ar));
+  }
+  if (plat_u && base_rot) {
+    const Vec3 au = R * plat_u->axis;
+    r.push_back(plat_u->u_link_normal ? base_rot->axis.dot(au.cross(leg)) : au.dot(base_rot->axis));
+  }
   // R at both ends: both axes normal to the leg and parallel to each other.
   if (base_rot && plat_rot) {
     const Vec3 c = base_rot->axis.cross(R * plat_rot->axis);
@@ -217,6 +223,7 @@ Placement place_at(const Case& c, const Vec6& q, const std::string& pose_name) {
           break;
       }
       if (j.actuated) {
+        // P: translation along z; R and U: rotation about z (U: its body-side axis).
         pj.actuated_component = j.type == JointType::P ? 2 : 5;
         pj.actuator_stiffness = j.actuator_stiffness;
         f[pj.actuated_component] = false;

@@ -42,6 +42,7 @@ Quantity parse_quantity(const std::string& s) {
   static const std::regex mat(R"(^\s*(K|C)\[\s*([1-6])\s*,\s*([1-6])\s*\]\s*$)");
   static const std::regex inv(R"(^\s*1/C\[\s*([1-6])\s*,\s*([1-6])\s*\]\s*$)");
   static const std::regex defl(R"(^\s*d\[\s*([1-6])\s*\]\s*$)");
+  static const std::regex pose(R"(^\s*pose\[\s*([1-6])\s*\]\s*$)");
   std::smatch m;
   Quantity q;
   if (std::regex_match(s, m, mat)) {
@@ -56,13 +57,17 @@ Quantity parse_quantity(const std::string& s) {
   } else if (std::regex_match(s, m, defl)) {
     q.kind = Quantity::Kind::d;
     q.i = std::stoi(m[1]) - 1;
+  } else if (std::regex_match(s, m, pose)) {
+    q.kind = Quantity::Kind::pose;
+    q.i = std::stoi(m[1]) - 1;
   } else if (s == "|dt|") {
     q.kind = Quantity::Kind::d_trans_norm;
   } else if (s == "|dr|") {
     q.kind = Quantity::Kind::d_rot_norm;
   } else {
-    throw InputError("malformed quantity '" + s +
-                     "' (expected K[i,j], C[i,j], 1/C[i,i], d[i], |dt| or |dr|, i, j in 1..6)");
+    throw InputError(
+        "malformed quantity '" + s +
+        "' (expected K[i,j], C[i,j], 1/C[i,i], d[i], pose[i], |dt| or |dr|, i, j in 1..6)");
   }
   return q;
 }
@@ -82,6 +87,8 @@ double evaluate(const Quantity& q, const ModelResult& m, const Wrench& load) {
       return d.head<3>().norm();
     case Quantity::Kind::d_rot_norm:
       return d.tail<3>().norm();
+    case Quantity::Kind::pose:
+      return m.pose[q.i];
   }
   return 0;
 }
@@ -108,6 +115,8 @@ std::string unit_of(const Quantity& q) {
       return "m";
     case Quantity::Kind::d_rot_norm:
       return "rad";
+    case Quantity::Kind::pose:
+      return q.i < 3 ? "m" : "rad";
   }
   return "";
 }
@@ -123,6 +132,7 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
   progress(opt, "solving pose '" + c.poses.front().name + "'");
   run.placement = solve_pose(c, c.poses.front());
   const Placement& pl = run.placement;
+  for (auto& [name, m] : run.models) m.pose = pl.coordinates;
 
   // Applied wrench about the reference point: the case wrench plus platform gravity.
   run.load = c.load.wrench;

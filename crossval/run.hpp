@@ -36,12 +36,14 @@ struct ModelResult {
   double seconds = 0;              ///< wall time to build and solve
   std::string mesh;                ///< mesh description ("8 Timoshenko elements per segment, ...")
   std::vector<std::string> notes;  ///< e.g. suppressed idle modes
+  Vec6 pose = Vec6::Zero();        ///< solved platform coordinates (for pose[i] quantities)
 };
 
 /// A parsed quantity: K[i,j], C[i,j], 1/C[i,i], d[i] (deflection under the case wrench), |dt|
-/// (norm of the translational deflection), |dr| (rotational). Indices 1-based in the syntax.
+/// (norm of the translational deflection), |dr| (rotational), pose[i] (solved platform
+/// coordinate x y z α β γ, model-independent). Indices 1-based in the syntax.
 struct Quantity {
-  enum class Kind { K, C, inv_C, d, d_trans_norm, d_rot_norm };
+  enum class Kind { K, C, inv_C, d, d_trans_norm, d_rot_norm, pose };
   Kind kind = Kind::K;
   int i = 0, j = 0;  ///< 0-based
 };

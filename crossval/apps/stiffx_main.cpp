@@ -127,6 +127,50 @@ void print_summary(const std::vector<Outcome>& outs) {
   }
 }
 
+/// Gu 2020's comparison: type I against type II by the beam FE at the same pose and unit wrench,
+/// against the paper's analytic conclusion ("type I deforms less in every direction except y,
+/// where they are close"). Printed and written to <out>/gu2020_type1_vs_type2.md.
+void gu2020_comparison(const std::vector<Outcome>& outs, const std::string& out_dir) {
+  const Outcome *a = nullptr, *b = nullptr;
+  for (const auto& o : outs) {
+    if (!o.run) continue;
+    if (o.name.rfind("gu2020_type1", 0) == 0) a = &o;
+    if (o.name.rfind("gu2020_type2", 0) == 0) b = &o;
+  }
+  if (!a || !b) return;
+  std::ostringstream os;
+  os << "# Gu 2020: type I 4-(2PRR) against type II 4-(2RPR)\n\n"
+     << "Deflection of P under the unit wrench [1 1 1 1 1 1] (N, N*m) at the pose of " << a->name
+     << " / " << b->name << " (" << a->run->placement.pose_name
+     << "). Paper conclusion: type I deforms less in every direction except y, where they are "
+        "close.\n\n"
+     << "| dof | model | type I | type II | I/II | paper's claim | agrees "
+        "|\n|---|---|---:|---:|---:|---|---|\n";
+  const char* dof[6] = {"x", "y", "z", "θx", "θy", "θz"};
+  for (const char* m : {"analytic", "beam"}) {
+    const auto& ma = a->run->models.at(m);
+    const auto& mb = b->run->models.at(m);
+    if (!ma.available || !mb.available) continue;
+    const Twist da = ma.C * a->run->load, db = mb.C * b->run->load;
+    for (int i = 0; i < 6; ++i) {
+      const double r = std::abs(da[i]) / std::abs(db[i]);
+      const bool close = r > 0.8 && r < 1.25;
+      const std::string claim = i == 1 ? "close (ratio 0.8-1.25)" : "type I smaller";
+      const bool ok = i == 1 ? close : r < 1;
+      os << "| " << dof[i] << " | " << m << " | " << fmt(da[i]) << " | " << fmt(db[i]) << " | "
+         << fmt(r, 3) << " | " << claim << " | " << (ok ? "yes" : "NO") << " |\n";
+    }
+  }
+  const std::string text = os.str();
+  std::cout << "\n" << text;
+  try {
+    fs::create_directories(out_dir);
+    write_file_atomic((fs::path(out_dir) / "gu2020_type1_vs_type2.md").string(), text);
+  } catch (const stiffx::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -252,5 +296,6 @@ int main(int argc, char** argv) {
     ok = ok && outs.back().run != nullptr;
   }
   print_summary(outs);
+  gu2020_comparison(outs, out_dir);
   return ok ? 0 : 1;
 }

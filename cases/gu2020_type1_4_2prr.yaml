@@ -1,0 +1,136 @@
+# Gu, Xie & Wu 2020: planar parallel part of a hybrid model support mechanism, type I.
+name: gu2020_type1_4_2prr
+title: Gu 2020 type I 4-(2PRR) at the trajectory pose t = 1 (x = 0, y = -1.3377 m)
+citation: "Gu, Xie, Wu 2020, Spatial stiffness analysis of the planar parallel part for a hybrid model support mechanism; papers/gu2020_planar-4-2PRR-vs-4-2RPR.txt"
+description: |
+  Four kinematic chains of two P-R-R driving chains each: a hydraulic cylinder drives a slider
+  along a vertical rail (roller guideway), a solid round steel leg of fixed length L0 (Table A3)
+  joins the slider hinge to the platform hinge; all R axes along z (normal to the plane).
+  Expected result (paper claim): type I deforms less than type II in every direction except y.
+notes:
+  - "The base and platform geometry is only in the paper's figures; this case uses the reconstruction documented in analytic/gu2020.hpp (home P = (0, -1.3), platform hinges at x = -0.30, -0.15, 0.15, 0.30 m, type I rails through C_x - B_x = -0.20, +0.12, -0.12, +0.20 m, type II base pivots on the type I leg lines at the cylinder's mid-stroke pin-to-pin length 0.753 m)."
+  - "Trajectory eq 39 at t = 1: x = -0.15 + 0.15 t = 0, y = 1.338 sin(0.3957 t - 1.9897) = -1.3377 m, theta = 0."
+  - "The two driving chains of each kinematic chain are coincident (stack half-spacing 0, the paper's planar vectors): two identical limbs per chain."
+  - "Hydraulic cylinder (App. A, Table A1 with the SI reading of analytic/hydraulic.hpp): k_a = 1.18995e7 N/m at mid-stroke (piston travel 0.177 m), of which the oil columns alone are 1.2706e7 N/m (k_a with the rod 2.775e8 and barrel 5.777e8 N/m removed in series)."
+  - "Guideway THK SGR20A (App. B): k_tx = k_tz read as 2.02e3 N/um = 2.02e9 N/m (2.02e3 N/m as printed is softer than rubber), k_tax = k_taz = 8.5e5, k_tay = 3.26e5 N*m/rad."
+  - "Gravity (eq 36) is not applied: the unit wrench of the paper is the load; the platform mass is listed for completeness only."
+  - "Type I legs: solid steel rounds of radius 17 mm, inferred from the leg masses (analytic/gu2020.hpp)."
+units: {length: m, force: N, angle: rad, modulus: Pa}
+materials:
+  steel: {E: 2.1e11, nu: 0.3, density: 7850}
+sections:
+  leg: {shape: circle, d: 0.034}
+base:
+  points:
+    C1: [-0.5, -1.3, 0]
+    C2: [-0.03, -1.3, 0]
+    C3: [0.03, -1.3, 0]
+    C4: [0.5, -1.3, 0]
+platform:
+  reference_point: [0, 0, 0]
+  points:
+    b1: [-0.3, 0, 0]
+    b2: [-0.15, 0, 0]
+    b3: [0.15, 0, 0]
+    b4: [0.3, 0, 0]
+limbs:
+  - name: chain1a
+    base: C1
+    platform: b1
+    rail: {axis: [0, 1, 0], sign: 1}
+    segments: [{section: leg, material: steel, length: 0.392}]
+    joints:
+      - {type: P, name: slider, at: base, axis: [0, 1, 0], actuated: true, actuator_stiffness: 1.18995e7,
+         springs: {tx: 2.02e9, ty: 2.02e9, rx: 8.5e5, ry: 8.5e5, rz: 3.26e5}}
+      - {type: R, name: Rc, at: base, axis: [0, 0, 1]}
+      - {type: R, name: Rb, at: platform, axis: [0, 0, 1]}
+  - name: chain1b
+    base: C1
+    platform: b1
+    rail: {axis: [0, 1, 0], sign: 1}
+    segments: [{section: leg, material: steel, length: 0.392}]
+    joints:
+      - {type: P, name: slider, at: base, axis: [0, 1, 0], actuated: true, actuator_stiffness: 1.18995e7,
+         springs: {tx: 2.02e9, ty: 2.02e9, rx: 8.5e5, ry: 8.5e5, rz: 3.26e5}}
+      - {type: R, name: Rc, at: base, axis: [0, 0, 1]}
+      - {type: R, name: Rb, at: platform, axis: [0, 0, 1]}
+  - name: chain2a
+    base: C2
+    platform: b2
+    rail: {axis: [0, 1, 0], sign: 1}
+    segments: [{section: leg, material: steel, length: 0.443}]
+    joints:
+      - {type: P, name: slider, at: base, axis: [0, 1, 0], actuated: true, actuator_stiffness: 1.18995e7,
+         springs: {tx: 2.02e9, ty: 2.02e9, rx: 8.5e5, ry: 8.5e5, rz: 3.26e5}}
+      - {type: R, name: Rc, at: base, axis: [0, 0, 1]}
+      - {type: R, name: Rb, at: platform, axis: [0, 0, 1]}
+  - name: chain2b
+    base: C2
+    platform: b2
+    rail: {axis: [0, 1, 0], sign: 1}
+    segments: [{section: leg, material: steel, length: 0.443}]
+    joints:
+      - {type: P, name: slider, at: base, axis: [0, 1, 0], actuated: true, actuator_stiffness: 1.18995e7,
+         springs: {tx: 2.02e9, ty: 2.02e9, rx: 8.5e5, ry: 8.5e5, rz: 3.26e5}}
+      - {type: R, name: Rc, at: base, axis: [0, 0, 1]}
+      - {type: R, name: Rb, at: platform, axis: [0, 0, 1]}
+  - name: chain3a
+    base: C3
+    platform: b3
+    rail: {axis: [0, 1, 0], sign: 1}
+    segments: [{section: leg, material: steel, length: 0.482}]
+    joints:
+      - {type: P, name: slider, at: base, axis: [0, 1, 0], actuated: true, actuator_stiffness: 1.18995e7,
+         springs: {tx: 2.02e9, ty: 2.02e9, rx: 8.5e5, ry: 8.5e5, rz: 3.26e5}}
+      - {type: R, name: Rc, at: base, axis: [0, 0, 1]}
+      - {type: R, name: Rb, at: platform, axis: [0, 0, 1]}
+  - name: chain3b
+    base: C3
+    platform: b3
+    rail: {axis: [0, 1, 0], sign: 1}
+    segments: [{section: leg, material: steel, length: 0.482}]
+    joints:
+      - {type: P, name: slider, at: base, axis: [0, 1, 0], actuated: true, actuator_stiffness: 1.18995e7,
+         springs: {tx: 2.02e9, ty: 2.02e9, rx: 8.5e5, ry: 8.5e5, rz: 3.26e5}}
+      - {type: R, name: Rc, at: base, axis: [0, 0, 1]}
+      - {type: R, name: Rb, at: platform, axis: [0, 0, 1]}
+  - name: chain4a
+    base: C4
+    platform: b4
+    rail: {axis: [0, 1, 0], sign: 1}
+    segments: [{section: leg, material: steel, length: 0.4}]
+    joints:
+      - {type: P, name: slider, at: base, axis: [0, 1, 0], actuated: true, actuator_stiffness: 1.18995e7,
+         springs: {tx: 2.02e9, ty: 2.02e9, rx: 8.5e5, ry: 8.5e5, rz: 3.26e5}}
+      - {type: R, name: Rc, at: base, axis: [0, 0, 1]}
+      - {type: R, name: Rb, at: platform, axis: [0, 0, 1]}
+  - name: chain4b
+    base: C4
+    platform: b4
+    rail: {axis: [0, 1, 0], sign: 1}
+    segments: [{section: leg, material: steel, length: 0.4}]
+    joints:
+      - {type: P, name: slider, at: base, axis: [0, 1, 0], actuated: true, actuator_stiffness: 1.18995e7,
+         springs: {tx: 2.02e9, ty: 2.02e9, rx: 8.5e5, ry: 8.5e5, rz: 3.26e5}}
+      - {type: R, name: Rc, at: base, axis: [0, 0, 1]}
+      - {type: R, name: Rb, at: platform, axis: [0, 0, 1]}
+poses:
+  - {name: t1, x: 0, y: -1.3377, gamma: 0, guess: [0, -1.3377, 0, 0, 0, 0]}
+loads:
+  wrench: [1, 1, 1, 1, 1, 1]
+mesh:
+  beam_elements_per_segment: 8
+analytic: {model: generic}
+checks:
+  - name: beam_k_y_equals_analytic
+    model: beam
+    quantity: "K[2,2]"
+    reference: {model: analytic}
+    tolerance: 0.01
+    why: "in-plane y stiffness is carried by the actuation lines (axial compliance, identical in both models); 1% bounds the Timoshenko shear the generic model omits"
+  - name: beam_planar_deflection_equals_analytic
+    model: beam
+    quantity: "d[1]"
+    reference: {model: analytic}
+    tolerance: 0.02
+    why: "the x deflection under the unit wrench mixes actuation and constraint rows; the only modelling difference is link shear (legs L/d > 10), 2% bounds it"

@@ -1,0 +1,120 @@
+# Song et al. 2020, the 2SPS+RRPR parallel manipulator (helicopter rotor support), Table 1 pose.
+name: song2020_2sps_rrpr
+title: Song 2020 2SPS+RRPR at r1 = 1.8, r3 = 1.7, r2 = 1.66 m, alpha = 0 (Table 1)
+citation: "Song et al. 2020, 2SPS+RRPR parallel manipulator, Section 5, eq 21, Table 1; papers/song2020_2SPS-RRPR.txt"
+description: |
+  Base triangle B1 B2 B3 of side L = 1.2 m (E = L/sqrt 3 from O), platform triangle b1 b2 b3 of
+  side l = 0.6 m (e = l/sqrt 3 from o), eq 2: B1 = E/2 (q, -1, 0), B3 = E/2 (-q, -1, 0),
+  B2 = (0, E, 0), q = sqrt 3, likewise b_i on the platform. Legs r1, r3 are S-P-S; the composite
+  leg r2 is a U at B2 (R1 vertical and actuated, R2 normal to R1 and r2), the active P, and R3 at
+  b2 along the platform y axis, normal to R2 and r2. The pose follows from the three leg lengths
+  and alpha = 0 (R1 angle), which for this leg means X_o = 0 (eq 3: X_o = (e + Z_o s_beta) s_alpha / c_beta).
+  Expected result: o at (0, 0.3192, 1.6540) m (Table 1, theoretical) and a deformation of o of
+  about 0.9 mm under the Section 5 wrench.
+notes:
+  - "The torque of Section 5 survives in the OCR only as T = [-0.3 -0.31]^T N*m; read as (Tx, Ty, Tz) = (-0.3, -0.31, 0) N*m."
+  - "Legs are uniform rods: piston and cylinder have the same D = 0.04 m, A = 0.0013 m2 (as printed; pi D^2/4 = 0.001257) and EI = 26502 N*m2 (I = 1.256e-7 m4 = pi D^4/64), so the split into a 0.8 m cylinder and the piston rod (rest) does not change the stiffness; the circle section (A = 1.2566e-3 m2) is used, not the printed A = 0.0013: with the printed A every entry of K comes out 3.5% (= 0.0013/1.2566e-3) above eq 21, with the circle it matches."
+  - "Actuators (three P and the R1 motor) are taken rigid: the paper's deformations come from the legs' elasticity only."
+  - "alpha = 0 is imposed as X_o = 0, equivalent for c_beta != 0 and e + Z_o s_beta != 0 (eq 3)."
+  - "Eq 21 prints K without units; it is read as x1e8 in SI (N/m, N/rad, N*m/rad): K33 = 4.2941e8 N/m is 3 legs of EA/l ~ 1.5e8 N/m."
+units: {length: m, force: N, angle: rad, modulus: Pa}
+materials:
+  steel: {E: 2.11e11, nu: 0.3}
+sections:
+  leg: {shape: circle, d: 0.04}
+base:
+  points:
+    B1: [0.6, -0.34641016, 0]
+    B2: [0, 0.69282032, 0]
+    B3: [-0.6, -0.34641016, 0]
+platform:
+  reference_point: [0, 0, 0]
+  points:
+    b1: [0.3, -0.17320508, 0]
+    b2: [0, 0.34641016, 0]
+    b3: [-0.3, -0.17320508, 0]
+limbs:
+  - name: r1
+    base: B1
+    platform: b1
+    segments:
+      - {section: leg, material: steel, length: 0.8}
+      - {section: leg, material: steel, length: rest}
+    joints:
+      - {type: S, at: base}
+      - {type: P, at: 1, axis: leg, actuated: true}
+      - {type: S, at: platform}
+  - name: r2
+    base: B2
+    platform: b2
+    segments: [{section: leg, material: steel, length: rest}]
+    joints:
+      - {type: U, name: R1R2, at: base, axis: [0, 0, 1], actuated: true, link_axis: normal}
+      - {type: P, at: base, axis: leg, actuated: true}
+      - {type: R, name: R3, at: platform, axis: [0, 1, 0]}
+  - name: r3
+    base: B3
+    platform: b3
+    segments:
+      - {section: leg, material: steel, length: 0.8}
+      - {section: leg, material: steel, length: rest}
+    joints:
+      - {type: S, at: base}
+      - {type: P, at: 1, axis: leg, actuated: true}
+      - {type: S, at: platform}
+poses:
+  - name: table1
+    x: 0
+    leg_lengths: {r1: 1.8, r3: 1.7, r2: 1.66}
+    guess: [0, 0.3, 1.6, 0, 0, 0]
+loads:
+  wrench: [-20, -30, -60, -0.3, -0.31, 0]
+mesh:
+  beam_elements_per_segment: 8
+analytic: {model: generic}
+paper:
+  - {name: X_o, quantity: "pose[1]", unit: m, analytic: 0, fea: -0.049, where: "Table 1, position of o (FE: node 19319)"}
+  - {name: Y_o, quantity: "pose[2]", unit: m, analytic: 0.3192, fea: 0.317, where: "Table 1, position of o"}
+  - {name: Z_o, quantity: "pose[3]", unit: m, analytic: 1.6540, fea: 1.71, where: "Table 1, position of o"}
+  - {name: do, quantity: "|dt|", unit: mm, analytic: 0.8934, fea: 0.9058, where: "Table 1, deformation of o"}
+  - {name: dX_o, quantity: "d[1]", unit: mm, analytic: -0.8550, fea: -0.8387, where: "Table 1"}
+  - {name: dY_o, quantity: "d[2]", unit: mm, analytic: -0.2547, fea: -0.3434, where: "Table 1"}
+  - {name: dZ_o, quantity: "d[3]", unit: mm, analytic: 0.0534, fea: 0.0258, where: "Table 1"}
+  - {name: K11_eq21, quantity: "K[1,1]", unit: 1e8, analytic: 0.0923, where: "eq 21 (read as x1e8 SI)"}
+  - {name: K22_eq21, quantity: "K[2,2]", unit: 1e8, analytic: 0.2417, where: "eq 21 (read as x1e8 SI)"}
+  - {name: K23_eq21, quantity: "K[2,3]", unit: 1e8, analytic: 0.7799, where: "eq 21 (read as x1e8 SI)"}
+  - {name: K33_eq21, quantity: "K[3,3]", unit: 1e8, analytic: 4.2941, where: "eq 21 (read as x1e8 SI)"}
+  - {name: K44_eq21, quantity: "K[4,4]", unit: 1e8, analytic: 0.2721, where: "eq 21 (read as x1e8 SI)"}
+  - {name: K55_eq21, quantity: "K[5,5]", unit: 1e8, analytic: 0.2338, where: "eq 21 (read as x1e8 SI)"}
+  - {name: K66_eq21, quantity: "K[6,6]", unit: 1e8, analytic: 0.0084, where: "eq 21 (read as x1e8 SI)"}
+checks:
+  - name: pose_Y_o_vs_table1_theoretical
+    model: analytic
+    quantity: "pose[2]"
+    reference: {paper: Y_o.analytic}
+    tolerance: 0.02
+    why: "the forward kinematics depends only on the unambiguous L, l and leg lengths; 2% is the issue's bound where inputs are unambiguous and covers the 4-digit printing"
+  - name: pose_Z_o_vs_table1_theoretical
+    model: analytic
+    quantity: "pose[3]"
+    reference: {paper: Z_o.analytic}
+    tolerance: 0.02
+    why: "as for Y_o"
+  - name: analytic_K33_vs_eq21
+    model: analytic
+    quantity: "K[3,3]"
+    reference: {paper: K33_eq21.analytic}
+    tolerance: 0.005
+    why: "K33 is the axial stiffness of the three legs projected on z, fixed by E, D and the pose; 0.5% covers the 4-digit printing and EI = 26502 vs pi D^4/64 E = 26515"
+  - name: analytic_K22_vs_eq21
+    model: analytic
+    quantity: "K[2,2]"
+    reference: {paper: K22_eq21.analytic}
+    tolerance: 0.01
+    why: "K22 mixes actuation and the RRPR constraint rows; 1% covers the printing (0.2417 has 4 significant digits) and the EI rounding"
+  - name: beam_equals_analytic_deflection_norm
+    model: beam
+    quantity: "|dt|"
+    reference: {model: analytic}
+    tolerance: 0.02
+    why: "the generic screw model omits only Timoshenko shear of the legs (slenderness ~40, shear share below 1%); 2% bounds it"
