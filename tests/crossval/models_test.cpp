@@ -111,3 +111,22 @@ TEST(Models, StewartBeamSuppressesSixIdleSpinsAndMatchesAxialLegModel) {
   }
   EXPECT_LT(rel(r.models.at("analytic").K, K), 1e-12);
 }
+
+TEST(Models, RedundantZhang2Rpu2SprIsStifferThan2RpuSprInEveryDirection) {
+  // Zhang 2018 Fig. 8: adding the second SPR chain can only add stiffness. In the Loewner order,
+  // K(2RPU-2SPR) − K(2RPU-SPR) must be positive semi-definite, for the beam FE model as well.
+  RunOptions o;
+  o.attribution = false;
+  o.models = {"analytic", "beam"};
+  const Case red = load_case(kCases + "zhang2018_2rpu2spr_home.yaml");
+  const Case non = load_case(kCases + "zhang2018_2rpu_spr_home.yaml");
+  const CaseRun rr = run_case(red, o), rn = run_case(non, o);
+  for (const char* m : {"analytic", "beam"}) {
+    const Mat6 D = rr.models.at(m).K - rn.models.at(m).K;
+    Eigen::SelfAdjointEigenSolver<Mat6> es(0.5 * (D + D.transpose()));
+    // Round-off floor: 1e-9 of the largest stiffness entry.
+    EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9 * rr.models.at(m).K.cwiseAbs().maxCoeff()) << m;
+    // The SPR chain's actuation line adds real stiffness: K33 rises by one leg, 4/3.
+    EXPECT_NEAR(rr.models.at(m).K(2, 2) / rn.models.at(m).K(2, 2), 4.0 / 3.0, 1e-9) << m;
+  }
+}
