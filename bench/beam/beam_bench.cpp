@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <string>
 
@@ -33,6 +34,11 @@ using Clock = std::chrono::steady_clock;
 namespace {
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+/// Process CPU seconds (all threads): reported beside wall time because a shared machine can
+/// starve the run; OpenBLAS worker threads that spin are counted too.
+double cpu_now() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
 struct Lattice {
@@ -119,6 +125,7 @@ int main(int argc, char** argv) {
                 m.beams.size() / t_assemble, t_reduce);
 
     CholmodSolver chol;
+    double cpu0 = cpu_now();
     t0 = Clock::now();
     chol.analyze(K);
     const double c_an = since(t0);
@@ -128,15 +135,17 @@ int main(int argc, char** argv) {
     t0 = Clock::now();
     const MatX X = chol.solve(F);
     const double c_so = since(t0);
+    const double c_cpu = cpu_now() - cpu0;
     const CholmodStats& st = chol.stats();
     std::printf(
         "CHOLMOD (%s, %s): analyze %.3f s, factorize %.3f s, solve(6 rhs) %.3f s, "
-        "total %.3f s; nnz(L) = %.3e, %.3e flop, %.2f GFLOP/s\n",
+        "total %.3f s (CPU %.3f s); nnz(L) = %.3e, %.3e flop, %.2f GFLOP/s\n",
         st.supernodal ? "supernodal" : "simplicial", st.ordering.c_str(), c_an, c_fa, c_so,
-        c_an + c_fa + c_so, st.nnz_L, st.flops, st.flops / c_fa * 1e-9);
+        c_an + c_fa + c_so, c_cpu, st.nnz_L, st.flops, st.flops / c_fa * 1e-9);
 
     if (eigen) {
       Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt;
+      cpu0 = cpu_now();
       t0 = Clock::now();
       ldlt.analyzePattern(K);
       const double e_an = since(t0);
@@ -147,15 +156,17 @@ int main(int argc, char** argv) {
       t0 = Clock::now();
       const MatX Y = ldlt.solve(F);
       const double e_so = since(t0);
+      const double e_cpu = cpu_now() - cpu0;
       const double e_total = e_an + e_fa + e_so, c_total = c_an + c_fa + c_so;
       std::printf(
           "Eigen SimplicialLDLT: analyze %.3f s, factorize %.3f s, solve(6 rhs) %.3f s, "
-          "total %.3f s\n",
-          e_an, e_fa, e_so, e_total);
+          "total %.3f s (CPU %.3f s)\n",
+          e_an, e_fa, e_so, e_total, e_cpu);
       std::printf(
-          "ratio Eigen / CHOLMOD: factorize %.1fx, analyze+factorize+solve %.1fx; "
-          "max |X_eigen - X_cholmod| / max |X| = %.2e\n",
-          e_fa / c_fa, e_total / c_total, (Y - X).cwiseAbs().maxCoeff() / X.cwiseAbs().maxCoeff());
+          "ratio Eigen / CHOLMOD: factorize %.1fx, analyze+factorize+solve %.1fx wall, %.1fx "
+          "CPU; max |X_eigen - X_cholmod| / max |X| = %.2e\n",
+          e_fa / c_fa, e_total / c_total, e_cpu / c_cpu,
+          (Y - X).cwiseAbs().maxCoeff() / X.cwiseAbs().maxCoeff());
     }
 
     // Pose sweep through the public pipeline.
