@@ -33,18 +33,23 @@ void add_element_triplets(const Provider& provider, std::vector<Triplet>& out) {
 
 /// Element provider for the Timoshenko beams of a model.
 struct BeamProvider {
-  const Model& model;
-  const DofMap& dofs;
+  const Model& model;  ///< the model whose beams are assembled
+  const DofMap& dofs;  ///< its dof numbering
+  /// Number of beams.
   int n_elements() const { return static_cast<int>(model.beams.size()); }
+  /// Full dofs (12) and base-frame stiffness (12×12, timoshenko_global_stiffness) of beam e.
   void element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const;
 };
 
 /// Element provider for the spring components of the connectors of a model (connectors without
 /// springs give an empty element).
 struct ConnectorSpringProvider {
-  const Model& model;
-  const DofMap& dofs;
+  const Model& model;  ///< the model whose connector springs are assembled
+  const DofMap& dofs;  ///< its dof numbering
+  /// Number of connectors.
   int n_elements() const { return static_cast<int>(model.connectors.size()); }
+  /// Full dofs (12) and 12×12 spring stiffness (connector_spring_stiffness) of connector e;
+  /// empty if it has no spring component.
   void element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const;
 };
 

@@ -29,9 +29,13 @@ struct CholmodStats {
 /// Owns a CHOLMOD workspace and one factor. Movable, not copyable.
 class CholmodSolver {
  public:
+  /// Starts a CHOLMOD workspace (64-bit indices, supernodal, printing off).
   CholmodSolver();
+  /// Frees the factor and the workspace.
   ~CholmodSolver();
+  /// Moves the workspace; the moved-from solver may only be destroyed or assigned to.
   CholmodSolver(CholmodSolver&&) noexcept;
+  /// Moves the workspace; the moved-from solver may only be destroyed or assigned to.
   CholmodSolver& operator=(CholmodSolver&&) noexcept;
   CholmodSolver(const CholmodSolver&) = delete;
   CholmodSolver& operator=(const CholmodSolver&) = delete;

@@ -93,7 +93,7 @@ inline int n_solid_nodes(SolidType t) {
 
 /// A solid element (3-DOF nodes). Implementation belongs to the solid part (fem/element/tet*.hpp).
 struct SolidElement {
-  SolidType type = SolidType::Tet10;
+  SolidType type = SolidType::Tet10;  ///< element type
   std::array<int, 10> nodes{};  ///< first n_solid_nodes(type) used; VTK = CalculiX C3D10 order
   int material = -1;            ///< index into Model::materials
   int body = -1;                ///< optional user label of the body (link); −1 = none
@@ -101,12 +101,15 @@ struct SolidElement {
 
 /// How one relative component of a connector behaves.
 struct JointComponent {
+  /// Behaviour of the component.
   enum class Kind { Rigid, Free, Spring };
-  Kind kind = Kind::Rigid;
+  Kind kind = Kind::Rigid;  ///< rigid (eliminated), free, or finite stiffness
   /// Spring stiffness [N/m] for translations, [N·m/rad] for rotations (Kind::Spring only).
   double stiffness = 0;
 
+  /// A rigid component (enforced by elimination).
   static JointComponent rigid() { return {Kind::Rigid, 0}; }
+  /// A free component (transmits nothing).
   static JointComponent free() { return {Kind::Free, 0}; }
   /// Finite stiffness k > 0 [N/m or N·m/rad].
   static JointComponent spring(double k) { return {Kind::Spring, k}; }
@@ -134,10 +137,10 @@ const char* to_string(JointType t);
 /// and behaves as components[i] says (rigid: Δ_i = 0 by elimination; free: nothing; spring:
 /// energy ½ k Δ_i²).
 struct Connector {
-  std::string name;  ///< joint name, used in every message about it
-  JointType type = JointType::General;
-  int node_a = -1;
-  int node_b = -1;
+  std::string name;                            ///< joint name, used in every message about it
+  JointType type = JointType::General;         ///< named type (informative)
+  int node_a = -1;                             ///< first node (6-DOF)
+  int node_b = -1;                             ///< second node (6-DOF), coincident with node_a
   Mat3 R_base_joint = Mat3::Identity();        ///< columns = joint axes in base coordinates
   std::array<JointComponent, 6> components{};  ///< [tx ty tz rx ry rz] in the joint frame
 
@@ -172,7 +175,7 @@ struct Connector {
 /// u_s = u_r + θ_r × (x_s − x_r), and θ_s = θ_r for 6-DOF nodes. Also models rigid bodies
 /// (ground, rigid platform): a reference node plus rigid offsets to its joint points.
 struct RigidCoupling {
-  std::string name;
+  std::string name;         ///< used in messages
   int reference_node = -1;  ///< 6-DOF master node
   std::vector<int> nodes;   ///< slave nodes (3- or 6-DOF)
 };
@@ -180,7 +183,7 @@ struct RigidCoupling {
 /// Distributing coupling (RBE3): the reference node follows the weighted mean motion of the
 /// nodes without stiffening them. Its implementation belongs to the solid part.
 struct DistributingCoupling {
-  std::string name;
+  std::string name;             ///< used in messages
   int reference_node = -1;      ///< 6-DOF node (a slave of the face nodes)
   std::vector<int> nodes;       ///< face nodes
   std::vector<double> weights;  ///< one per node (e.g. tributary area); empty = equal
@@ -188,23 +191,23 @@ struct DistributingCoupling {
 
 /// A support (ground): the listed dofs of `node` are held at zero.
 struct Support {
-  std::string name;
-  int node = -1;
+  std::string name;                                               ///< used in messages
+  int node = -1;                                                  ///< supported node
   std::array<bool, 6> fixed{true, true, true, true, true, true};  ///< [ux uy uz θx θy θz]
 };
 
 /// The whole FE model. Build it with the add_* helpers (or fill the vectors), then pass it as
 /// const to the compute_* functions.
 struct Model {
-  std::vector<Node> nodes;
-  std::vector<Material> materials;
-  std::vector<Section> sections;
-  std::vector<BeamElement> beams;
-  std::vector<SolidElement> solids;
-  std::vector<Connector> connectors;
-  std::vector<RigidCoupling> rigid_couplings;
-  std::vector<DistributingCoupling> distributing_couplings;
-  std::vector<Support> supports;
+  std::vector<Node> nodes;                                   ///< indexed by node id
+  std::vector<Material> materials;                           ///< referenced by index
+  std::vector<Section> sections;                             ///< referenced by index
+  std::vector<BeamElement> beams;                            ///< Timoshenko beams
+  std::vector<SolidElement> solids;                          ///< tet4/tet10 (solid part)
+  std::vector<Connector> connectors;                         ///< joints
+  std::vector<RigidCoupling> rigid_couplings;                ///< RBE2
+  std::vector<DistributingCoupling> distributing_couplings;  ///< RBE3 (solid part)
+  std::vector<Support> supports;                             ///< ground supports
 
   /// Adds a node at x [m] with n_dofs (6 or 3) dofs; returns its index.
   int add_node(const Vec3& x, int n_dofs = 6);
