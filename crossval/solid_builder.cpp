@@ -1,0 +1,182 @@
+#include "crossval/solid_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "core/errors.hpp"
+#include "crossval/beam_builder.hpp"
+#include "fem/solid_assembly.hpp"
+#if STIFFX_HAVE_MESHES
+#include "meshes/shapes.hpp"
+#endif
+
+namespace stiffx::crossval {
+namespace {
+#if STIFFX_HAVE_MESHES
+
+// Characteristic transverse size of a section [m]: the mesh size is a fraction of it.
+double section_size(const SectionSpec& s) {
+  switch (s.shape) {
+    case SectionSpec::Shape::circle:
+    case SectionSpec::Shape::tube:
+      return s.d;
+    case SectionSpec::Shape::rectangle:
+      return std::min(s.b, s.h);
+    case SectionSpec::Shape::general:
+      break;
+  }
+  return 0;
+}
+
+double level_factor(const Case& c, const SolidOptions& opt) {
+  if (opt.size_factor > 0) return opt.size_factor;
+  const auto it = c.mesh.solid_size.find(opt.level);
+  if (it != c.mesh.solid_size.end()) return it->second;
+  if (opt.level == "quick") return 0.5;
+  if (opt.level == "fine") return 0.2;
+  STIFFX_CHECK(opt.level == "default", InputError,
+               "solid mesh level '" << opt.level << "': expected quick, default or fine");
+  return 0.3;
+}
+
+// Meshes a segment of section `s` and length L in its local frame (axis +z from 0 to L; local x =
+// section y, local y = section z).
+meshes::SolidMesh mesh_segment(const SectionSpec& s, double L, double h) {
+  meshes::MeshOptions mo;
+  mo.size = h;
+  mo.order = 2;  // tet10 with curved midside nodes on the CAD surfaces
+  switch (s.shape) {
+    case SectionSpec::Shape::circle:
+      return meshes::mesh_rod(L, s.d, mo);
+    case SectionSpec::Shape::tube:
+      return meshes::mesh_tube(L, s.d, s.d_in, mo);
+    case SectionSpec::Shape::rectangle:
+      return meshes::mesh_bar(L, s.b, s.h, mo);
+    case SectionSpec::Shape::general:
+      break;
+  }
+  throw InputError("section '" + s.name +
+                   "' is 'general' (A, I, J only): the solid model needs a shape to mesh");
+}
+
+void tie_face(fem::Model& m, const std::vector<int>& nodes, int ref, FaceCoupling kind,
+              const std::string& name) {
+  if (kind == FaceCoupling::rigid) {
+    fem::RigidCoupling rc;
+    rc.name = name;
+    rc.reference_node = ref;
+    rc.nodes = nodes;
+    m.add_rigid_coupling(rc);
+  } else {
+    fem::DistributingCoupling dc;
+    dc.name = name;
+    dc.reference_node = ref;
+    dc.nodes = nodes;
+    m.distributing_couplings.push_back(dc);
+  }
+}
+
+#endif
+}  // namespace
+
+SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOptions& opt) {
+#if !STIFFX_HAVE_MESHES
+  (void)c;
+  (void)pl;
+  (void)opt;
+  throw Error("solid model: stiffx was built without gmsh (meshes/ module absent)");
+#else
+  // The beam model with one element per segment carries the exact joint, ground and platform
+  // topology; its beams are then swapped for meshed solids between the same end nodes.
+  BeamOptions bo;
+  bo.elements_per_segment = 1;
+  bo.joint_springs = opt.joint_springs;
+  BeamModel bm = build_beam_model(c, pl, bo);
+  SolidModel sm;
+  sm.reference_node = bm.reference_node;
+  sm.connector_joints = bm.connector_joints;
+  sm.size_factor = level_factor(c, opt);
+  sm.h_min = 1e300;
+  fem::Model& m = bm.model;
+  const std::vector<fem::BeamElement> beams = m.beams;
+  m.beams.clear();
+
+  std::map<std::tuple<std::string, long long>, meshes::SolidMesh> cache;
+  std::size_t bi = 0;
+  for (std::size_t li = 0; li < pl.limbs.size(); ++li) {
+    const PlacedLimb& l = pl.limbs[li];
+    for (std::size_t s = 0; s < l.segments.size(); ++s, ++bi) {
+      STIFFX_CHECK(bi < beams.size(), Error, "solid builder: beam/segment bookkeeping mismatch");
+      const PlacedSegment& seg = l.segments[s];
+      const fem::BeamElement& be = beams[bi];
+      const SectionSpec& sec = c.sections.at(seg.spec->section);
+      const double d = section_size(sec);
+      const double h = sm.size_factor * d;
+      const double L = (seg.end - seg.start).norm();
+      // Key by section and length in nanometres: identical legs reuse one mesh.
+      const auto key = std::make_tuple(sec.name.empty() ? seg.spec->section : sec.name,
+                                       static_cast<long long>(std::llround(L * 1e9)));
+      auto it = cache.find(key);
+      if (it == cache.end()) it = cache.emplace(key, mesh_segment(sec, L, h)).first;
+      const meshes::SolidMesh& mesh = it->second;
+      sm.h_min = std::min(sm.h_min, h);
+      sm.h_max = std::max(sm.h_max, h);
+      sm.n_straightened_elements += mesh.n_straightened_elements;
+
+      // Local frame (x, y, z) = (section y, section z, segment axis): right-handed because the
+      // section frame (axis, y, z) is.
+      const Vec3 ez = (seg.end - seg.start) / L;
+      Vec3 ex = l.section_frame.col(1) - l.section_frame.col(1).dot(ez) * ez;
+      ex.normalize();
+      Mat3 R;
+      R.col(0) = ex;
+      R.col(1) = ez.cross(ex);
+      R.col(2) = ez;
+      std::vector<Vec3> x(mesh.nodes.size());
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] = seg.start + R * mesh.nodes[i];
+
+      int mat = -1;
+      for (std::size_t k = 0; k < m.materials.size(); ++k)
+        if (m.materials[k].name == seg.spec->material) mat = static_cast<int>(k);
+      STIFFX_CHECK(mat >= 0, Error, "solid builder: material '" << seg.spec->material << "'");
+      const int first = fem::add_solid_mesh(m, x, mesh.tets_vtk_order(), fem::SolidType::Tet10, mat,
+                                            static_cast<int>(li));
+      sm.n_elements += static_cast<int>(mesh.tets.size());
+      sm.n_nodes += static_cast<int>(mesh.nodes.size());
+      sm.solid_limb.insert(sm.solid_limb.end(), mesh.tets.size(), static_cast<int>(li));
+
+      auto face_nodes = [&](const char* name) {
+        std::vector<int> v;
+        for (int n : mesh.face(name).nodes) v.push_back(first + n);
+        return v;
+      };
+      const std::string base = l.spec->name + ".segment" + std::to_string(s);
+      tie_face(m, face_nodes("end_a"), be.node_a, opt.coupling, base + ".end_a");
+      tie_face(m, face_nodes("end_b"), be.node_b, opt.coupling, base + ".end_b");
+    }
+  }
+  STIFFX_CHECK(bi == beams.size(), Error, "solid builder: beam/segment bookkeeping mismatch");
+  sm.model = std::move(m);
+  return sm;
+#endif
+}
+
+SolidResult solve_solid(const SolidModel& sm, fem::PlatformStiffnessData& data, bool twist_path) {
+  fem::PlatformStiffnessOptions o;
+  o.twist_path = twist_path;
+  fem::compute_platform_stiffness(sm.model, sm.reference_node, o, data);
+  SolidResult r;
+  r.K = data.K;
+  r.C = data.C;
+  r.n_dofs = data.n_full_dofs;
+  r.n_reduced_dofs = data.n_reduced_dofs;
+  r.seconds = data.seconds.total;
+  r.twist_path_deviation = data.twist_path_deviation;
+  r.displacements = data.displacements;
+  for (const auto& idle : data.mechanisms.idle) r.idle_modes.push_back(idle.description);
+  return r;
+}
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,71 @@
+#pragma once
+/// \file
+/// The solid FE model built from a placed case: the beam model's geometry, joints, rigid platform
+/// and ground, with every link segment replaced by a gmsh tet10 mesh of its section (curved
+/// midside nodes) whose two end faces are tied to the segment's end nodes by RBE2 (or RBE3)
+/// couplings. Built from the same placement as the analytic and beam models.
+#include <string>
+#include <vector>
+
+#include "crossval/pose.hpp"
+#include "fem/model.hpp"
+#include "fem/platform_stiffness.hpp"
+
+namespace stiffx::crossval {
+
+/// How a link's end face is tied to its end node (the node the joint connectors attach to).
+enum class FaceCoupling {
+  rigid,         ///< RBE2: the face moves as a rigid body (stiffens the face's Poisson motion)
+  distributing,  ///< RBE3: the node follows the face's weighted mean motion (adds no stiffness)
+};
+
+/// Settings of the solid model.
+struct SolidOptions {
+  /// Mesh level: "quick", "default" or "fine". The element size is h = factor · d with d the
+  /// section's outer diameter (rectangle: its smaller side) and factor from the case's
+  /// mesh.solid_size[level] when given, else 0.5 / 0.3 / 0.2.
+  std::string level = "default";
+  /// If > 0, overrides the level: h = size_factor · d [-].
+  double size_factor = 0;
+  FaceCoupling coupling = FaceCoupling::rigid;  ///< end-face ties
+  bool joint_springs = true;                    ///< finite joint stiffnesses (as BeamOptions)
+};
+
+/// The solid FE model and the bookkeeping needed to report on it.
+struct SolidModel {
+  fem::Model model;
+  int reference_node = -1;  ///< the rigid platform's 6-DOF reference node
+  /// Per connector: the placed joint it comes from (for glyphs and messages).
+  std::vector<const PlacedJoint*> connector_joints;
+  std::vector<int> solid_limb;  ///< per solid element: limb index
+  int n_elements = 0;           ///< tet10 elements
+  int n_nodes = 0;              ///< solid (3-DOF) nodes
+  double size_factor = 0;       ///< h / d used [-]
+  double h_min = 0, h_max = 0;  ///< smallest / largest target element size over the segments [m]
+  int n_straightened_elements = 0;  ///< curved tets gmsh left invalid, made straight-edged
+};
+
+/// Builds the solid model (see the file comment). Segments of equal section and length share one
+/// mesh (meshed once in the local frame, then placed).
+/// \throws InputError for a "general" section (no shape to mesh) or a gmsh failure.
+SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOptions& opt = {});
+
+/// Result of the solid model at one pose (fields as BeamResult).
+struct SolidResult {
+  Mat6 K = Mat6::Zero();                ///< base frame, about the reference point
+  Mat6 C = Mat6::Zero();                ///< K⁻¹
+  int n_dofs = 0;                       ///< full dofs
+  int n_reduced_dofs = 0;               ///< after elimination of rigid components
+  double seconds = 0;                   ///< wall time of the solve
+  std::vector<std::string> idle_modes;  ///< suppressed idle modes, described
+  double twist_path_deviation = 0;      ///< K by unit twists vs K = C⁻¹ (0 if not computed)
+  MatX displacements;                   ///< n_full × 6, unit-wrench load cases
+};
+
+/// Solves the solid model for its 6×6 platform stiffness.
+/// \param twist_path also compute K by the unit-twist path (see SolidOptions::twist_path)
+/// \throws SingularStiffness naming the joints when the case is a mechanism.
+SolidResult solve_solid(const SolidModel& sm, fem::PlatformStiffnessData& data,
+                        bool twist_path = false);
+
+}  // namespace stiffx::crossval
