@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "crossval/solid_builder.hpp"
 
 namespace stiffx::crossval {
 namespace {
@@ -223,8 +224,29 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
   }
   if (wants(opt, "solid")) {
     auto& m = run.models["solid"];
-    m.status =
-        "solid model builder not available in this version (meshes/ + RBE couplings pending)";
+    try {
+      progress(opt, "solid FE model");
+      const double t = now();
+      SolidOptions so;
+      so.level = opt.mesh_level;
+      const SolidModel sm = build_solid_model(c, pl, so);
+      fem::PlatformStiffnessData data;
+      const SolidResult sr = solve_solid(sm, data);
+      m.available = true;
+      m.status = "ok";
+      m.K = sr.K;
+      m.C = sr.C;
+      m.n_dofs = sr.n_dofs;
+      m.seconds = now() - t;
+      std::ostringstream mesh;
+      mesh << sm.n_elements << " tet10 elements, " << sm.n_nodes << " nodes, h = " << sm.h_max
+           << " m (" << sm.size_factor << " d), RBE2 end faces, "
+           << sm.model.connectors.size() << " connectors";
+      m.mesh = mesh.str();
+      for (const auto& s : sr.idle_modes) m.notes.push_back("idle mode suppressed: " + s);
+    } catch (const Error& e) {
+      m.status = std::string("solid model not built: ") + e.what();
+    }
   }
 
   // Checks.
