@@ -240,8 +240,8 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
       m.seconds = now() - t;
       std::ostringstream mesh;
       mesh << sm.n_elements << " tet10 elements, " << sm.n_nodes << " nodes, h = " << sm.h_max
-           << " m (" << sm.size_factor << " d), RBE2 end faces, "
-           << sm.model.connectors.size() << " connectors";
+           << " m (" << sm.size_factor << " d), RBE2 end faces, " << sm.model.connectors.size()
+           << " connectors";
       m.mesh = mesh.str();
       for (const auto& s : sr.idle_modes) m.notes.push_back("idle mode suppressed: " + s);
     } catch (const Error& e) {
