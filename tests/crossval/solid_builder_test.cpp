@@ -122,3 +122,25 @@ TEST(SolidBuilder, ZhangHomeSolidStiffnessConvergesUnderMeshRefinement) {
   // The bending-involved K66 moves toward the beam value with refinement (coarse tets are stiff).
   EXPECT_LT(std::abs(f.result.K(5, 5) / Kb(5, 5) - 1), std::abs(q.result.K(5, 5) / Kb(5, 5) - 1));
 }
+
+TEST(SolidBuilder, ZhangHomeDistributingEndFacesAreSofterThanRigidOnes) {
+  if (std::getenv("STIFFX_SKIP_HEAVY")) GTEST_SKIP() << "heavy: two 35k-dof solid solves";
+  // RBE3 ties add no stiffness to the faces (the Poisson contraction stays free), RBE2 ties
+  // restrain it: on the same mesh every K_ii must be lower with RBE3, and still within the 1%
+  // (axial) / 2% (K66) band of the beam model justified above. This needs the RBE3 weights to be
+  // the consistent loads of a uniform end stress: with equal nodal weights the nodal point forces
+  // add a local, mesh-dependent compliance (measured 1.1% on K11..K55 at h = d/2).
+  SolidOptions o;
+  o.size_factor = kQuick;
+  o.coupling = FaceCoupling::distributing;
+  const SolidModel sm = build_solid_model(zhang().c, zhang().pl, o);
+  EXPECT_EQ(sm.model.distributing_couplings.size(), 8u);
+  fem::PlatformStiffnessData d;
+  const Mat6 K3 = solve_solid(sm, d).K;
+  const Mat6& K2 = solid_at(kQuick).result.K;
+  const Mat6& Kb = zhang().K_beam;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_LT(K3(i, i), K2(i, i)) << "K" << i + 1 << i + 1;
+    EXPECT_NEAR(K3(i, i) / Kb(i, i), 1.0, i < 5 ? 0.01 : 0.02) << "K" << i + 1 << i + 1;
+  }
+}
