@@ -16,6 +16,7 @@ notes:
   - "Legs are uniform rods: piston and cylinder have the same D = 0.04 m, A = 0.0013 m2 (as printed; pi D^2/4 = 0.001257) and EI = 26502 N*m2 (I = 1.256e-7 m4 = pi D^4/64), so the split into a 0.8 m cylinder and the piston rod (rest) does not change the stiffness; the circle section (A = 1.2566e-3 m2) is used, not the printed A = 0.0013: with the printed A every entry of K comes out 3.5% (= 0.0013/1.2566e-3) above eq 21, with the circle it matches."
   - "Actuators (three P and the R1 motor) are taken rigid: the paper's deformations come from the legs' elasticity only."
   - "alpha = 0 is imposed as X_o = 0, equivalent for c_beta != 0 and e + Z_o s_beta != 0 (eq 3)."
+  - "Disagreement reported, not hidden: with K equal to eq 21 (within 0.05-3%), the Section 5 force gives dX_o = -1.29 mm against Table 1's -0.855 mm (theoretical) and -0.839 mm (FE); dY_o and dZ_o agree within 5%. The torque reading cannot explain it: any reading of the printed components changes dX_o by < 0.02 mm, and matching Table 1 would need T = (-2.3, -17.4, -7.2) N*m."
   - "Eq 21 prints K without units; it is read as x1e8 in SI (N/m, N/rad, N*m/rad): K33 = 4.2941e8 N/m is 3 legs of EA/l ~ 1.5e8 N/m."
 units: {length: m, force: N, angle: rad, modulus: Pa}
 materials:

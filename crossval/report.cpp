@@ -244,23 +244,31 @@ Table eigenscrew_table(const CaseRun& run, const std::string& model) {
 
 Table attribution_table(const CaseRun& run) {
   Table t;
-  t.head = {"source switched off",    "dof",           "beam K_ii (all on)",
-            "beam K_ii (source off)", "analytic K_ii", "share of the beam−analytic gap"};
+  t.head = {"source switched off", "in the analytic model",         "dof",
+            "beam K_ii (all on)",  "beam K_ii (source off)",        "effect of the source",
+            "analytic K_ii",       "share of the beam−analytic gap"};
   if (!run.models.at("beam").available || !run.models.at("analytic").available) return t;
   const Mat6& Kb = run.models.at("beam").K;
   const Mat6& Ka = run.models.at("analytic").K;
+  const bool analytic_shear =
+      run.c->analytic.params.count("shear") && run.c->analytic.params.at("shear") != 0;
   for (const auto& row : run.attribution) {
     if (!row.applicable) {
-      t.rows.push_back({row.source, "—", "—", "—", "—", "n/a: " + row.note});
+      t.rows.push_back({row.source, "—", "—", "—", "—", "—", "—", "n/a: " + row.note});
       continue;
     }
+    // A source both models carry cannot explain their gap; only its effect is shown.
+    const bool in_analytic = row.source == "link shear" ? analytic_shear : true;
     for (int i = 0; i < 6; ++i) {
       const double gap = Kb(i, i) - Ka(i, i);
       const double expl = Kb(i, i) - row.K(i, i);
-      std::string share = "gap < 1e-9 relative";
-      if (std::abs(gap) > 1e-9 * std::abs(Ka(i, i))) share = pct(expl / gap);
-      t.rows.push_back(
-          {row.source, kDof[i], fmt(Kb(i, i)), fmt(row.K(i, i)), fmt(Ka(i, i)), share});
+      std::string share = "— (modelled by both)";
+      if (!in_analytic) {
+        share = "gap < 1e-9 relative";
+        if (std::abs(gap) > 1e-9 * std::abs(Ka(i, i))) share = pct(expl / gap);
+      }
+      t.rows.push_back({row.source, in_analytic ? "yes" : "no", kDof[i], fmt(Kb(i, i)),
+                        fmt(row.K(i, i)), signed_pct(Kb(i, i), row.K(i, i)), fmt(Ka(i, i)), share});
     }
   }
   return t;
@@ -485,7 +493,8 @@ std::string report_markdown(const CaseRun& run) {
   os << "## Solid mesh convergence\n\n"
      << run.models.at("solid").status << ". No convergence study is reported.\n\n";
   os << "## Attribution of the analytic-vs-FE gap\n\nThe beam model is re-solved with one "
-        "compliance source switched off at a time; the share is (K_ii,all − K_ii,off) / "
+        "compliance source switched off at a time. Effect = K_ii,all / K_ii,off − 1; for a "
+        "source the analytic model lacks, its share of the gap is (K_ii,all − K_ii,off) / "
         "(K_ii,beam − K_ii,analytic).\n\n"
      << attribution_table(run).md() << "\n";
   os << "## Checks\n\n" << checks_table(run).md() << "\n";
