@@ -8,6 +8,13 @@ function(stiffx_target_defaults target)
 endfunction()
 
 if(STIFFX_SANITIZE)
+  # Under ASan Eigen stops trusting glibc's 16-byte malloc alignment and switches to its handmade
+  # aligned allocator. libgmsh (built without ASan) instantiates the same inline Eigen allocation
+  # templates, and the dynamic linker binds some of its calls to ours: memory allocated one way
+  # is freed the other ("attempting free on address which was not malloc()-ed" in
+  # fullMatrix::luSolve). Keeping Eigen's normal glibc path makes both sides agree; Eigen's own
+  # debug assert still checks the alignment of every allocation.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -187,11 +187,8 @@ SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOpti
 SolidResult solve_solid(const SolidModel& sm, fem::PlatformStiffnessData& data, bool twist_path) {
   fem::PlatformStiffnessOptions o;
   o.twist_path = twist_path;
-  // Cholesky's backward error is ~eps·cond. A tet10 model with h = d/2 … d/5 elements, rigid
-  // end-face ties and joint springs reaches cond ~1e9–1e10 (measured: the Song 2020 solid gives a
-  // residual of 1.01e-8 at the quick level, the beam-oriented default being 1e-8), so 1e-6 is
-  // the solid's threshold: still six orders below any effect on K at the reported 4 digits.
-  o.residual_tolerance = 1e-6;
+  // The default residual bound (1e-8) holds: tet10 + rigid end-face ties reach cond ~1e10, and
+  // compute_platform_stiffness restores the residual by iterative refinement instead.
   fem::compute_platform_stiffness(sm.model, sm.reference_node, o, data);
   SolidResult r;
   r.K = data.K;

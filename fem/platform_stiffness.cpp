@@ -65,15 +65,30 @@ MatX solve_full(const SparseMatrix& K, const MatX& F_full, const PlatformStiffne
                 PlatformStiffnessData& data) {
   const auto t0 = Clock::now();
   const MatX F = data.reduction.T.transpose() * F_full;
-  const MatX Q = data.solver.solve(F);
+  MatX Q = data.solver.solve(F);
+  data.refinement_steps = 0;
+  const auto residual_of = [&](const MatX& Qc, MatX& R) {
+    R = F - K * Qc;
+    double r = 0;
+    for (int j = 0; j < F.cols(); ++j) {
+      const double fn = F.col(j).norm();
+      if (fn > 0) r = std::max(r, R.col(j).norm() / fn);
+    }
+    return r;
+  };
+  MatX R;
+  double res = residual_of(Q, R);
+  // Cholesky is backward stable, but its residual relative to ‖f‖ grows with cond(K): tet10 links
+  // with rigid end-face ties reach cond ~1e10. Iterative refinement with the factor already in
+  // hand (one extra multi-RHS solve each) restores the residual instead of loosening the check.
+  for (int step = 0; step < options.max_refinement_steps && res > options.residual_tolerance;
+       ++step) {
+    Q += data.solver.solve(R);
+    res = residual_of(Q, R);
+    ++data.refinement_steps;
+  }
   data.seconds.solve = since(t0);
   data.solver_stats = data.solver.stats();
-  double res = 0;
-  const MatX R = K * Q - F;
-  for (int j = 0; j < F.cols(); ++j) {
-    const double fn = F.col(j).norm();
-    if (fn > 0) res = std::max(res, R.col(j).norm() / fn);
-  }
   data.residual = res;
   STIFFX_CHECK(std::isfinite(res) && res <= options.residual_tolerance, SolverError,
                "solve residual " << res << " exceeds " << options.residual_tolerance

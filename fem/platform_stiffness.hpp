@@ -23,6 +23,9 @@ struct PlatformStiffnessOptions {
   /// Relative residual ‖K q − f‖/‖f‖ above which the solve is rejected (SolverError). Cholesky
   /// on an SPD system gives ~1e-14·cond; 1e-8 leaves room for cond ~1e6 models.
   double residual_tolerance = 1e-8;
+  /// Iterative-refinement steps (one multi-RHS solve with the existing factor each) allowed
+  /// before a residual above residual_tolerance is rejected.
+  int max_refinement_steps = 3;
   /// Relative asymmetry of the 6×6 C above which it is rejected (SolverError).
   double symmetry_tolerance = 1e-8;
 };
@@ -49,6 +52,7 @@ struct PlatformStiffnessData {
   DofMap dofs;                      ///< full dof numbering of the model
   Reduction reduction;              ///< u_full = T q used for the solve
   double residual = 0;              ///< max relative residual of the 6 load cases
+  int refinement_steps = 0;         ///< iterative-refinement steps taken in the last solve
   double asymmetry_C = 0;           ///< relative_asymmetry(C) before symmetrization
   double twist_path_deviation = 0;  ///< max |K_twist − K| / max |K| (0 if not computed)
   MechanismReport mechanisms;       ///< zero-mode count and suppressed idle modes
