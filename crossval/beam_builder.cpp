@@ -98,9 +98,7 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
   return bm;
 }
 
-BeamResult solve_beam(const BeamModel& bm, fem::PlatformStiffnessData& data) {
-  fem::PlatformStiffnessOptions o;
-  fem::compute_platform_stiffness(bm.model, bm.reference_node, o, data);
+BeamResult fe_result_from(const fem::PlatformStiffnessData& data) {
   BeamResult r;
   r.K = data.K;
   r.C = data.C;
@@ -111,6 +109,12 @@ BeamResult solve_beam(const BeamModel& bm, fem::PlatformStiffnessData& data) {
   r.displacements = data.displacements;
   for (const auto& idle : data.mechanisms.idle) r.idle_modes.push_back(idle.description);
   return r;
+}
+
+BeamResult solve_beam(const BeamModel& bm, fem::PlatformStiffnessData& data) {
+  fem::PlatformStiffnessOptions o;
+  fem::compute_platform_stiffness(bm.model, bm.reference_node, o, data);
+  return fe_result_from(data);
 }
 
 }  // namespace stiffx::crossval

@@ -46,6 +46,9 @@ struct BeamResult {
   MatX displacements;                   ///< n_full × 6, unit-wrench load cases
 };
 
+/// The result fields every FE model reports, taken from a finished platform-stiffness solve.
+BeamResult fe_result_from(const fem::PlatformStiffnessData& data);
+
 /// Solves the beam model for its 6×6 platform stiffness.
 /// \throws SingularStiffness naming the joints when the case is a mechanism.
 BeamResult solve_beam(const BeamModel& bm, fem::PlatformStiffnessData& data);

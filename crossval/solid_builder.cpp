@@ -190,16 +190,7 @@ SolidResult solve_solid(const SolidModel& sm, fem::PlatformStiffnessData& data, 
   // The default residual bound (1e-8) holds: tet10 + rigid end-face ties reach cond ~1e10, and
   // compute_platform_stiffness restores the residual by iterative refinement instead.
   fem::compute_platform_stiffness(sm.model, sm.reference_node, o, data);
-  SolidResult r;
-  r.K = data.K;
-  r.C = data.C;
-  r.n_dofs = data.n_full_dofs;
-  r.n_reduced_dofs = data.n_reduced_dofs;
-  r.seconds = data.seconds.total;
-  r.twist_path_deviation = data.twist_path_deviation;
-  r.displacements = data.displacements;
-  for (const auto& idle : data.mechanisms.idle) r.idle_modes.push_back(idle.description);
-  return r;
+  return fe_result_from(data);
 }
 
 }  // namespace stiffx::crossval

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "crossval/beam_builder.hpp"
 #include "crossval/pose.hpp"
 #include "fem/model.hpp"
 #include "fem/platform_stiffness.hpp"
@@ -51,16 +52,7 @@ struct SolidModel {
 SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOptions& opt = {});
 
 /// Result of the solid model at one pose (fields as BeamResult).
-struct SolidResult {
-  Mat6 K = Mat6::Zero();                ///< base frame, about the reference point
-  Mat6 C = Mat6::Zero();                ///< K⁻¹
-  int n_dofs = 0;                       ///< full dofs
-  int n_reduced_dofs = 0;               ///< after elimination of rigid components
-  double seconds = 0;                   ///< wall time of the solve
-  std::vector<std::string> idle_modes;  ///< suppressed idle modes, described
-  double twist_path_deviation = 0;      ///< K by unit twists vs K = C⁻¹ (0 if not computed)
-  MatX displacements;                   ///< n_full × 6, unit-wrench load cases
-};
+using SolidResult = BeamResult;
 
 /// Solves the solid model for its 6×6 platform stiffness.
 /// \param twist_path also compute K by the unit-twist path (see SolidOptions::twist_path)
