@@ -67,12 +67,22 @@ MatX solve_full(const SparseMatrix& K, const MatX& F_full, const PlatformStiffne
   const MatX F = data.reduction.T.transpose() * F_full;
   MatX Q = data.solver.solve(F);
   data.refinement_steps = 0;
+  // Normwise backward error ‖K q − f‖∞ / (‖K‖∞ ‖q‖∞ + ‖f‖∞): what a backward-stable Cholesky
+  // bounds by a small multiple of machine epsilon whatever cond(K) is. The plain ‖K q − f‖/‖f‖
+  // grows with cond(K) and has a rounding floor (a tet10 + RBE3 model stalls at 2e-8).
+  double K_norm = 0;
+  for (Eigen::Index k = 0; k < K.outerSize(); ++k) {
+    double col = 0;
+    for (SparseMatrix::InnerIterator it(K, k); it; ++it) col += std::abs(it.value());
+    K_norm = std::max(K_norm, col);  // K is symmetric: max column sum = ‖K‖∞
+  }
   const auto residual_of = [&](const MatX& Qc, MatX& R) {
     R = F - K * Qc;
     double r = 0;
     for (int j = 0; j < F.cols(); ++j) {
-      const double fn = F.col(j).norm();
-      if (fn > 0) r = std::max(r, R.col(j).norm() / fn);
+      const double scale =
+          K_norm * Qc.col(j).lpNorm<Eigen::Infinity>() + F.col(j).lpNorm<Eigen::Infinity>();
+      if (scale > 0) r = std::max(r, R.col(j).lpNorm<Eigen::Infinity>() / scale);
     }
     return r;
   };

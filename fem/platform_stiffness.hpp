@@ -20,8 +20,9 @@ struct PlatformStiffnessOptions {
   bool twist_path = true;           ///< also compute K by the unit-twist path
   bool diagnose_mechanisms = true;  ///< run diagnose_mechanisms before the solve
   MechanismOptions mechanism;       ///< its options
-  /// Relative residual ‖K q − f‖/‖f‖ above which the solve is rejected (SolverError). Cholesky
-  /// on an SPD system gives ~1e-14·cond; 1e-8 leaves room for cond ~1e6 models.
+  /// Normwise backward error ‖K q − f‖∞ / (‖K‖∞‖q‖∞ + ‖f‖∞) above which the solve is rejected
+  /// (SolverError). Backward-stable Cholesky gives ~1e-16·n^½ independent of cond(K); 1e-8 only
+  /// trips on a real failure of the factor.
   double residual_tolerance = 1e-8;
   /// Iterative-refinement steps (one multi-RHS solve with the existing factor each) allowed
   /// before a residual above residual_tolerance is rejected.
@@ -51,7 +52,7 @@ struct PlatformStiffnessData {
   int n_reduced_dofs = 0;
   DofMap dofs;                      ///< full dof numbering of the model
   Reduction reduction;              ///< u_full = T q used for the solve
-  double residual = 0;              ///< max relative residual of the 6 load cases
+  double residual = 0;              ///< max normwise backward error of the 6 load cases
   int refinement_steps = 0;         ///< iterative-refinement steps taken in the last solve
   double asymmetry_C = 0;           ///< relative_asymmetry(C) before symmetrization
   double twist_path_deviation = 0;  ///< max |K_twist − K| / max |K| (0 if not computed)
