@@ -170,6 +170,24 @@ Table paper_table(const CaseRun& run) {
   return t;
 }
 
+/// Deflection C·w of every available model under the case load (base frame, about the reference
+/// point; m and rad).
+Table deflection_table(const CaseRun& run) {
+  Table t;
+  t.head = {"model",     "dx (m)",    "dy (m)",    "dz (m)",
+            "dθx (rad)", "dθy (rad)", "dθz (rad)", "|dt| (m)"};
+  for (auto m : kModels) {
+    const auto& mr = run.models.at(m);
+    if (!mr.available) continue;
+    const Twist d = mr.C * run.load;
+    std::vector<std::string> r{m};
+    for (int i = 0; i < 6; ++i) r.push_back(fmt(d[i]));
+    r.push_back(fmt(d.head<3>().norm()));
+    t.rows.push_back(r);
+  }
+  return t;
+}
+
 Table kii_table(const CaseRun& run) {
   Table t;
   t.head = {"dof", "unit"};
@@ -341,18 +359,7 @@ std::string deflection_text(const CaseRun& run) {
   os << "Applied wrench about the reference point (incl. platform gravity) [N, N·m]: [";
   for (int i = 0; i < 6; ++i) os << (i ? ", " : "") << fmt(run.load[i]);
   os << "]\n\n";
-  Table t;
-  t.head = {"model",     "dx (m)",    "dy (m)",    "dz (m)",
-            "dθx (rad)", "dθy (rad)", "dθz (rad)", "|dt| (m)"};
-  for (auto m : kModels) {
-    const auto& mr = run.models.at(m);
-    if (!mr.available) continue;
-    const Twist d = mr.C * run.load;
-    std::vector<std::string> r{m};
-    for (int i = 0; i < 6; ++i) r.push_back(fmt(d[i]));
-    r.push_back(fmt(d.head<3>().norm()));
-    t.rows.push_back(r);
-  }
+  const Table t = deflection_table(run);
   return os.str() + t.md();
 }
 
@@ -664,18 +671,7 @@ std::string report_html(const CaseRun& run) {
        << paper_table(run).html();
   os << "<h2>K_ii against 1/C_ii</h2>\n" << kii_svg(run) << kii_table(run).html();
   if (!run.load.isZero()) {
-    Table t;
-    t.head = {"model",     "dx (m)",    "dy (m)",    "dz (m)",
-              "dθx (rad)", "dθy (rad)", "dθz (rad)", "|dt| (m)"};
-    for (auto m : kModels) {
-      const auto& mr = run.models.at(m);
-      if (!mr.available) continue;
-      const Twist d = mr.C * run.load;
-      std::vector<std::string> r{m};
-      for (int i = 0; i < 6; ++i) r.push_back(fmt(d[i]));
-      r.push_back(fmt(d.head<3>().norm()));
-      t.rows.push_back(r);
-    }
+    const Table t = deflection_table(run);
     os << "<h2>Deflection under the case load</h2>\n" << t.html();
   }
   for (auto m : kModels) {
