@@ -52,33 +52,6 @@ SparseMatrix assemble_stiffness(const Model& model, const DofMap& dofs) {
   return K;
 }
 
-SparseMatrix reduce_triplets(std::vector<Triplet>&& trip, const Reduction& r) {
-  // Row access to T for the slave dofs.
-  const Eigen::SparseMatrix<double, Eigen::RowMajor> Tr = r.T;
-  std::vector<Triplet> extra;
-  std::size_t w = 0;
-  for (std::size_t k = 0; k < trip.size(); ++k) {
-    const Triplet t = trip[k];
-    STIFFX_ASSERT(t.row() < r.n_full && t.col() < r.n_full);
-    const int ri = r.reduced_of_full[t.row()], rj = r.reduced_of_full[t.col()];
-    if (ri >= 0 && rj >= 0) {
-      trip[w++] = Triplet(ri, rj, t.value());  // w <= k: in place
-      continue;
-    }
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator a(Tr, t.row()); a; ++a)
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator b(Tr, t.col()); b; ++b)
-        extra.emplace_back(static_cast<int>(a.col()), static_cast<int>(b.col()),
-                           a.value() * b.value() * t.value());
-  }
-  trip.resize(w);
-  trip.insert(trip.end(), extra.begin(), extra.end());
-  std::vector<Triplet>().swap(extra);
-  SparseMatrix K(r.n_reduced, r.n_reduced);
-  K.setFromTriplets(trip.begin(), trip.end());
-  std::vector<Triplet>().swap(trip);
-  return K;
-}
-
 VecX assemble_gravity_load(const Model& model, const DofMap& dofs, const Vec3& g) {
   VecX f = VecX::Zero(dofs.n_dofs);
   for (const BeamElement& b : model.beams) {

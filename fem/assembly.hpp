@@ -60,12 +60,6 @@ std::vector<Triplet> assemble_triplets(const Model& model, const DofMap& dofs);
 /// Full (unreduced) stiffness of the whole model, n_full × n_full, both triangles stored.
 SparseMatrix assemble_stiffness(const Model& model, const DofMap& dofs);
 
-/// Reduced stiffness Tᵀ K T (n_reduced × n_reduced, both triangles) built straight from the
-/// element triplets: each triplet (i, j, k) becomes Σ T(i,a) T(j,b) k at (a, b). Equal to
-/// reduce_matrix(r, assemble_stiffness(...)) but without the full matrix or sparse products;
-/// consumes `triplets` (relabelled in place where both dofs are independent).
-SparseMatrix reduce_triplets(std::vector<Triplet>&& triplets, const Reduction& r);
-
 /// Full consistent gravity load vector (base frame) [N, N·m] for acceleration g [m/s²]:
 /// beams (timoshenko_gravity_load) and solids (fem/solid_assembly.hpp).
 VecX assemble_gravity_load(const Model& model, const DofMap& dofs, const Vec3& g);

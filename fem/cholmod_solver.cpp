@@ -2,10 +2,16 @@
 
 #include <cholmod.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
 
 #include "core/errors.hpp"
+#include "fem/huge_pages.hpp"
+#include "fem/reduced_assembly.hpp"
 
 namespace stiffx::fem {
 
@@ -32,20 +38,91 @@ const char* ordering_name(int o) {
   }
   return "?";
 }
+
+/// FNV-1a of the pattern (order, column pointers, row indices): identifies the analyzed pattern
+/// without keeping a copy of it.
+std::uint64_t pattern_hash(const UpperMatrix& U) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](std::uint64_t x) {
+    h ^= x;
+    h *= 1099511628211ull;
+  };
+  mix(static_cast<std::uint64_t>(U.cols()));
+  const std::int64_t* cp = U.outerIndexPtr();
+  for (Eigen::Index j = 0; j <= U.cols(); ++j) mix(static_cast<std::uint64_t>(cp[j]));
+  const std::int64_t* ri = U.innerIndexPtr();
+  for (std::int64_t k = 0; k < U.nonZeros(); ++k) mix(static_cast<std::uint64_t>(ri[k]));
+  return h;
+}
+
+/// CHOLMOD's view of U (no copy; CHOLMOD only reads it).
+cholmod_sparse view_of(const UpperMatrix& U) {
+  STIFFX_CHECK(U.rows() == U.cols() && U.isCompressed(), SolverError,
+               "CHOLMOD: matrix is " << U.rows() << "x" << U.cols() << " or not compressed");
+  cholmod_sparse s;
+  std::memset(&s, 0, sizeof(s));
+  s.nrow = s.ncol = static_cast<size_t>(U.cols());
+  s.nzmax = static_cast<size_t>(U.nonZeros());
+  s.p = const_cast<std::int64_t*>(U.outerIndexPtr());
+  s.i = const_cast<std::int64_t*>(U.innerIndexPtr());
+  s.x = const_cast<double*>(U.valuePtr());
+  s.stype = 1;  // symmetric, upper triangle stored
+  s.itype = CHOLMOD_LONG;
+  s.xtype = CHOLMOD_REAL;
+  s.dtype = CHOLMOD_DOUBLE;
+  s.sorted = 1;
+  s.packed = 1;
+  return s;
+}
+static_assert(sizeof(SuiteSparse_long) == sizeof(std::int64_t), "CHOLMOD long is 64-bit");
+
+// CHOLMOD's allocations (above all the factor: 0.75 GB at 1.6e5 dofs, ~6 GB at 7e5) go through
+// SuiteSparse_config. On this VM a first-touch 4 kB page fault costs 6–30 µs, i.e. seconds per
+// factorization, so blocks of 8 MB and more are 2 MB-aligned and advised as transparent huge
+// pages (512× fewer faults). Everything is still freed by free().
+constexpr std::size_t kHugeBlock = std::size_t{8} << 20;
+void* thp_malloc(std::size_t n) {
+  if (n < kHugeBlock) return std::malloc(n);
+  void* p = nullptr;
+  if (posix_memalign(&p, std::size_t{2} << 20, n) != 0) return nullptr;
+  advise_huge_pages(static_cast<char*>(p), n);
+  return p;
+}
+void* thp_calloc(std::size_t count, std::size_t size) {
+  if (size != 0 && count > SIZE_MAX / size) return nullptr;
+  const std::size_t n = count * size;
+  if (n < kHugeBlock) return std::calloc(count, size);
+  void* p = thp_malloc(n);
+  if (p != nullptr) std::memset(p, 0, n);
+  return p;
+}
+void* thp_realloc(void* p, std::size_t n) {
+  void* q = std::realloc(p, n);
+  if (q != nullptr && n >= kHugeBlock) advise_huge_pages(static_cast<char*>(q), n);
+  return q;
+}
+void install_huge_page_allocator() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    SuiteSparse_config.malloc_func = thp_malloc;
+    SuiteSparse_config.calloc_func = thp_calloc;
+    SuiteSparse_config.realloc_func = thp_realloc;
+    SuiteSparse_config.free_func = std::free;
+  });
+}
 }  // namespace
 
 struct CholmodSolver::Impl {
   cholmod_common common;
   cholmod_factor* L = nullptr;
-  // Upper triangle of the analyzed pattern (CSC, 64-bit indices), kept to check reuse and to
-  // hand CHOLMOD the values without reallocating.
-  std::vector<SuiteSparse_long> col_ptr, row_idx;
-  std::vector<double> values;
   long n = -1;
+  long nnz = -1;
+  std::uint64_t hash = 0;
   bool factorized = false;
   CholmodStats stats;
 
   Impl() {
+    install_huge_page_allocator();
     cholmod_l_start(&common);
     common.print = 0;  // the library never prints; errors become exceptions
     common.error_handler = nullptr;
@@ -57,64 +134,105 @@ struct CholmodSolver::Impl {
     cholmod_l_finish(&common);
   }
 
-  /// Copies the upper triangle of A into (col_ptr, row_idx, values); returns true if the pattern
-  /// equals the stored one (only checked when `compare`).
-  bool load_upper(const SparseMatrix& A, bool compare) {
-    STIFFX_CHECK(A.rows() == A.cols(), SolverError,
-                 "CHOLMOD: matrix is " << A.rows() << "x" << A.cols() << ", not square");
-    const long m = A.cols();
-    std::vector<SuiteSparse_long> cp(m + 1, 0), ri;
-    std::vector<double> v;
-    ri.reserve(A.nonZeros() / 2 + m);
-    v.reserve(A.nonZeros() / 2 + m);
-    for (long j = 0; j < m; ++j) {
-      for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
-        if (it.row() > j) continue;
-        ri.push_back(it.row());
-        v.push_back(it.value());
-      }
-      cp[j + 1] = static_cast<SuiteSparse_long>(ri.size());
+  bool same_pattern(const UpperMatrix& U) const {
+    return L != nullptr && U.cols() == n && U.nonZeros() == nnz && pattern_hash(U) == hash;
+  }
+
+  /// METIS ordering of the group graph, expanded to dofs (groups in METIS order, dofs of a group
+  /// ascending).
+  std::vector<SuiteSparse_long> group_ordering(const UpperMatrix& U,
+                                               const std::vector<int>& group) {
+    const long m = U.cols();
+    STIFFX_CHECK(static_cast<long>(group.size()) == m, SolverError,
+                 "CHOLMOD: " << group.size() << " dof groups for a matrix of order " << m);
+    int n_groups = 0;
+    for (int g : group) {
+      STIFFX_CHECK(g >= 0, SolverError, "CHOLMOD: negative dof group");
+      n_groups = std::max(n_groups, g + 1);
     }
-    bool same = compare && m == n && cp == col_ptr && ri == row_idx;
-    col_ptr.swap(cp);
-    row_idx.swap(ri);
-    values.swap(v);
-    n = m;
-    return same;
+    // Dofs of each group.
+    std::vector<SuiteSparse_long> gp(n_groups + 1, 0), gd(m);
+    for (int g : group) ++gp[g + 1];
+    for (int g = 0; g < n_groups; ++g) gp[g + 1] += gp[g];
+    {
+      std::vector<SuiteSparse_long> fill(gp.begin(), gp.end() - 1);
+      for (long d = 0; d < m; ++d) gd[fill[group[d]]++] = d;
+    }
+    // Upper pattern of the group graph: every stored entry (i ≤ j) of U links group(i) and
+    // group(j); it goes to column max(group) with row min(group).
+    std::vector<std::vector<SuiteSparse_long>> adj(n_groups);
+    for (long j = 0; j < m; ++j) {
+      const long gj = group[j];
+      for (std::int64_t k = U.outerIndexPtr()[j]; k < U.outerIndexPtr()[j + 1]; ++k) {
+        const long gi = group[U.innerIndexPtr()[k]];
+        if (gi == gj) continue;
+        adj[std::max(gi, gj)].push_back(std::min(gi, gj));
+      }
+    }
+    std::vector<SuiteSparse_long> cp(n_groups + 1, 0), ri;
+    for (int g = 0; g < n_groups; ++g) {
+      auto& a = adj[g];
+      std::sort(a.begin(), a.end());
+      a.erase(std::unique(a.begin(), a.end()), a.end());
+      ri.insert(ri.end(), a.begin(), a.end());
+      ri.push_back(g);  // diagonal (METIS ignores it)
+      std::vector<SuiteSparse_long>().swap(a);
+      cp[g + 1] = static_cast<SuiteSparse_long>(ri.size());
+    }
+    std::vector<double> x(ri.size(), 1.0);
+    cholmod_sparse G;
+    std::memset(&G, 0, sizeof(G));
+    G.nrow = G.ncol = static_cast<size_t>(n_groups);
+    G.nzmax = ri.size();
+    G.p = cp.data();
+    G.i = ri.data();
+    G.x = x.data();
+    G.stype = 1;
+    G.itype = CHOLMOD_LONG;
+    G.xtype = CHOLMOD_PATTERN;
+    G.dtype = CHOLMOD_DOUBLE;
+    G.sorted = 1;
+    G.packed = 1;
+    std::vector<SuiteSparse_long> gperm(n_groups);
+    const int ok = cholmod_l_metis(&G, nullptr, 0, 0, gperm.data(), &common);
+    STIFFX_CHECK(ok && common.status >= CHOLMOD_OK, SolverError,
+                 "CHOLMOD METIS ordering of the node graph failed (status " << common.status
+                                                                            << ")");
+    std::vector<SuiteSparse_long> perm;
+    perm.reserve(m);
+    for (SuiteSparse_long g : gperm)
+      for (SuiteSparse_long k = gp[g]; k < gp[g + 1]; ++k) perm.push_back(gd[k]);
+    return perm;
   }
 
-  cholmod_sparse view() {
-    cholmod_sparse s;
-    std::memset(&s, 0, sizeof(s));
-    s.nrow = s.ncol = static_cast<size_t>(n);
-    s.nzmax = values.size();
-    s.p = col_ptr.data();
-    s.i = row_idx.data();
-    s.x = values.data();
-    s.stype = 1;  // symmetric, upper triangle stored
-    s.itype = CHOLMOD_LONG;
-    s.xtype = CHOLMOD_REAL;
-    s.dtype = CHOLMOD_DOUBLE;
-    s.sorted = 1;  // Eigen keeps inner indices sorted
-    s.packed = 1;
-    return s;
-  }
-
-  void do_analyze() {
+  void analyze(const UpperMatrix& U, const std::vector<int>& group) {
     const auto t0 = std::chrono::steady_clock::now();
     if (L) cholmod_l_free_factor(&L, &common);
     factorized = false;
-    cholmod_sparse A = view();
-    L = cholmod_l_analyze(&A, &common);
+    cholmod_sparse A = view_of(U);
+    if (group.empty()) {
+      common.nmethods = 0;  // CHOLMOD's default strategy
+      L = cholmod_l_analyze(&A, &common);
+    } else {
+      std::vector<SuiteSparse_long> perm = group_ordering(U, group);
+      common.nmethods = 1;
+      common.method[0].ordering = CHOLMOD_GIVEN;
+      L = cholmod_l_analyze_p(&A, perm.data(), nullptr, 0, &common);
+      common.nmethods = 0;
+    }
     STIFFX_CHECK(L != nullptr && common.status >= CHOLMOD_OK, SolverError,
                  "CHOLMOD analyze failed (status " << common.status << ")");
+    n = U.cols();
+    nnz = U.nonZeros();
+    hash = pattern_hash(U);
     stats.analyze_seconds = seconds_since(t0);
     stats.n_analyze++;
     stats.n = static_cast<int>(n);
-    stats.nnz_A = static_cast<long>(values.size());
+    stats.nnz_A = static_cast<long>(nnz);
     stats.nnz_L = common.lnz;
     stats.flops = common.fl;
-    stats.ordering = ordering_name(common.method[common.selected].ordering);
+    stats.ordering = group.empty() ? ordering_name(common.method[common.selected].ordering)
+                                   : "METIS (node graph)";
   }
 };
 
@@ -124,19 +242,22 @@ CholmodSolver::CholmodSolver(CholmodSolver&&) noexcept = default;
 CholmodSolver& CholmodSolver::operator=(CholmodSolver&&) noexcept = default;
 
 void CholmodSolver::analyze(const SparseMatrix& A) {
-  impl_->load_upper(A, false);
-  impl_->do_analyze();
+  impl_->analyze(upper_of(A), {});
+}
+
+void CholmodSolver::analyze(const UpperMatrix& U, const std::vector<int>& dof_group) {
+  impl_->analyze(U, dof_group);
 }
 
 void CholmodSolver::factorize(const SparseMatrix& A) {
+  factorize(upper_of(A));
+}
+
+void CholmodSolver::factorize(const UpperMatrix& U) {
   Impl& s = *impl_;
-  const bool same = s.L != nullptr && s.load_upper(A, true);
-  if (!same) {
-    if (s.L == nullptr) s.load_upper(A, false);
-    s.do_analyze();
-  }
+  if (!s.same_pattern(U)) s.analyze(U, {});
   const auto t0 = std::chrono::steady_clock::now();
-  cholmod_sparse view = s.view();
+  cholmod_sparse view = view_of(U);
   const int ok = cholmod_l_factorize(&view, s.L, &s.common);
   s.stats.factorize_seconds = seconds_since(t0);
   s.stats.n_factorize++;
@@ -157,12 +278,11 @@ MatX CholmodSolver::solve(const MatX& B) {
   const auto t0 = std::chrono::steady_clock::now();
   cholmod_dense b;
   std::memset(&b, 0, sizeof(b));
-  MatX Bc = B;  // CHOLMOD does not modify B, but takes a non-const pointer
   b.nrow = static_cast<size_t>(B.rows());
   b.ncol = static_cast<size_t>(B.cols());
   b.nzmax = b.nrow * b.ncol;
   b.d = b.nrow;
-  b.x = Bc.data();
+  b.x = const_cast<double*>(B.data());  // CHOLMOD reads B only
   b.xtype = CHOLMOD_REAL;
   b.dtype = CHOLMOD_DOUBLE;
   cholmod_dense* x = cholmod_l_solve(CHOLMOD_A, s.L, &b, &s.common);
@@ -174,19 +294,21 @@ MatX CholmodSolver::solve(const MatX& B) {
   return X;
 }
 
+void CholmodSolver::release() {
+  Impl& s = *impl_;
+  if (s.L) cholmod_l_free_factor(&s.L, &s.common);
+  s.L = nullptr;
+  s.factorized = false;
+  s.n = s.nnz = -1;
+}
+
 bool CholmodSolver::has_pattern_of(const SparseMatrix& A) const {
-  const Impl& s = *impl_;
-  if (s.L == nullptr || A.rows() != s.n || A.cols() != s.n) return false;
-  std::size_t k = 0;
-  for (long j = 0; j < A.cols(); ++j) {
-    if (static_cast<std::size_t>(s.col_ptr[j]) != k) return false;
-    for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
-      if (it.row() > j) continue;
-      if (k >= s.row_idx.size() || s.row_idx[k] != it.row()) return false;
-      ++k;
-    }
-  }
-  return k == s.row_idx.size();
+  if (impl_->L == nullptr || A.rows() != impl_->n || A.cols() != impl_->n) return false;
+  return impl_->same_pattern(upper_of(A));
+}
+
+bool CholmodSolver::has_pattern_of(const UpperMatrix& U) const {
+  return impl_->same_pattern(U);
 }
 
 bool CholmodSolver::factorized() const {

@@ -5,6 +5,7 @@
 /// shape, DESIGN §4-5).
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/types.hpp"
 #include "fem/constraints.hpp"
@@ -23,7 +24,7 @@ struct CholmodStats {
   int n_analyze = 0;             ///< number of analyze calls so far
   int n_factorize = 0;           ///< number of factorize calls so far
   bool supernodal = false;       ///< factor is supernodal
-  std::string ordering;          ///< fill-reducing ordering CHOLMOD selected (AMD, METIS, ...)
+  std::string ordering;          ///< fill-reducing ordering used (AMD, METIS, METIS (node graph)…)
 };
 
 /// Owns a CHOLMOD workspace and one factor. Movable, not copyable.
@@ -43,15 +44,27 @@ class CholmodSolver {
   /// Symbolic analysis (fill-reducing ordering, supernodes) of the pattern of the symmetric
   /// matrix A (n×n, both triangles or only the upper stored; only the upper is read).
   void analyze(const SparseMatrix& A);
+  /// Symbolic analysis of the symmetric matrix whose upper triangle is U (read in place).
+  /// \param dof_group optional, per dof a group id ≥ 0 (e.g. its node). Given, the ordering is
+  ///   METIS nested dissection of the group graph (the dof graph compressed by node: 9× fewer
+  ///   edges for 3-dof nodes), each group's dofs kept consecutive, so supernodes align with
+  ///   nodes. Empty: CHOLMOD's default (AMD, then METIS when AMD's fill is poor).
+  void analyze(const UpperMatrix& U, const std::vector<int>& dof_group = {});
   /// Numeric factorization A = L Lᵀ with the pattern of the last analyze (analyzes first if none
   /// or if the pattern differs). Throws SolverError if A is not positive definite (CHOLMOD's
   /// detection; do not rely on it for mechanisms, see fem/mechanism.hpp).
   void factorize(const SparseMatrix& A);
+  /// As factorize(SparseMatrix) for the upper triangle U, read in place (no copy).
+  void factorize(const UpperMatrix& U);
   /// Solves A X = B for all columns of B (n × m) in one call.
   MatX solve(const MatX& B);
+  /// Frees the factor (and its analysis), keeping the workspace.
+  void release();
 
   /// True if a symbolic analysis exists for exactly the pattern (upper triangle) of A.
   bool has_pattern_of(const SparseMatrix& A) const;
+  /// True if a symbolic analysis exists for exactly the pattern of U.
+  bool has_pattern_of(const UpperMatrix& U) const;
   /// True once factorize succeeded.
   bool factorized() const;
   /// Statistics so far.

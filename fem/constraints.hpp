@@ -8,6 +8,7 @@
 /// master may itself be a slave of another constraint; masters are resolved recursively when T
 /// is built. A dof may be the slave of one constraint only; cycles are errors.
 #include <Eigen/Sparse>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@
 namespace stiffx::fem {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;  ///< column-major, int indices
+/// Upper triangle (row ≤ column) of a symmetric matrix: compressed columns, sorted rows, 64-bit
+/// indices (= SuiteSparse_long on LP64), the layout CHOLMOD reads without a copy.
+using UpperMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, std::int64_t>;
 using Triplet = Eigen::Triplet<double>;
 
 /// One term c · u_dof of a constraint's right-hand side.

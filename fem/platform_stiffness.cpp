@@ -15,10 +15,21 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/// Diagnosis, constraints, assembly, reduction and factorization shared by both entry points.
-/// Returns the reduced stiffness.
-SparseMatrix prepare(const Model& model, const PlatformStiffnessOptions& options,
-                     int reference_node, PlatformStiffnessData& data) {
+/// Per reduced dof: its node (the group METIS orders together).
+std::vector<int> node_groups(const DofMap& dofs, const Reduction& r) {
+  std::vector<int> group(r.n_reduced, 0);
+  for (std::size_t node = 0; node < dofs.first_dof.size(); ++node)
+    for (int k = 0; k < dofs.n_node_dofs[node]; ++k) {
+      const int q = r.reduced_of_full[dofs.first_dof[node] + k];
+      if (q >= 0) group[q] = static_cast<int>(node);
+    }
+  return group;
+}
+
+/// Diagnosis, constraints, assembly and factorization shared by both entry points. Returns the
+/// reduced stiffness (upper triangle, held in data.assembly).
+const UpperMatrix& prepare(const Model& model, const PlatformStiffnessOptions& options,
+                           int reference_node, PlatformStiffnessData& data) {
   validate_model(model);
   auto t0 = Clock::now();
   MechanismOptions mo = options.mechanism;
@@ -37,18 +48,22 @@ SparseMatrix prepare(const Model& model, const PlatformStiffnessOptions& options
   STIFFX_CHECK(data.n_reduced_dofs > 0, InputError,
                "every dof of the model is constrained; nothing to solve");
 
-  t0 = Clock::now();
-  std::vector<Triplet> triplets = assemble_triplets(model, data.dofs);
-  data.seconds.assemble = since(t0);
-
-  t0 = Clock::now();
-  SparseMatrix K = reduce_triplets(std::move(triplets), data.reduction);
-  data.seconds.reduce = since(t0);
+  // The previous factor is dropped before the new matrix is built: peak memory is one factor.
+  data.solver_inner.release();
+  build_reduced_pattern(model, data.dofs, data.reduction, data.assembly, options.n_threads);
+  data.seconds.pattern = data.assembly.seconds;
+  data.seconds.assemble = assemble_reduced_values(model, data.dofs, data.reduction,
+                                                  data.assembly, options.n_threads);
+  const UpperMatrix& K = data.assembly.K;
 
   data.reused_analysis = data.solver.has_pattern_of(K);
   if (!data.reused_analysis) {
+    data.solver.release();
     t0 = Clock::now();
-    data.solver.analyze(K);
+    if (data.n_reduced_dofs >= options.node_ordering_min_dofs)
+      data.solver.analyze(K, node_groups(data.dofs, data.reduction));
+    else
+      data.solver.analyze(K);
     data.seconds.analyze = since(t0);
   } else {
     data.seconds.analyze = 0;
@@ -61,7 +76,7 @@ SparseMatrix prepare(const Model& model, const PlatformStiffnessOptions& options
 }
 
 /// Solves K Q = Tᵀ F, checks the residual, returns U = T Q.
-MatX solve_full(const SparseMatrix& K, const MatX& F_full, const PlatformStiffnessOptions& options,
+MatX solve_full(const UpperMatrix& K, const MatX& F_full, const PlatformStiffnessOptions& options,
                 PlatformStiffnessData& data) {
   const auto t0 = Clock::now();
   const MatX F = data.reduction.T.transpose() * F_full;
@@ -70,14 +85,9 @@ MatX solve_full(const SparseMatrix& K, const MatX& F_full, const PlatformStiffne
   // Normwise backward error ‖K q − f‖∞ / (‖K‖∞ ‖q‖∞ + ‖f‖∞): what a backward-stable Cholesky
   // bounds by a small multiple of machine epsilon whatever cond(K) is. The plain ‖K q − f‖/‖f‖
   // grows with cond(K) and has a rounding floor (a tet10 + RBE3 model stalls at 2e-8).
-  double K_norm = 0;
-  for (Eigen::Index k = 0; k < K.outerSize(); ++k) {
-    double col = 0;
-    for (SparseMatrix::InnerIterator it(K, k); it; ++it) col += std::abs(it.value());
-    K_norm = std::max(K_norm, col);  // K is symmetric: max column sum = ‖K‖∞
-  }
+  const double K_norm = symmetric_inf_norm(K);
   const auto residual_of = [&](const MatX& Qc, MatX& R) {
-    R = F - K * Qc;
+    R = F - symmetric_product(K, Qc);
     double r = 0;
     for (int j = 0; j < F.cols(); ++j) {
       const double scale =
@@ -116,12 +126,12 @@ void compute_platform_stiffness(const Model& model, int reference_node,
                InputError, "reference node " << reference_node << " is not a 6-DOF node");
   data.reference_node = reference_node;
   data.reference_point = model.nodes[reference_node].x;
-  const SparseMatrix K = prepare(model, options, reference_node, data);
+  const UpperMatrix& K_upper = prepare(model, options, reference_node, data);
   const int r0 = data.dofs.first_dof[reference_node];
 
   MatX F_full = MatX::Zero(data.n_full_dofs, 6);
   for (int i = 0; i < 6; ++i) F_full(r0 + i, i) = 1.0;
-  data.displacements = solve_full(K, F_full, options, data);
+  data.displacements = solve_full(K_upper, F_full, options, data);
   data.C = data.displacements.middleRows(r0, 6);
 
   data.asymmetry_C = relative_asymmetry(data.C);
@@ -158,6 +168,7 @@ void compute_platform_stiffness(const Model& model, int reference_node,
     SparseMatrix S_o(n, n_o), S_r(n, 6);
     S_o.setFromTriplets(so.begin(), so.end());
     S_r.setFromTriplets(sr.begin(), sr.end());
+    const SparseMatrix K = full_from_upper(K_upper);
     const SparseMatrix KS_r = K * S_r;
     const Mat6 K_rr = MatX(SparseMatrix(S_r.transpose()) * KS_r);
     Mat6 K_tw = K_rr;
@@ -180,7 +191,7 @@ void compute_platform_stiffness(const Model& model, int reference_node,
 MatX compute_static_response(const Model& model, const MatX& f_full,
                              const PlatformStiffnessOptions& options, PlatformStiffnessData& data) {
   const auto t_start = Clock::now();
-  const SparseMatrix K = prepare(model, options, -1, data);
+  const UpperMatrix& K = prepare(model, options, -1, data);
   STIFFX_CHECK(f_full.rows() == data.n_full_dofs, InputError,
                "static response: load has " << f_full.rows() << " rows, model has "
                                             << data.n_full_dofs << " dofs");

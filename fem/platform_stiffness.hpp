@@ -12,6 +12,7 @@
 #include "fem/dof_map.hpp"
 #include "fem/mechanism.hpp"
 #include "fem/model.hpp"
+#include "fem/reduced_assembly.hpp"
 
 namespace stiffx::fem {
 
@@ -29,12 +30,19 @@ struct PlatformStiffnessOptions {
   int max_refinement_steps = 3;
   /// Relative asymmetry of the 6×6 C above which it is rejected (SolverError).
   double symmetry_tolerance = 1e-8;
+  /// Models with at least this many reduced dofs are ordered by METIS on the node graph
+  /// (CholmodSolver::analyze with dof groups); smaller ones by CHOLMOD's default strategy.
+  int node_ordering_min_dofs = 20000;
+  /// Assembly threads (0: hardware concurrency, at most 8).
+  int n_threads = 0;
 };
 
 /// Wall times [s] of the stages.
 struct PlatformStiffnessTimings {
-  double diagnose = 0, constraints = 0, assemble = 0, reduce = 0, analyze = 0, factorize = 0,
-         solve = 0, twist_path = 0, total = 0;
+  double diagnose = 0, constraints = 0;
+  double pattern = 0;   ///< reduced dof lists, sparsity pattern and colouring of the elements
+  double assemble = 0;  ///< element matrices added into the reduced upper triangle
+  double analyze = 0, factorize = 0, solve = 0, twist_path = 0, total = 0;
 };
 
 /// Results and workspace. Keep one per model topology and pass it again for the next pose: the
@@ -52,6 +60,7 @@ struct PlatformStiffnessData {
   int n_reduced_dofs = 0;
   DofMap dofs;                      ///< full dof numbering of the model
   Reduction reduction;              ///< u_full = T q used for the solve
+  ReducedPattern assembly;          ///< pattern and values of the reduced stiffness Tᵀ K T
   double residual = 0;              ///< max normwise backward error of the 6 load cases
   int refinement_steps = 0;         ///< iterative-refinement steps taken in the last solve
   double asymmetry_C = 0;           ///< relative_asymmetry(C) before symmetrization

@@ -6,13 +6,10 @@
 #include <exception>
 #include <thread>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 #include "core/errors.hpp"
 #include "fem/element/tet10.hpp"
 #include "fem/element/tet4.hpp"
+#include "fem/huge_pages.hpp"
 
 namespace stiffx::fem {
 namespace {
@@ -75,24 +72,6 @@ void solid_triplet_range(const Model& model, const DofMap& dofs,
   }
 }
 
-// A tet10 mesh emits 900 triplets (14.4 kB) per element: 10⁵ elements touch 1.4 GB of fresh
-// pages. On this VM a 4 kB page fault costs ~6 µs, more than the element kernel (~2 µs), so ask
-// for transparent huge pages (THP is in "madvise" mode on Debian), 512× fewer faults.
-template <class T>
-void advise_huge_pages(T* begin, std::size_t n) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = 2u << 20;
-  const std::size_t bytes = n * sizeof(T);
-  if (bytes < 4 * kHuge) return;
-  const std::uintptr_t b = (reinterpret_cast<std::uintptr_t>(begin) + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t e = (reinterpret_cast<std::uintptr_t>(begin) + bytes) & ~(kHuge - 1);
-  if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);  // advisory only
-#else
-  (void)begin;
-  (void)n;
-#endif
-}
-
 }  // namespace
 
 int add_solid_mesh(Model& model, const std::vector<Vec3>& nodes,
@@ -132,6 +111,7 @@ void add_solid_triplets(const Model& model, const DofMap& dofs, std::vector<Trip
     offset[e + 1] = offset[e] + m * m;
   }
   if (out.capacity() < offset[n_el]) out.reserve(offset[n_el]);
+  // 900 triplets (14.4 kB) per tet10: 10⁵ elements touch 1.4 GB of fresh pages.
   advise_huge_pages(out.data() + offset[0], offset[n_el] - offset[0]);
   out.resize(offset[n_el]);
   const int n_threads = n_threads_for(n_el);
@@ -154,6 +134,32 @@ void add_solid_triplets(const Model& model, const DofMap& dofs, std::vector<Trip
   for (auto& th : pool) th.join();
   for (auto& err : errors)
     if (err) std::rethrow_exception(err);
+}
+
+SolidProvider::SolidProvider(const Model& m, const DofMap& d)
+    : model(m), dofs(d), lame(material_lame(m)) {
+  for (std::size_t e = 0; e < model.solids.size(); ++e) check_solid(model, dofs, e);
+}
+
+void SolidProvider::element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const {
+  const SolidElement& s = model.solids[e];
+  const int n = n_solid_nodes(s.type);
+  element_dofs.resize(3 * n);
+  for (int a = 0; a < n; ++a)
+    for (int i = 0; i < 3; ++i) element_dofs[3 * a + i] = dofs.first_dof[s.nodes[a]] + i;
+  if (s.type == SolidType::Tet10) {
+    Tet10Nodes X;
+    for (int a = 0; a < 10; ++a) X.col(a) = model.nodes[s.nodes[a]].x;
+    Tet10Matrix K;
+    compute_tet10_stiffness(X, lame[s.material], K, static_cast<long>(e));
+    Ke = K;
+  } else {
+    Tet4Nodes X;
+    for (int a = 0; a < 4; ++a) X.col(a) = model.nodes[s.nodes[a]].x;
+    Tet4Matrix K;
+    compute_tet4_stiffness(X, lame[s.material], K, static_cast<long>(e));
+    Ke = K;
+  }
 }
 
 void add_solid_gravity_load(const Model& model, const DofMap& dofs, const Vec3& g, VecX& f_full) {

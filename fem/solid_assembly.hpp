@@ -7,6 +7,7 @@
 #include "core/spatial.hpp"
 #include "fem/constraints.hpp"
 #include "fem/dof_map.hpp"
+#include "fem/element/solid_common.hpp"
 #include "fem/model.hpp"
 
 namespace stiffx::fem {
@@ -25,6 +26,21 @@ int add_solid_mesh(Model& model, const std::vector<Vec3>& nodes,
 
 /// Appends the stiffness triplets (full dofs, base frame) of every solid element of the model.
 void add_solid_triplets(const Model& model, const DofMap& dofs, std::vector<Triplet>& out);
+
+/// Element provider (fem/assembly.hpp) for the solid elements of a model: tet10 gives 30 dofs,
+/// tet4 12. `element` is const and thread-safe (no shared scratch).
+struct SolidProvider {
+  /// Checks every element's material and nodes (InputError naming the element).
+  SolidProvider(const Model& model, const DofMap& dofs);
+  const Model& model;                ///< the model whose solids are assembled
+  const DofMap& dofs;                ///< its dof numbering
+  std::vector<LameParameters> lame;  ///< per material
+  /// Number of solid elements.
+  int n_elements() const { return static_cast<int>(model.solids.size()); }
+  /// Full dofs (3 per node, element node order) and base-frame stiffness of solid e. Throws
+  /// BadElement (with the element id) for an inverted or degenerate element.
+  void element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const;
+};
 
 /// Adds the consistent gravity load of every solid element to f_full (size n_full) for
 /// acceleration g [m/s², base frame].

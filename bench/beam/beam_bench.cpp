@@ -193,10 +193,10 @@ int main(int argc, char** argv) {
       max_dk =
           std::max(max_dk, (keep.K - once.K).cwiseAbs().maxCoeff() / once.K.cwiseAbs().maxCoeff());
       std::printf(
-          "pose %d: reused analysis %s, %.3f s (diagnose %.3f, assemble %.3f, reduce %.3f, "
+          "pose %d: reused analysis %s, %.3f s (diagnose %.3f, pattern %.3f, assemble %.3f, "
           "analyze %.3f, factorize %.3f, solve %.3f); fresh workspace %.3f s\n",
           p, keep.reused_analysis ? "yes" : "no ", t_keep, keep.seconds.diagnose,
-          keep.seconds.assemble, keep.seconds.reduce, keep.seconds.analyze, keep.seconds.factorize,
+          keep.seconds.pattern, keep.seconds.assemble, keep.seconds.analyze, keep.seconds.factorize,
           keep.seconds.solve, t_once);
     }
     if (n_poses > 1)

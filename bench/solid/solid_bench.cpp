@@ -2,10 +2,13 @@
 //
 //   solid_bench mesh  --size H --out rod.msh [--length L --diameter D]
 //       meshes the rod with gmsh (not timed against ccx) and writes .msh 4.1;
-//   solid_bench solve rod.msh --ccx-steps N [--ccx-single] [--threads T] [--workdir DIR]
-//       reads the mesh, solves the 6 unit wrenches with stiffx (CHOLMOD), then writes the same
+//   solid_bench solve rod.msh --mode six [--ccx-steps N] [--ccx-single] [--threads T] [--workdir D]
+//       reads the mesh and solves the 6 unit wrenches with stiffx (CHOLMOD), then writes the same
 //       model as a CalculiX deck with N steps (0 = skip ccx) and runs ccx; with --ccx-single also
-//       a 1-step deck. Prints one JSON object per run on stdout.
+//       a 1-step deck; compares every nodal displacement;
+//   solid_bench solve rod.msh --mode single [--threads T]
+//       the single load case (Fx = 1 N at the tip) with stiffx alone, end to end.
+// Prints one JSON object per run on stdout.
 //
 // Each `solve` runs in its own process, so VmHWM is the peak of that mesh size alone (ccx is a
 // child: its peak is getrusage(RUSAGE_CHILDREN).ru_maxrss).
@@ -20,14 +23,18 @@
 
 #include "core/errors.hpp"
 #include "fem/dof_map.hpp"
+#include "fem/reduced_assembly.hpp"
 #include "fem/io/ccx.hpp"
 #include "fem/io/msh.hpp"
 #include "fem/platform_stiffness.hpp"
 #include "fem/solid_assembly.hpp"
 #include "meshes/shapes.hpp"
 
+#include <nlohmann/json.hpp>
+
 using namespace stiffx;
 using Clock = std::chrono::steady_clock;
+using json = nlohmann::json;
 
 namespace {
 
@@ -116,65 +123,74 @@ int cmd_mesh(int argc, char** argv) {
 
 int cmd_solve(int argc, char** argv) {
   const std::string msh = argv[2];
-  const int ccx_steps = std::stoi(arg(argc, argv, "--ccx-steps", "6"));
+  const std::string mode = arg(argc, argv, "--mode", "six");
+  const int ccx_steps = std::stoi(arg(argc, argv, "--ccx-steps", "0"));
   const bool ccx_single = flag(argc, argv, "--ccx-single");
   const int threads = std::stoi(arg(argc, argv, "--threads", "2"));
   const std::string workdir = arg(argc, argv, "--workdir", "/tmp");
+  STIFFX_CHECK(mode == "six" || mode == "single", InputError,
+               "--mode must be six or single, got '" << mode << "'");
 
-  // stiffx end to end: read mesh, build model, 6 unit wrenches.
+  // stiffx end to end: read mesh, build model, solve (6 unit wrenches or one load case).
   const auto t_start = Clock::now();
+  const double cpu0 = cpu_seconds();
   const fem::MshSolidMesh mesh = fem::extract_solid_mesh(fem::read_msh(msh));
   RodModel rod = build_model(mesh);
   const double t_read = since(t_start);
   fem::PlatformStiffnessOptions opt;
   opt.twist_path = false;
+  opt.n_threads = threads;
   fem::PlatformStiffnessData data;
-  fem::compute_platform_stiffness(rod.model, rod.tip, opt, data);
-  const double t_stiffx = since(t_start);
+  if (mode == "six") {
+    fem::compute_platform_stiffness(rod.model, rod.tip, opt, data);
+  } else {
+    const fem::DofMap dofs = fem::build_dof_map(rod.model);
+    MatX f = MatX::Zero(dofs.n_dofs, 1);
+    f(dofs.first_dof[rod.tip], 0) = 1.0;  // Fx = 1 N at the tip
+    data.displacements = fem::compute_static_response(rod.model, f, opt, data);
+  }
+  const double t_total = since(t_start);
+  const double cpu_total = cpu_seconds() - cpu0;
   const double hwm_stiffx = vm_hwm_mib();
 
-  // Element kernel + triplet throughput alone (the assembly target: 1e5 tet10/s on 2 cores).
-  const fem::DofMap dofs = fem::build_dof_map(rod.model);
-  double t_triplets, cpu_triplets;
-  {
-    std::vector<fem::Triplet> trip;
-    const auto t0 = Clock::now();
-    const double c0 = cpu_seconds();
-    fem::add_solid_triplets(rod.model, dofs, trip);
-    t_triplets = since(t0);
-    cpu_triplets = cpu_seconds() - c0;
-  }
-  // Single load case through the same pipeline (fresh workspace: analyze + factor + 1 solve).
-  double t_single;
-  {
-    const auto t0 = Clock::now();
-    MatX f = MatX::Zero(dofs.n_dofs, 1);
-    f(dofs.first_dof[rod.tip], 0) = 1.0;
-    fem::PlatformStiffnessData d1;
-    fem::compute_static_response(rod.model, f, opt, d1);
-    t_single = since(t0) + t_read;
-  }
   const size_t n_el = rod.model.solids.size();
-  std::printf("{\"mesh\": \"%s\", \"n_tets\": %zu, \"n_dofs\": %d, \"n_reduced\": %d,\n",
-              msh.c_str(), n_el, data.n_full_dofs, data.n_reduced_dofs);
-  std::printf(
-      " \"stiffx\": {\"read_build\": %.3f, \"diagnose\": %.3f, \"constraints\": %.3f, "
-      "\"assemble\": %.3f, \"reduce\": %.3f, \"analyze\": %.3f, \"factorize\": %.3f, "
-      "\"solve6\": %.3f, \"total6\": %.3f, \"total1\": %.3f,\n",
-      t_read, data.seconds.diagnose, data.seconds.constraints, data.seconds.assemble,
-      data.seconds.reduce, data.seconds.analyze, data.seconds.factorize, data.seconds.solve,
-      t_stiffx, t_single);
-  std::printf(
-      "  \"triplet_seconds\": %.3f, \"triplet_cpu_seconds\": %.3f, \"elements_per_s\": %.0f, "
-      "\"nnz_L\": %.0f, "
-      "\"factor_gflop\": %.2f, \"factor_gflops\": %.2f, \"ordering\": \"%s\", "
-      "\"peak_mib\": %.0f, \"residual\": %.2e},\n",
-      t_triplets, cpu_triplets, n_el / t_triplets, data.solver_stats.nnz_L,
-      data.solver_stats.flops * 1e-9, data.solver_stats.flops * 1e-9 / data.seconds.factorize,
-      data.solver_stats.ordering.c_str(), hwm_stiffx, data.residual);
-  std::printf(" \"C_tip\": [%.6e, %.6e, %.6e, %.6e, %.6e, %.6e]", data.C(0, 0), data.C(1, 1),
-              data.C(2, 2), data.C(3, 3), data.C(4, 4), data.C(5, 5));
+  const auto& sec = data.seconds;
+  json out;
+  out["mesh"] = msh;
+  out["mode"] = mode;
+  out["n_tets"] = n_el;
+  out["n_dofs"] = data.n_full_dofs;
+  out["n_reduced"] = data.n_reduced_dofs;
+  out["threads"] = threads;
+  out["stiffx"] = {{"read_build", t_read},
+                   {"diagnose", sec.diagnose},
+                   {"constraints", sec.constraints},
+                   {"pattern", sec.pattern},
+                   {"assemble", sec.assemble},
+                   {"analyze", sec.analyze},
+                   {"factorize", sec.factorize},
+                   {"solve", sec.solve},
+                   {"refinement_steps", data.refinement_steps},
+                   {"total", t_total},
+                   {"cpu_total", cpu_total},
+                   {"elements_per_s", n_el / sec.assemble},
+                   {"nnz_A_upper", data.solver_stats.nnz_A},
+                   {"nnz_L", data.solver_stats.nnz_L},
+                   {"factor_gflop", data.solver_stats.flops * 1e-9},
+                   {"factor_gflops", data.solver_stats.flops * 1e-9 / sec.factorize},
+                   {"ordering", data.solver_stats.ordering},
+                   {"peak_mib", hwm_stiffx},
+                   {"residual", data.residual}};
+  if (mode == "six") {
+    std::vector<double> c(6);
+    for (int i = 0; i < 6; ++i) c[i] = data.C(i, i);
+    out["C_tip_diagonal"] = c;
+  }
 
+  // ccx on the same mesh and boundary conditions; stiffx's factor is freed first so that the
+  // two codes never hold their factors at once (ccx is a child: its peak is RUSAGE_CHILDREN).
+  data.solver.release();
+  data.assembly = fem::ReducedPattern{};
   auto run_ccx = [&](int n_steps, const char* tag) {
     std::vector<fem::CcxLoadCase> cases = fem::unit_wrench_load_cases(rod.tip);
     cases.resize(n_steps);
@@ -184,23 +200,23 @@ int cmd_solve(int argc, char** argv) {
     rusage ru;
     getrusage(RUSAGE_CHILDREN, &ru);
     const auto steps = fem::read_ccx_dat_displacements(run.dat_path);
+    const fem::DofMap dofs = fem::build_dof_map(rod.model);
     const MatX U = fem::ccx_full_displacements(dofs, info, steps);
     double du = 0, umax = 0;
-    for (int s = 0; s < n_steps; ++s) {
+    for (int s = 0; s < std::min<int>(n_steps, data.displacements.cols()); ++s) {
       du = std::max(du, (U.col(s) - data.displacements.col(s)).cwiseAbs().maxCoeff());
       umax = std::max(umax, data.displacements.col(s).cwiseAbs().maxCoeff());
     }
-    std::printf(
-        ",\n \"ccx_%s\": {\"steps\": %d, \"wall\": %.2f, \"peak_mib_children\": %.0f, "
-        "\"max_rel_diff\": %.2e}",
-        tag, n_steps, run.wall_seconds, ru.ru_maxrss / 1024.0, du / umax);
-    std::fflush(stdout);
+    out[std::string("ccx_") + tag] = {{"steps", n_steps},
+                                      {"wall", run.wall_seconds},
+                                      {"peak_mib_children", ru.ru_maxrss / 1024.0},
+                                      {"max_rel_diff", du / umax}};
     std::remove(run.dat_path.c_str());
     std::remove((workdir + "/bench_" + tag + ".frd").c_str());
   };
   if (ccx_steps > 0) run_ccx(ccx_steps, ccx_steps == 6 ? "six" : "steps");
   if (ccx_single && ccx_steps != 1) run_ccx(1, "single");
-  std::printf("}\n");
+  std::printf("%s\n", out.dump().c_str());
   return 0;
 }
 

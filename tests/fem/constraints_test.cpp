@@ -1,12 +1,10 @@
-// Elimination constraints: recursive resolution, cycles and double slaves, and the direct
-// reduced assembly against the explicit Tᵀ K T product.
+// Elimination constraints: recursive resolution, cycles and double slaves (the direct reduced
+// assembly is checked in reduced_assembly_test.cpp).
 #include "fem/constraints.hpp"
 
 #include <gtest/gtest.h>
 
 #include "core/errors.hpp"
-#include "fem/apps/example_models.hpp"
-#include "fem/assembly.hpp"
 
 namespace stiffx::fem {
 namespace {
@@ -66,18 +64,6 @@ TEST(ConstraintSet, RigidRowsPreferTheGivenSlavesAndDropRedundantRows) {
   // u2 = u0 (a zero-coefficient term on u1 may be kept: patterns are topology-only).
   for (const MpcTerm& t : s.resolve(2)) EXPECT_NEAR(t.coef, t.dof == 0 ? 1.0 : 0.0, 1e-15);
   for (const MpcTerm& t : s.resolve(3)) EXPECT_NEAR(t.coef, t.dof == 1 ? 1.0 : 0.0, 1e-15);
-}
-
-TEST(Assembly, DirectReducedAssemblyEqualsTransposeTKT) {
-  const Material steel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
-  const auto b = examples::gough_stewart(0.5, 0.3, 0.6, steel, Section::circle(0.03, 0.3), 5e7, 2);
-  const DofMap dofs = build_dof_map(b.model);
-  const ConstraintSet set = build_model_constraints(b.model, dofs);
-  const Reduction red = build_reduction(set);
-  const MatX K1 = MatX(reduce_matrix(red, assemble_stiffness(b.model, dofs)));
-  const MatX K2 = MatX(reduce_triplets(assemble_triplets(b.model, dofs), red));
-  // Same sums in a different order: round-off only.
-  EXPECT_LT((K1 - K2).cwiseAbs().maxCoeff(), 1e-13 * K1.cwiseAbs().maxCoeff());
 }
 
 }  // namespace
