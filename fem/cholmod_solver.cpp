@@ -1,6 +1,7 @@
 #include "fem/cholmod_solver.hpp"
 
 #include <cholmod.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <chrono>
@@ -101,6 +102,39 @@ void* thp_realloc(void* p, std::size_t n) {
   if (q != nullptr && n >= kHugeBlock) advise_huge_pages(static_cast<char*>(q), n);
   return q;
 }
+// OpenBLAS's thread count, set at run time when the BLAS behind libblas.so is OpenBLAS (looked up
+// with dlsym, so any other BLAS still links and runs, with its own threading).
+using SetThreads = void (*)(int);
+using GetThreads = int (*)();
+SetThreads openblas_set_threads() {
+  static const SetThreads f =
+      reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  return f;
+}
+GetThreads openblas_get_threads() {
+  static const GetThreads f =
+      reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  return f;
+}
+
+/// Sets the BLAS thread count for its lifetime (no-op without OpenBLAS or for n <= 0).
+class BlasThreads {
+ public:
+  explicit BlasThreads(int n) {
+    if (n <= 0 || openblas_set_threads() == nullptr || openblas_get_threads() == nullptr) return;
+    saved_ = openblas_get_threads()();
+    if (saved_ != n) openblas_set_threads()(n);
+  }
+  ~BlasThreads() {
+    if (saved_ > 0) openblas_set_threads()(saved_);
+  }
+  BlasThreads(const BlasThreads&) = delete;
+  BlasThreads& operator=(const BlasThreads&) = delete;
+
+ private:
+  int saved_ = 0;
+};
+
 void install_huge_page_allocator() {
   static std::once_flag once;
   std::call_once(once, [] {
@@ -120,6 +154,7 @@ struct CholmodSolver::Impl {
   std::uint64_t hash = 0;
   bool factorized = false;
   CholmodStats stats;
+  Options options;
 
   Impl() {
     install_huge_page_allocator();
@@ -195,9 +230,9 @@ struct CholmodSolver::Impl {
     G.packed = 1;
     std::vector<SuiteSparse_long> gperm(n_groups);
     const int ok = cholmod_l_metis(&G, nullptr, 0, 0, gperm.data(), &common);
-    STIFFX_CHECK(ok && common.status >= CHOLMOD_OK, SolverError,
-                 "CHOLMOD METIS ordering of the node graph failed (status " << common.status
-                                                                            << ")");
+    STIFFX_CHECK(
+        ok && common.status >= CHOLMOD_OK, SolverError,
+        "CHOLMOD METIS ordering of the node graph failed (status " << common.status << ")");
     std::vector<SuiteSparse_long> perm;
     perm.reserve(m);
     for (SuiteSparse_long g : gperm)
@@ -258,6 +293,8 @@ void CholmodSolver::factorize(const UpperMatrix& U) {
   if (!s.same_pattern(U)) s.analyze(U, {});
   const auto t0 = std::chrono::steady_clock::now();
   cholmod_sparse view = view_of(U);
+  // Small factorizations run their BLAS on one thread (see CholmodSolver::Options).
+  const BlasThreads blas(s.stats.flops < s.options.single_thread_below_flops ? 1 : 0);
   const int ok = cholmod_l_factorize(&view, s.L, &s.common);
   s.stats.factorize_seconds = seconds_since(t0);
   s.stats.n_factorize++;
@@ -309,6 +346,10 @@ bool CholmodSolver::has_pattern_of(const SparseMatrix& A) const {
 
 bool CholmodSolver::has_pattern_of(const UpperMatrix& U) const {
   return impl_->same_pattern(U);
+}
+
+void CholmodSolver::set_options(const Options& options) {
+  impl_->options = options;
 }
 
 bool CholmodSolver::factorized() const {

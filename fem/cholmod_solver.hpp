@@ -24,7 +24,7 @@ struct CholmodStats {
   int n_analyze = 0;             ///< number of analyze calls so far
   int n_factorize = 0;           ///< number of factorize calls so far
   bool supernodal = false;       ///< factor is supernodal
-  std::string ordering;          ///< fill-reducing ordering used (AMD, METIS, METIS (node graph)…)
+  std::string ordering;  ///< fill-reducing ordering used (AMD, METIS, METIS (node graph)…)
 };
 
 /// Owns a CHOLMOD workspace and one factor. Movable, not copyable.
@@ -65,6 +65,17 @@ class CholmodSolver {
   bool has_pattern_of(const SparseMatrix& A) const;
   /// True if a symbolic analysis exists for exactly the pattern of U.
   bool has_pattern_of(const UpperMatrix& U) const;
+  /// Tuning of the numeric factorization.
+  struct Options {
+    /// Factorizations of fewer floating-point operations than this run their BLAS (OpenBLAS) on
+    /// one thread. Measured here (bench/solid, 2-core VM): at 8e4 dofs (3e10 flops) one thread
+    /// factors 1.5–2× faster than two, whose spin-wait synchronisation (sched_yield) costs more
+    /// than the small supernodes gain; at ≥ 2.9e5 dofs (≥ 4.6e11 flops) two threads win. 0:
+    /// always the BLAS default.
+    double single_thread_below_flops = 2e11;
+  };
+  /// Sets the options (kept across analyze/factorize calls).
+  void set_options(const Options& options);
   /// True once factorize succeeded.
   bool factorized() const;
   /// Statistics so far.

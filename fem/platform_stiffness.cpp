@@ -52,8 +52,8 @@ const UpperMatrix& prepare(const Model& model, const PlatformStiffnessOptions& o
   data.solver_inner.release();
   build_reduced_pattern(model, data.dofs, data.reduction, data.assembly, options.n_threads);
   data.seconds.pattern = data.assembly.seconds;
-  data.seconds.assemble = assemble_reduced_values(model, data.dofs, data.reduction,
-                                                  data.assembly, options.n_threads);
+  data.seconds.assemble =
+      assemble_reduced_values(model, data.dofs, data.reduction, data.assembly, options.n_threads);
   const UpperMatrix& K = data.assembly.K;
 
   data.reused_analysis = data.solver.has_pattern_of(K);

@@ -306,7 +306,8 @@ double assemble_reduced_values(const Model& model, const DofMap& dofs, const Red
     const bool serial = c == n_groups - 1;
     parallel_ranges(serial ? 1 : nt, static_cast<std::size_t>(e - b),
                     [&](int t, std::size_t lo, std::size_t hi) {
-                      for (std::size_t k = lo; k < hi; ++k) add_element(P.by_colour[b + k], scratch[t]);
+                      for (std::size_t k = lo; k < hi; ++k)
+                        add_element(P.by_colour[b + k], scratch[t]);
                     });
   }
   return since(t0);
@@ -349,7 +350,8 @@ SparseMatrix full_from_upper(const UpperMatrix& U) {
   for (Eigen::Index j = 0; j < U.outerSize(); ++j)
     for (UpperMatrix::InnerIterator it(U, j); it; ++it) {
       t.emplace_back(static_cast<int>(it.row()), static_cast<int>(j), it.value());
-      if (it.row() != j) t.emplace_back(static_cast<int>(j), static_cast<int>(it.row()), it.value());
+      if (it.row() != j)
+        t.emplace_back(static_cast<int>(j), static_cast<int>(it.row()), it.value());
     }
   SparseMatrix A(U.rows(), U.cols());
   A.setFromTriplets(t.begin(), t.end());

@@ -1,25 +1,13 @@
 // Solid elements (tet4, tet10) and distributing couplings (RBE3) in the generic FE pipeline.
 #include "fem/solid_assembly.hpp"
 
-#include <algorithm>
-#include <cstdint>
-#include <exception>
-#include <thread>
-
 #include "core/errors.hpp"
+#include "fem/assembly.hpp"
 #include "fem/element/tet10.hpp"
 #include "fem/element/tet4.hpp"
-#include "fem/huge_pages.hpp"
 
 namespace stiffx::fem {
 namespace {
-
-int n_threads_for(std::size_t n_elements) {
-  // Threads pay off only above a few thousand elements (thread start ~50 µs, tet10 ~5 µs each).
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  if (n_elements < 4000) return 1;
-  return static_cast<int>(std::min<unsigned>(hw, 8));
-}
 
 std::vector<LameParameters> material_lame(const Model& model) {
   std::vector<LameParameters> lame;
@@ -39,36 +27,6 @@ void check_solid(const Model& model, const DofMap& dofs, std::size_t e) {
                  "solid element " << e << ": node " << node << " out of range");
     STIFFX_CHECK(dofs.n_node_dofs[node] >= 3, InputError,
                  "solid element " << e << ": node " << node << " has no translations");
-  }
-}
-
-// Writes the triplets of elements [begin, end) into out[offset[e] ...].
-void solid_triplet_range(const Model& model, const DofMap& dofs,
-                         const std::vector<LameParameters>& lame,
-                         const std::vector<std::size_t>& offset, std::size_t begin, std::size_t end,
-                         Triplet* out) {
-  Tet10Nodes X10;
-  Tet10Matrix K10;
-  Tet4Nodes X4;
-  Tet4Matrix K4;
-  int d[30];
-  for (std::size_t e = begin; e < end; ++e) {
-    const SolidElement& s = model.solids[e];
-    const int n = n_solid_nodes(s.type);
-    for (int a = 0; a < n; ++a)
-      for (int i = 0; i < 3; ++i) d[3 * a + i] = dofs.first_dof[s.nodes[a]] + i;
-    Triplet* o = out + offset[e];
-    if (s.type == SolidType::Tet10) {
-      for (int a = 0; a < 10; ++a) X10.col(a) = model.nodes[s.nodes[a]].x;
-      compute_tet10_stiffness(X10, lame[s.material], K10, static_cast<long>(e));
-      for (int j = 0; j < 30; ++j)
-        for (int i = 0; i < 30; ++i) *o++ = Triplet(d[i], d[j], K10(i, j));
-    } else {
-      for (int a = 0; a < 4; ++a) X4.col(a) = model.nodes[s.nodes[a]].x;
-      compute_tet4_stiffness(X4, lame[s.material], K4, static_cast<long>(e));
-      for (int j = 0; j < 12; ++j)
-        for (int i = 0; i < 12; ++i) *o++ = Triplet(d[i], d[j], K4(i, j));
-    }
   }
 }
 
@@ -99,41 +57,7 @@ int add_solid_mesh(Model& model, const std::vector<Vec3>& nodes,
 }
 
 void add_solid_triplets(const Model& model, const DofMap& dofs, std::vector<Triplet>& out) {
-  const std::size_t n_el = model.solids.size();
-  if (n_el == 0) return;
-  for (std::size_t e = 0; e < n_el; ++e) check_solid(model, dofs, e);
-  const std::vector<LameParameters> lame = material_lame(model);
-  // Each element owns a fixed slice of `out`, so threads write without locks or reallocation.
-  std::vector<std::size_t> offset(n_el + 1);
-  offset[0] = out.size();
-  for (std::size_t e = 0; e < n_el; ++e) {
-    const std::size_t m = 3 * static_cast<std::size_t>(n_solid_nodes(model.solids[e].type));
-    offset[e + 1] = offset[e] + m * m;
-  }
-  if (out.capacity() < offset[n_el]) out.reserve(offset[n_el]);
-  // 900 triplets (14.4 kB) per tet10: 10⁵ elements touch 1.4 GB of fresh pages.
-  advise_huge_pages(out.data() + offset[0], offset[n_el] - offset[0]);
-  out.resize(offset[n_el]);
-  const int n_threads = n_threads_for(n_el);
-  if (n_threads == 1) {
-    solid_triplet_range(model, dofs, lame, offset, 0, n_el, out.data());
-    return;
-  }
-  std::vector<std::exception_ptr> errors(n_threads);
-  std::vector<std::thread> pool;
-  for (int t = 0; t < n_threads; ++t) {
-    const std::size_t b = n_el * t / n_threads, e = n_el * (t + 1) / n_threads;
-    pool.emplace_back([&, t, b, e] {
-      try {
-        solid_triplet_range(model, dofs, lame, offset, b, e, out.data());
-      } catch (...) {
-        errors[t] = std::current_exception();
-      }
-    });
-  }
-  for (auto& th : pool) th.join();
-  for (auto& err : errors)
-    if (err) std::rethrow_exception(err);
+  add_element_triplets(SolidProvider(model, dofs), out);
 }
 
 SolidProvider::SolidProvider(const Model& m, const DofMap& d)

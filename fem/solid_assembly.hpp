@@ -24,7 +24,8 @@ int add_solid_mesh(Model& model, const std::vector<Vec3>& nodes,
                    const std::vector<std::array<int, 10>>& tets, SolidType type, int material,
                    int body = -1);
 
-/// Appends the stiffness triplets (full dofs, base frame) of every solid element of the model.
+/// Appends the stiffness triplets (full dofs, base frame) of every solid element of the model
+/// (the reference path of assemble_stiffness; solves use fem/reduced_assembly.hpp).
 void add_solid_triplets(const Model& model, const DofMap& dofs, std::vector<Triplet>& out);
 
 /// Element provider (fem/assembly.hpp) for the solid elements of a model: tet10 gives 30 dofs,

@@ -16,7 +16,7 @@ mkdir -p "$out"
 : > "$out/results.jsonl"
 : > "$out/meshes.jsonl"
 # Mesh sizes [m] of a D = 50 mm, L = 500 mm rod: ~3e4, 8e4, 1.6e5, 2.9e5, 7.5e5 dofs.
-sizes=(${STIFFX_BENCH_SIZES:-0.0098 0.0066 0.0052 0.0042 0.0030})
+sizes=(${STIFFX_BENCH_SIZES:-0.0098 0.0066 0.0052 0.0042 0.003})
 for h in "${sizes[@]}"; do
   [ -s "$out/rod_$h.msh" ] && [ -s "$out/rod_$h.json" ] || \
     "$bin" mesh --size "$h" --out "$out/rod_$h.msh" > "$out/rod_$h.json"

@@ -6,7 +6,7 @@
 //       reads the mesh and solves the 6 unit wrenches with stiffx (CHOLMOD), then writes the same
 //       model as a CalculiX deck with N steps (0 = skip ccx) and runs ccx; with --ccx-single also
 //       a 1-step deck; compares every nodal displacement;
-//   solid_bench solve rod.msh --mode single [--threads T]
+//   solid_bench solve rod.msh --mode single [--threads T] [--ordering nodes|default]
 //       the single load case (Fx = 1 N at the tip) with stiffx alone, end to end.
 // Prints one JSON object per run on stdout.
 //
@@ -23,10 +23,10 @@
 
 #include "core/errors.hpp"
 #include "fem/dof_map.hpp"
-#include "fem/reduced_assembly.hpp"
 #include "fem/io/ccx.hpp"
 #include "fem/io/msh.hpp"
 #include "fem/platform_stiffness.hpp"
+#include "fem/reduced_assembly.hpp"
 #include "fem/solid_assembly.hpp"
 #include "meshes/shapes.hpp"
 
@@ -140,6 +140,9 @@ int cmd_solve(int argc, char** argv) {
   fem::PlatformStiffnessOptions opt;
   opt.twist_path = false;
   opt.n_threads = threads;
+  // --ordering default: CHOLMOD's own strategy (AMD, then METIS when AMD's fill is poor) instead
+  // of METIS on the node graph (the comparison the ordering choice rests on).
+  if (arg(argc, argv, "--ordering", "nodes") == "default") opt.node_ordering_min_dofs = 1 << 30;
   fem::PlatformStiffnessData data;
   if (mode == "six") {
     fem::compute_platform_stiffness(rod.model, rod.tip, opt, data);

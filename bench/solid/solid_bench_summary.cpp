@@ -76,9 +76,9 @@ int main(int argc, char** argv) {
     double cpeak = std::fmax(num(r, "ccx_six", "peak_mib_children"),
                              std::fmax(num(r, "ccx_single", "peak_mib_children"),
                                        num(r, "ccx_steps", "peak_mib_children")));
-    double diff = std::fmax(num(r, "ccx_six", "max_rel_diff"),
-                            std::fmax(num(r, "ccx_single", "max_rel_diff"),
-                                      num(r, "ccx_steps", "max_rel_diff")));
+    double diff = std::fmax(
+        num(r, "ccx_six", "max_rel_diff"),
+        std::fmax(num(r, "ccx_single", "max_rel_diff"), num(r, "ccx_steps", "max_rel_diff")));
     const double total6 = num(r, "stiffx", "total"), total1 = num(s1, "stiffx", "total");
     std::printf(
         "| %.0f | %.0f | %.2f | %.2f | %.0f | %.2f | %.2f | %.2f | %.3g | %.0f | %.1f | %.2f | "
@@ -87,8 +87,8 @@ int main(int argc, char** argv) {
         num(r, "stiffx", "elements_per_s"), num(r, "stiffx", "analyze"),
         num(r, "stiffx", "factorize"), num(r, "stiffx", "solve"), num(r, "stiffx", "nnz_L"),
         num(r, "stiffx", "factor_gflop"), num(r, "stiffx", "factor_gflops"), total6,
-        num(r, "stiffx", "peak_mib"), total1, num(s1, "stiffx", "peak_mib"), ccx6,
-        ccx6 / total6, ccx1, ccx1 / total1, cpeak, diff);
+        num(r, "stiffx", "peak_mib"), total1, num(s1, "stiffx", "peak_mib"), ccx6, ccx6 / total6,
+        ccx1, ccx1 / total1, cpeak, diff);
     dofs.push_back(n);
     t6.push_back(total6);
     t1.push_back(total1);
@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
     cmem.push_back(cpeak);
     fl.push_back(num(r, "stiffx", "factor_gflop"));
   }
-  std::printf("\nScaling exponents (least squares of log y on log n_dofs, every row with data):\n\n");
+  std::printf(
+      "\nScaling exponents (least squares of log y on log n_dofs, every row with data):\n\n");
   std::printf(
       "- stiffx 6×6 end to end: %.2f; single load case: %.2f; factorization: %.2f; "
       "factor flops: %.2f\n",
