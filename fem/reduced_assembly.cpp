@@ -118,10 +118,11 @@ void scatter_upper(const int* red, const int* local, int r, const Eigen::MatrixX
   double* v = K.valuePtr();
   for (int jj = 0; jj < r; ++jj) {
     const int c = red[jj], lj = local[jj];
-    std::int64_t p = cp[c];
+    // The element's first row by bisection, the others by walking on (rows sorted, red ascending).
+    std::int64_t p = std::lower_bound(ri + cp[c], ri + cp[c + 1], std::int64_t{red[0]}) - ri;
     for (int ii = 0; ii <= jj; ++ii) {
       const int row = red[ii];
-      while (ri[p] != row) ++p;  // rows of the column are sorted, red ascending
+      while (ri[p] != row) ++p;
       STIFFX_ASSERT(p < cp[c + 1]);
       v[p] += Ke(local[ii], lj);
     }
@@ -165,38 +166,46 @@ void build_reduced_pattern(const Model& model, const DofMap& dofs, const Reducti
   std::vector<std::int64_t> inc_ptr(n + 1, 0);
   for (int q : P.red_dofs) ++inc_ptr[q + 1];
   for (int i = 0; i < n; ++i) inc_ptr[i + 1] += inc_ptr[i];
-  std::vector<int> inc(P.red_dofs.size());
+  std::vector<int> inc;
+  inc.reserve(P.red_dofs.size());
+  advise_huge_pages(inc.data(), inc.capacity());  // before the first touch
+  inc.resize(P.red_dofs.size());
   {
     std::vector<std::int64_t> fill(inc_ptr.begin(), inc_ptr.end() - 1);
     for (int g = 0; g < n_el; ++g)
       for (std::int64_t k = P.red_ptr[g]; k < P.red_ptr[g + 1]; ++k) inc[fill[P.red_dofs[k]]++] = g;
   }
 
-  // Column c of the upper triangle: ∪ over the elements at c of their reduced dofs ≤ c.
-  // Two passes over column ranges (counts, then sorted rows), each thread with its own marker.
+  // Column c of the upper triangle: ∪ over the elements at c of their reduced dofs ≤ c. One pass
+  // over contiguous column ranges, each thread collecting its rows (and its own marker), then
+  // the ranges are copied into place.
   const int nt = thread_count(n_threads, static_cast<std::size_t>(n_el));
   std::vector<std::int64_t> col_ptr(n + 1, 0);
-  auto column_rows = [&](int c, std::vector<int>& mark, std::vector<int>& rows) {
-    rows.clear();
-    for (std::int64_t k = inc_ptr[c]; k < inc_ptr[c + 1]; ++k) {
-      const int g = inc[k];
-      for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a) {
-        const int q = P.red_dofs[a];
-        if (q > c) break;  // sorted
-        if (mark[q] != c) {
-          mark[q] = c;
-          rows.push_back(q);
+  std::vector<std::vector<int>> rows_of(nt);
+  parallel_ranges(nt, static_cast<std::size_t>(n), [&](int t, std::size_t b, std::size_t e) {
+    std::vector<int> mark(n, -1);
+    std::vector<int>& rows = rows_of[t];
+    rows.reserve((e - b) * 48);  // ~40 upper-triangle entries per tet10 dof column
+    advise_huge_pages(rows.data(), rows.capacity());
+    for (std::size_t cc = b; cc < e; ++cc) {
+      const int c = static_cast<int>(cc);
+      const std::size_t start = rows.size();
+      for (std::int64_t k = inc_ptr[c]; k < inc_ptr[c + 1]; ++k) {
+        const int g = inc[k];
+        for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a) {
+          const int q = P.red_dofs[a];
+          if (q > c) break;  // sorted
+          if (mark[q] != c) {
+            mark[q] = c;
+            rows.push_back(q);
+          }
         }
       }
-    }
-  };
-  parallel_ranges(nt, static_cast<std::size_t>(n), [&](int, std::size_t b, std::size_t e) {
-    std::vector<int> mark(n, -1), rows;
-    for (std::size_t c = b; c < e; ++c) {
-      column_rows(static_cast<int>(c), mark, rows);
-      // A column no element touches still needs its diagonal slot (CHOLMOD then reports the
-      // zero pivot; the mechanism diagnosis names it first).
-      col_ptr[c + 1] = std::max<std::int64_t>(1, static_cast<std::int64_t>(rows.size()));
+      // A column no element touches still gets its diagonal slot (CHOLMOD then reports the zero
+      // pivot; the mechanism diagnosis names it first).
+      if (rows.size() == start) rows.push_back(c);
+      std::sort(rows.begin() + static_cast<std::ptrdiff_t>(start), rows.end());
+      col_ptr[cc + 1] = static_cast<std::int64_t>(rows.size() - start);
     }
   });
   for (int i = 0; i < n; ++i) col_ptr[i + 1] += col_ptr[i];
@@ -205,42 +214,66 @@ void build_reduced_pattern(const Model& model, const DofMap& dofs, const Reducti
   advise_huge_pages(K.innerIndexPtr(), static_cast<std::size_t>(K.nonZeros()));
   advise_huge_pages(K.valuePtr(), static_cast<std::size_t>(K.nonZeros()));
   std::copy(col_ptr.begin(), col_ptr.end(), K.outerIndexPtr());
-  std::int64_t* row_idx = K.innerIndexPtr();
-  parallel_ranges(nt, static_cast<std::size_t>(n), [&](int, std::size_t b, std::size_t e) {
-    std::vector<int> mark(n, -1), rows;
-    for (std::size_t c = b; c < e; ++c) {
-      column_rows(static_cast<int>(c), mark, rows);
-      if (rows.empty()) rows.push_back(static_cast<int>(c));
-      std::sort(rows.begin(), rows.end());
-      std::copy(rows.begin(), rows.end(), row_idx + col_ptr[c]);
-    }
+  parallel_ranges(nt, static_cast<std::size_t>(n), [&](int t, std::size_t b, std::size_t) {
+    std::copy(rows_of[t].begin(), rows_of[t].end(), K.innerIndexPtr() + col_ptr[b]);
+    std::fill(K.valuePtr() + col_ptr[b], K.valuePtr() + col_ptr[b] + rows_of[t].size(), 0.0);
+    std::vector<int>().swap(rows_of[t]);
   });
-  std::fill(K.valuePtr(), K.valuePtr() + K.nonZeros(), 0.0);
   P.K.swap(K);  // Eigen 3.4 SparseMatrix has no move assignment: operator= would deep-copy
 
-  // Greedy colouring: an element takes the lowest colour none of its reduced dofs has seen.
-  constexpr int kColours = 63;  // colour 63 = the serial group
-  std::vector<std::uint64_t> used(n, 0);
-  std::vector<unsigned char> colour(n_el, kColours);
-  std::vector<int> count(kColours + 2, 0);
+  // Groups. The elements are cut into kBlocks contiguous blocks (mesh generators number them
+  // with spatial coherence, so a block is a region and its elements share columns: cache
+  // locality). An element is interior when every reduced dof it touches is touched by its own
+  // block only; the blocks' interiors are assembled in parallel, one block per thread at a
+  // time. The remaining (block-boundary) elements are coloured greedily: an element takes the
+  // lowest colour none of its dofs has seen; colours run one after the other, their elements
+  // in parallel; elements that find no free colour (e.g. the many elements of one RBE2 face,
+  // which all touch its reference node) form the last, serial group. Every matrix entry thus
+  // gets its contributions in an order fixed by the pattern alone, whatever the thread count.
+  constexpr int kBlocks = 8;
+  constexpr int kColours = 63;
+  auto block_of = [&](int g) {
+    return static_cast<int>(static_cast<std::int64_t>(g) * kBlocks / std::max(1, n_el));
+  };
+  std::vector<signed char> owner(n, -1);  // block touching the dof, −2 if several
   for (int g = 0; g < n_el; ++g) {
-    std::uint64_t m = 0;
-    for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a) m |= used[P.red_dofs[a]];
-    const std::uint64_t free = ~m & ((std::uint64_t{1} << kColours) - 1);
-    int c = kColours;
-    if (free != 0) {
-      c = __builtin_ctzll(free);
-      for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a)
-        used[P.red_dofs[a]] |= std::uint64_t{1} << c;
+    const signed char bg = static_cast<signed char>(block_of(g));
+    for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a) {
+      signed char& o = owner[P.red_dofs[a]];
+      o = (o == -1 || o == bg) ? bg : -2;
     }
-    colour[g] = static_cast<unsigned char>(c);
-    ++count[c + 1];
   }
-  P.colour_ptr.assign(kColours + 2, 0);
-  for (int c = 0; c <= kColours; ++c) P.colour_ptr[c + 1] = P.colour_ptr[c] + count[c + 1];
-  P.by_colour.assign(n_el, 0);
-  std::vector<int> fill(P.colour_ptr.begin(), P.colour_ptr.end() - 1);
-  for (int g = 0; g < n_el; ++g) P.by_colour[fill[colour[g]]++] = g;
+  const int n_groups = kBlocks + kColours + 1;
+  std::vector<int> group(n_el, 0), count(n_groups + 1, 0);
+  std::vector<std::uint64_t> used(n, 0);
+  for (int g = 0; g < n_el; ++g) {
+    const int bg = block_of(g);
+    bool interior = true;
+    std::uint64_t m = 0;
+    for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a) {
+      interior = interior && owner[P.red_dofs[a]] == bg;
+      m |= used[P.red_dofs[a]];
+    }
+    int grp = bg;
+    if (!interior) {
+      const std::uint64_t free = ~m & ((std::uint64_t{1} << kColours) - 1);
+      int c = kColours;  // serial
+      if (free != 0) {
+        c = __builtin_ctzll(free);
+        for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a)
+          used[P.red_dofs[a]] |= std::uint64_t{1} << c;
+      }
+      grp = kBlocks + c;
+    }
+    group[g] = grp;
+    ++count[grp + 1];
+  }
+  P.n_block_groups = kBlocks;
+  P.group_ptr.assign(n_groups + 1, 0);
+  for (int c = 0; c < n_groups; ++c) P.group_ptr[c + 1] = P.group_ptr[c] + count[c + 1];
+  P.by_group.assign(n_el, 0);
+  std::vector<int> fill(P.group_ptr.begin(), P.group_ptr.end() - 1);
+  for (int g = 0; g < n_el; ++g) P.by_group[fill[group[g]]++] = g;
   P.seconds = since(t0);
 }
 
@@ -299,15 +332,26 @@ double assemble_reduced_values(const Model& model, const DofMap& dofs, const Red
   };
 
   const int nt = thread_count(n_threads, static_cast<std::size_t>(src.size()));
-  const int n_groups = static_cast<int>(P.colour_ptr.size()) - 1;
+  const int n_groups = static_cast<int>(P.group_ptr.size()) - 1;
   std::vector<Scratch> scratch(nt);
-  for (int c = 0; c < n_groups; ++c) {
-    const int b = P.colour_ptr[c], e = P.colour_ptr[c + 1];
-    const bool serial = c == n_groups - 1;
+  auto run_group = [&](int grp, Scratch& sc) {
+    for (int k = P.group_ptr[grp]; k < P.group_ptr[grp + 1]; ++k) add_element(P.by_group[k], sc);
+  };
+  // Block interiors: thread t takes blocks t, t + nt, …
+  parallel_ranges(std::min(nt, P.n_block_groups), static_cast<std::size_t>(P.n_block_groups),
+                  [&](int t, std::size_t b, std::size_t e) {
+                    for (std::size_t grp = b; grp < e; ++grp)
+                      run_group(static_cast<int>(grp), scratch[t]);
+                  });
+  // Boundary colours, then the serial group.
+  for (int grp = P.n_block_groups; grp < n_groups; ++grp) {
+    const int b = P.group_ptr[grp], e = P.group_ptr[grp + 1];
+    if (b == e) continue;
+    const bool serial = grp == n_groups - 1;
     parallel_ranges(serial ? 1 : nt, static_cast<std::size_t>(e - b),
                     [&](int t, std::size_t lo, std::size_t hi) {
                       for (std::size_t k = lo; k < hi; ++k)
-                        add_element(P.by_colour[b + k], scratch[t]);
+                        add_element(P.by_group[b + k], scratch[t]);
                     });
   }
   return since(t0);
