@@ -221,54 +221,30 @@ void build_reduced_pattern(const Model& model, const DofMap& dofs, const Reducti
   });
   P.K.swap(K);  // Eigen 3.4 SparseMatrix has no move assignment: operator= would deep-copy
 
-  // Groups. The elements are cut into kBlocks contiguous blocks (mesh generators number them
-  // with spatial coherence, so a block is a region and its elements share columns: cache
-  // locality). An element is interior when every reduced dof it touches is touched by its own
-  // block only; the blocks' interiors are assembled in parallel, one block per thread at a
-  // time. The remaining (block-boundary) elements are coloured greedily: an element takes the
-  // lowest colour none of its dofs has seen; colours run one after the other, their elements
-  // in parallel; elements that find no free colour (e.g. the many elements of one RBE2 face,
-  // which all touch its reference node) form the last, serial group. Every matrix entry thus
-  // gets its contributions in an order fixed by the pattern alone, whatever the thread count.
-  constexpr int kBlocks = 8;
+  // Colours: an element takes the lowest colour none of its reduced dofs has seen; colours run one
+  // after the other, their elements in parallel; elements that find no free colour (e.g. the
+  // many elements of one RBE2 face, which all touch its reference node) form the last, serial
+  // group. Every matrix entry thus gets its contributions in an order fixed by the pattern
+  // alone, whatever the thread count. (Contiguous element blocks, for cache locality, were
+  // tried: gmsh's element and node numbers are not spatially coherent, so no block had an
+  // interior.)
   constexpr int kColours = 63;
-  auto block_of = [&](int g) {
-    return static_cast<int>(static_cast<std::int64_t>(g) * kBlocks / std::max(1, n_el));
-  };
-  std::vector<signed char> owner(n, -1);  // block touching the dof, −2 if several
-  for (int g = 0; g < n_el; ++g) {
-    const signed char bg = static_cast<signed char>(block_of(g));
-    for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a) {
-      signed char& o = owner[P.red_dofs[a]];
-      o = (o == -1 || o == bg) ? bg : -2;
-    }
-  }
-  const int n_groups = kBlocks + kColours + 1;
+  const int n_groups = kColours + 1;
   std::vector<int> group(n_el, 0), count(n_groups + 1, 0);
   std::vector<std::uint64_t> used(n, 0);
   for (int g = 0; g < n_el; ++g) {
-    const int bg = block_of(g);
-    bool interior = true;
     std::uint64_t m = 0;
-    for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a) {
-      interior = interior && owner[P.red_dofs[a]] == bg;
-      m |= used[P.red_dofs[a]];
+    for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a) m |= used[P.red_dofs[a]];
+    const std::uint64_t free = ~m & ((std::uint64_t{1} << kColours) - 1);
+    int c = kColours;  // serial
+    if (free != 0) {
+      c = __builtin_ctzll(free);
+      for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a)
+        used[P.red_dofs[a]] |= std::uint64_t{1} << c;
     }
-    int grp = bg;
-    if (!interior) {
-      const std::uint64_t free = ~m & ((std::uint64_t{1} << kColours) - 1);
-      int c = kColours;  // serial
-      if (free != 0) {
-        c = __builtin_ctzll(free);
-        for (std::int64_t a = P.red_ptr[g]; a < P.red_ptr[g + 1]; ++a)
-          used[P.red_dofs[a]] |= std::uint64_t{1} << c;
-      }
-      grp = kBlocks + c;
-    }
-    group[g] = grp;
-    ++count[grp + 1];
+    group[g] = c;
+    ++count[c + 1];
   }
-  P.n_block_groups = kBlocks;
   P.group_ptr.assign(n_groups + 1, 0);
   for (int c = 0; c < n_groups; ++c) P.group_ptr[c + 1] = P.group_ptr[c] + count[c + 1];
   P.by_group.assign(n_el, 0);
@@ -334,20 +310,12 @@ double assemble_reduced_values(const Model& model, const DofMap& dofs, const Red
   const int nt = thread_count(n_threads, static_cast<std::size_t>(src.size()));
   const int n_groups = static_cast<int>(P.group_ptr.size()) - 1;
   std::vector<Scratch> scratch(nt);
-  auto run_group = [&](int grp, Scratch& sc) {
-    for (int k = P.group_ptr[grp]; k < P.group_ptr[grp + 1]; ++k) add_element(P.by_group[k], sc);
-  };
-  // Block interiors: thread t takes blocks t, t + nt, …
-  parallel_ranges(std::min(nt, P.n_block_groups), static_cast<std::size_t>(P.n_block_groups),
-                  [&](int t, std::size_t b, std::size_t e) {
-                    for (std::size_t grp = b; grp < e; ++grp)
-                      run_group(static_cast<int>(grp), scratch[t]);
-                  });
-  // Boundary colours, then the serial group.
-  for (int grp = P.n_block_groups; grp < n_groups; ++grp) {
+  // Colour by colour; small colours serially (a barrier per colour costs more than it saves,
+  // and a preempted thread on a loaded machine stalls it).
+  for (int grp = 0; grp < n_groups; ++grp) {
     const int b = P.group_ptr[grp], e = P.group_ptr[grp + 1];
     if (b == e) continue;
-    const bool serial = grp == n_groups - 1;
+    const bool serial = grp == n_groups - 1 || e - b < 2000;
     parallel_ranges(serial ? 1 : nt, static_cast<std::size_t>(e - b),
                     [&](int t, std::size_t lo, std::size_t hi) {
                       for (std::size_t k = lo; k < hi; ++k)

@@ -9,10 +9,9 @@
 ///
 /// Two stages (DESIGN §5, factor once / solve many): the pattern (ReducedPattern) depends on the
 /// topology and the elimination only and is built once; the values are re-assembled per pose.
-/// Values are assembled in parallel without locks: contiguous blocks of elements whose dofs no
-/// other block touches go one block per thread (cache locality), the elements between blocks by
-/// colours (elements of one colour share no reduced dof). The sum order of every entry is fixed
-/// by the pattern, so results are bitwise reproducible whatever the thread count.
+/// Values are assembled in parallel over element colours: elements of one colour share no
+/// reduced dof, so threads write disjoint entries without locks, and the sum order is fixed
+/// (results are bitwise reproducible whatever the thread count).
 #include <cstdint>
 #include <vector>
 
@@ -31,14 +30,11 @@ struct ReducedPattern {
   std::vector<std::int64_t> red_ptr;
   std::vector<int> red_dofs;
   std::vector<unsigned char> transformed;  ///< element touches an eliminated dof (Teᵀ Ke Te)
-  /// Elements by assembly group: group k holds by_group[group_ptr[k] … group_ptr[k+1]).
-  /// Groups 0 … n_block_groups−1 are the interiors of contiguous element blocks (one thread
-  /// each); then one group per colour of the block-boundary elements (parallel within); the
-  /// last group is serial (elements that found no free colour, e.g. the many elements of one
-  /// RBE2 face, which all touch its reference node).
+  /// Elements by colour: colour k holds by_group[group_ptr[k] … group_ptr[k+1]). The last
+  /// group is assembled serially (elements that found no free colour, e.g. the many elements of
+  /// one RBE2 face, which all touch its reference node).
   std::vector<int> group_ptr;
   std::vector<int> by_group;
-  int n_block_groups = 0;
   UpperMatrix K;  ///< the pattern, values zero until assemble_reduced_values
   int n_beams = 0, n_connectors = 0, n_solids = 0;
   double seconds = 0;  ///< wall time of build_reduced_pattern
