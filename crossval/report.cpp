@@ -13,6 +13,7 @@
 #include "analytic/screw.hpp"
 #include "core/errors.hpp"
 #include "crossval/eigenscrew_view.hpp"
+#include "crossval/solid_export.hpp"
 #include "crossval/vtk_output.hpp"
 
 namespace stiffx::crossval {
@@ -55,6 +56,14 @@ std::string pct(double dev) {
   if (!std::isfinite(dev)) return "—";
   std::ostringstream os;
   os << std::fixed << std::setprecision(2) << 100 * dev << "%";
+  return os.str();
+}
+
+/// A fraction as a percentage with 3 significant digits (for small GCIs).
+std::string sig_pct(double v) {
+  if (!std::isfinite(v)) return "—";
+  std::ostringstream os;
+  os << std::setprecision(3) << 100 * v << "%";
   return os.str();
 }
 
@@ -140,7 +149,9 @@ std::string unit_of_dof(int i) {
   return i < 3 ? "N/m" : "N·m/rad";
 }
 
-Table paper_table(const CaseRun& run) {
+/// The paper-style table. With `as_inv_c`, only the paper's K[i,i] rows, evaluated by stiffx as
+/// 1/C[i,i] (what a single-load FE test measures) instead of K_ii.
+Table paper_table(const CaseRun& run, bool as_inv_c = false) {
   const Case& c = *run.c;
   Table t;
   t.head = {"quantity",
@@ -154,20 +165,36 @@ Table paper_table(const CaseRun& run) {
             "Δ vs paper FEA",
             "stiffx solid",
             "Δ vs paper FEA",
+            "Δ vs paper analytic",
+            "solid Δ vs beam",
             "source"};
   for (const auto& pv : c.paper) {
-    const Quantity q = parse_quantity(pv.quantity);
+    Quantity q = parse_quantity(pv.quantity);
+    std::string name = pv.quantity;
+    if (as_inv_c) {
+      if (q.kind != Quantity::Kind::K || q.i != q.j) continue;
+      q.kind = Quantity::Kind::inv_C;
+      name = "1/C[" + std::to_string(q.i + 1) + "," + std::to_string(q.i + 1) + "]";
+    }
     auto val = [&](const char* m) {
       const auto& mr = run.models.at(m);
       return mr.available ? evaluate(q, mr, run.load) : NAN;
     };
     const double a = val("analytic"), b = val("beam"), s = val("solid");
     const double pa = pv.analytic ? *pv.analytic : NAN, pf = pv.fea ? *pv.fea : NAN;
-    t.rows.push_back({pv.name, pv.quantity, unit_of(q), fmt(pa), fmt(pf), fmt(a), signed_pct(a, pa),
-                      fmt(b), signed_pct(b, pf), fmt(s), signed_pct(s, pf),
-                      pv.where + (pv.note.empty() ? "" : " — " + pv.note)});
+    t.rows.push_back({pv.name, name, unit_of(q), fmt(pa), fmt(pf), fmt(a), signed_pct(a, pa),
+                      fmt(b), signed_pct(b, pf), fmt(s), signed_pct(s, pf), signed_pct(s, pa),
+                      signed_pct(s, b), pv.where + (pv.note.empty() ? "" : " — " + pv.note)});
   }
   return t;
+}
+
+bool has_paper_diagonal(const CaseRun& run) {
+  for (const auto& pv : run.c->paper) {
+    const Quantity q = parse_quantity(pv.quantity);
+    if (q.kind == Quantity::Kind::K && q.i == q.j && pv.fea) return true;
+  }
+  return false;
 }
 
 /// Deflection C·w of every available model under the case load (base frame, about the reference
@@ -262,32 +289,71 @@ Table eigenscrew_table(const CaseRun& run, const std::string& model) {
 
 Table attribution_table(const CaseRun& run) {
   Table t;
-  t.head = {"source switched off", "in the analytic model",         "dof",
-            "beam K_ii (all on)",  "beam K_ii (source off)",        "effect of the source",
-            "analytic K_ii",       "share of the beam−analytic gap"};
-  if (!run.models.at("beam").available || !run.models.at("analytic").available) return t;
-  const Mat6& Kb = run.models.at("beam").K;
+  t.head = {"source switched off",  "in the analytic model", "FE model", "dof",
+            "K_ii (all on)",        "K_ii (source off)",     "effect of the source",
+            "analytic K_ii",        "share of the FE−analytic gap"};
+  if (!run.models.at("analytic").available) return t;
   const Mat6& Ka = run.models.at("analytic").K;
   const bool analytic_shear =
       run.c->analytic.params.count("shear") && run.c->analytic.params.at("shear") != 0;
   for (const auto& row : run.attribution) {
     if (!row.applicable) {
-      t.rows.push_back({row.source, "—", "—", "—", "—", "—", "—", "n/a: " + row.note});
+      t.rows.push_back({row.source, "—", row.model, "—", "—", "—", "—", "—", "n/a: " + row.note});
       continue;
     }
-    // A source both models carry cannot explain their gap; only its effect is shown.
-    const bool in_analytic = row.source == "link shear" ? analytic_shear : true;
+    // A source both models carry cannot explain their gap; only its effect is shown. The
+    // analytic model has neither link-end couplings nor a flexible platform.
+    const bool in_analytic = row.source == "link shear"         ? analytic_shear
+                             : row.source == "joint compliance" ? true
+                                                                : false;
+    const Mat6& Kon = row.K_on;
     for (int i = 0; i < 6; ++i) {
-      const double gap = Kb(i, i) - Ka(i, i);
-      const double expl = Kb(i, i) - row.K(i, i);
+      const double gap = Kon(i, i) - Ka(i, i);
+      const double expl = Kon(i, i) - row.K(i, i);
       std::string share = "— (modelled by both)";
       if (!in_analytic) {
         share = "gap < 1e-9 relative";
         if (std::abs(gap) > 1e-9 * std::abs(Ka(i, i))) share = pct(expl / gap);
       }
-      t.rows.push_back({row.source, in_analytic ? "yes" : "no", kDof[i], fmt(Kb(i, i)),
-                        fmt(row.K(i, i)), signed_pct(Kb(i, i), row.K(i, i)), fmt(Ka(i, i)), share});
+      t.rows.push_back({row.source, in_analytic ? "yes" : "no",
+                        row.model == "solid" ? row.note : row.model, kDof[i],
+                        fmt(Kon(i, i)), fmt(row.K(i, i)), signed_pct(Kon(i, i), row.K(i, i)),
+                        fmt(Ka(i, i)), share});
     }
+  }
+  return t;
+}
+
+/// Solid mesh convergence: one row per level with K_ii, then the Richardson / GCI estimate.
+Table convergence_table(const CaseRun& run) {
+  Table t;
+  t.head = {"level", "h / d", "tet10", "full dofs", "h_eff (m)", "seconds"};
+  for (int i = 0; i < 6; ++i) t.head.push_back(std::string("K_ii ") + kDof[i]);
+  for (std::size_t k = 0; k < run.convergence.size(); ++k) {
+    const auto& l = run.convergence[k];
+    std::vector<std::string> r{std::to_string(k + 1),        fmt(l.size_factor, 3),
+                               std::to_string(l.n_elements), std::to_string(l.n_dofs),
+                               fmt(l.h_eff, 3),              fmt(l.seconds, 3)};
+    for (int i = 0; i < 6; ++i) r.push_back(fmt(l.K_ii[i], 6));
+    t.rows.push_back(r);
+  }
+  return t;
+}
+
+Table gci_table(const CaseRun& run) {
+  Table t;
+  t.head = {"dof",          "unit",         "K_ii finest", "r21",     "r32",
+            "observed p",   "K_ii Richardson", "finest vs Richardson", "p in GCI",
+            "GCI_fine (Fs = 1.25)", "note"};
+  for (std::size_t i = 0; i < run.convergence_K_ii.size() && i < 6; ++i) {
+    const auto& e = run.convergence_K_ii[i];
+    const double f1 = run.convergence.back().K_ii[static_cast<int>(i)];
+    const bool ok = e.order > 0 && std::isfinite(e.extrapolated);
+    t.rows.push_back({kDof[i], unit_of_dof(static_cast<int>(i)), fmt(f1, 6), fmt(e.r21, 3),
+                      fmt(e.r32, 3), ok ? fmt(e.order, 3) : "—", ok ? fmt(e.extrapolated, 6) : "—",
+                      ok ? sig_pct((f1 - e.extrapolated) / std::abs(e.extrapolated)) : "—",
+                      ok ? fmt(e.p_gci, 3) : "—", ok ? sig_pct(e.gci_fine) : "—",
+                      e.note});
   }
   return t;
 }
@@ -361,6 +427,38 @@ std::string deflection_text(const CaseRun& run) {
   os << "]\n\n";
   const Table t = deflection_table(run);
   return os.str() + t.md();
+}
+
+std::string attribution_intro() {
+  return "One compliance source is switched off at a time in an FE model: link shear and joint "
+         "compliance in the beam model; the joint-face couplings in the solid model, re-solved "
+         "with distributing (RBE3) instead of rigid (RBE2) end faces on the same mesh (so 'off' "
+         "means RBE3 and a negative effect means RBE2 stiffens). Effect = K_ii,all / K_ii,off − "
+         "1. For a source the analytic model lacks, its share of the gap is (K_ii,all − "
+         "K_ii,off) / (K_ii,FE − K_ii,analytic) of that FE model. Platform flexibility is not "
+         "modelled: the platform is rigid in all three models.";
+}
+
+std::string convergence_intro(const CaseRun& run) {
+  return "Study: " + run.convergence_note +
+         ". h_eff = (V/N)^(1/3) over the tet10 elements (Celik et al. 2008); the observed order p, "
+         "the Richardson-extrapolated K_ii and the fine-grid GCI (Roache, Fs = 1.25) use the "
+         "three finest levels, with the iteration of Celik et al. for non-constant ratios r = "
+         "h_coarse/h_fine. The GCI uses min(p, 4), 4 being the formal order of a tet10 "
+         "stiffness (twice the displacement order, energy convergence): an observed p above it "
+         "means the coarsest level is not yet asymptotic, and the formal order is the "
+         "conservative choice (Roache). 'oscillatory' marks a sign change between the two "
+         "differences, where the GCI is not reliable. The target sizes have a constant ratio, "
+         "but the element counts do not scale with its cube where a coarse target exceeds what "
+         "the section needs (gmsh keeps a minimum number of elements across a rod), so the "
+         "effective ratios r21, r32 differ from it.";
+}
+
+std::string convergence_text(const CaseRun& run) {
+  if (!run.models.at("solid").available) return run.models.at("solid").status + ".\n\n";
+  if (run.convergence.empty()) return "No study: " + run.convergence_note + ".\n\n";
+  return convergence_intro(run) + "\n\n" + convergence_table(run).md() + "\n" +
+         gci_table(run).md() + "\n";
 }
 
 }  // namespace
@@ -446,11 +544,41 @@ json results_json(const CaseRun& run) {
   j["paper"] = paper;
   json attr = json::array();
   for (const auto& a : run.attribution) {
-    json ja{{"source", a.source}, {"applicable", a.applicable}, {"note", a.note}};
-    if (a.applicable) ja["K"] = mat_json(a.K);
+    json ja{{"source", a.source},
+            {"applicable", a.applicable},
+            {"note", a.note},
+            {"model", a.model}};
+    if (a.applicable) {
+      ja["K"] = mat_json(a.K);
+      ja["K_all_on"] = mat_json(a.K_on);
+    }
     attr.push_back(ja);
   }
   j["attribution"] = attr;
+  json conv;
+  conv["note"] = run.convergence_note;
+  json levels = json::array();
+  for (const auto& l : run.convergence)
+    levels.push_back({{"size_factor", l.size_factor},
+                      {"n_elements", l.n_elements},
+                      {"n_dofs", l.n_dofs},
+                      {"h_eff", l.h_eff},
+                      {"seconds", l.seconds},
+                      {"K_ii", std::vector<double>(l.K_ii.data(), l.K_ii.data() + 6)},
+                      {"inv_C_ii", std::vector<double>(l.inv_C_ii.data(), l.inv_C_ii.data() + 6)}});
+  conv["levels"] = levels;
+  json est = json::array();
+  for (const auto& e : run.convergence_K_ii)
+    est.push_back({{"r21", e.r21},
+                   {"r32", e.r32},
+                   {"observed_order", e.order},
+                   {"richardson", e.extrapolated},
+                   {"gci_fine", e.gci_fine},
+                   {"order_in_gci", e.p_gci},
+                   {"reliable", e.valid},
+                   {"note", e.note}});
+  conv["K_ii"] = est;
+  j["solid_convergence"] = conv;
   j["seconds"] = run.seconds;
   return j;
 }
@@ -470,6 +598,10 @@ std::string report_markdown(const CaseRun& run) {
     os << "## Paper-style table\n\nDeviations: stiffx analytic against the paper's analytic "
           "column; stiffx FE models against the paper's FEA column.\n\n"
        << paper_table(run).md() << "\n";
+    if (has_paper_diagonal(run))
+      os << "The paper's K_ii rows again, with stiffx evaluating 1/C_ii (the stiffness a "
+            "single-load FE test measures, other dofs free) instead of K_ii:\n\n"
+         << paper_table(run, true).md() << "\n";
   }
   os << "## K_ii against 1/C_ii\n\nK_ii is the paper convention (diagonal of K); 1/C_ii is what "
         "a single-load FE test measures (the other dofs free). They differ where translations "
@@ -485,7 +617,14 @@ std::string report_markdown(const CaseRun& run) {
        << matrix_table(mr.C).md() << "\n";
     if (std::string(m) != "analytic" && run.models.at("analytic").available)
       os << "Entry-wise deviation of the " << m << " K from the analytic K:\n\n"
-         << deviation_table(mr.K, run.models.at("analytic").K).md() << "\n";
+         << deviation_table(mr.K, run.models.at("analytic").K).md() << "\n"
+         << "Entry-wise deviation of the " << m << " C from the analytic C:\n\n"
+         << deviation_table(mr.C, run.models.at("analytic").C).md() << "\n";
+    if (std::string(m) == "solid" && run.models.at("beam").available)
+      os << "Entry-wise deviation of the solid K from the beam K:\n\n"
+         << deviation_table(mr.K, run.models.at("beam").K).md() << "\n"
+         << "Entry-wise deviation of the solid C from the beam C:\n\n"
+         << deviation_table(mr.C, run.models.at("beam").C).md() << "\n";
   }
   os << "## Eigen-stiffnesses\n\nEigenvalues of the translational and rotational 3×3 blocks "
         "of K, and KSI = √(λmin/λmax) per block.\n\n"
@@ -497,12 +636,8 @@ std::string report_markdown(const CaseRun& run) {
          << eigenscrew_table(run, m).md() << "\n";
       break;
     }
-  os << "## Solid mesh convergence\n\n"
-     << run.models.at("solid").status << ". No convergence study is reported.\n\n";
-  os << "## Attribution of the analytic-vs-FE gap\n\nThe beam model is re-solved with one "
-        "compliance source switched off at a time. Effect = K_ii,all / K_ii,off − 1; for a "
-        "source the analytic model lacks, its share of the gap is (K_ii,all − K_ii,off) / "
-        "(K_ii,beam − K_ii,analytic).\n\n"
+  os << "## Solid mesh convergence\n\n" << convergence_text(run);
+  os << "## Attribution of the analytic-vs-FE gap\n\n" << attribution_intro() << "\n\n"
      << attribution_table(run).md() << "\n";
   os << "## Checks\n\n" << checks_table(run).md() << "\n";
   if (!c.notes.empty()) {
@@ -641,6 +776,70 @@ std::string kii_svg(const CaseRun& run) {
   return os.str();
 }
 
+/// K_ii / K_ii(finest level) against h_eff, one polyline per dof (linear axes).
+std::string convergence_svg(const CaseRun& run) {
+  const auto& L = run.convergence;
+  if (L.size() < 2) return "";
+  double hmax = 0, lo = 1e300, hi = -1e300;
+  for (const auto& l : L) {
+    hmax = std::max(hmax, l.h_eff);
+    for (int i = 0; i < 6; ++i) {
+      const double v = l.K_ii[i] / L.back().K_ii[i];
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  if (hi - lo < 1e-6) {
+    lo -= 5e-7;
+    hi += 5e-7;
+  }
+  const double pad_v = 0.08 * (hi - lo);
+  lo -= pad_v;
+  hi += pad_v;
+  const double W = 640, H = 300, Lm = 80, R = 150, T = 20, B = 45;
+  auto X = [&](double h) { return Lm + (W - Lm - R) * h / (1.05 * hmax); };
+  auto Y = [&](double v) { return T + (H - T - B) * (1 - (v - lo) / (hi - lo)); };
+  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+  std::ostringstream os;
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+     << "\" role=\"img\" aria-label=\"solid mesh convergence\">\n";
+  os << "<rect x=\"" << Lm << "\" y=\"" << T << "\" width=\"" << W - Lm - R << "\" height=\""
+     << H - T - B << "\" fill=\"none\" stroke=\"#ccc\"/>\n";
+  for (int k = 0; k <= 4; ++k) {
+    const double v = lo + (hi - lo) * k / 4;
+    os << "<line x1=\"" << Lm << "\" x2=\"" << W - R << "\" y1=\"" << Y(v) << "\" y2=\"" << Y(v)
+       << "\" stroke=\"#eee\"/><text x=\"" << Lm - 4 << "\" y=\"" << Y(v) + 4
+       << "\" font-size=\"10\" text-anchor=\"end\" font-family=\"sans-serif\">" << fmt(v, 6)
+       << "</text>\n";
+  }
+  for (const auto& l : L)
+    os << "<line x1=\"" << X(l.h_eff) << "\" x2=\"" << X(l.h_eff) << "\" y1=\"" << H - B
+       << "\" y2=\"" << H - B + 5 << "\" stroke=\"#444\"/><text x=\"" << X(l.h_eff) << "\" y=\""
+       << H - B + 16 << "\" font-size=\"10\" text-anchor=\"middle\" font-family=\"sans-serif\">"
+       << fmt(l.h_eff * 1e3, 3) << "</text>\n";
+  os << "<text x=\"" << (Lm + W - R) / 2 << "\" y=\"" << H - 8
+     << "\" font-size=\"11\" text-anchor=\"middle\" font-family=\"sans-serif\">"
+     << "effective element size h_eff = (V/N)^(1/3) [mm]</text>\n";
+  os << "<text x=\"12\" y=\"" << (T + H - B) / 2 << "\" font-size=\"11\" "
+     << "font-family=\"sans-serif\" transform=\"rotate(-90 12 " << (T + H - B) / 2
+     << ")\" text-anchor=\"middle\">K_ii / K_ii(finest)</text>\n";
+  for (int i = 0; i < 6; ++i) {
+    os << "<polyline fill=\"none\" stroke=\"" << colors[i] << "\" stroke-width=\"2\" points=\"";
+    for (const auto& l : L) os << X(l.h_eff) << "," << Y(l.K_ii[i] / L.back().K_ii[i]) << " ";
+    os << "\"/>\n";
+    for (const auto& l : L)
+      os << "<circle cx=\"" << X(l.h_eff) << "\" cy=\"" << Y(l.K_ii[i] / L.back().K_ii[i])
+         << "\" r=\"3\" fill=\"" << colors[i] << "\"><title>K_ii " << kDof[i] << " at h_eff "
+         << fmt(l.h_eff, 3) << " m: " << fmt(l.K_ii[i], 7) << "</title></circle>\n";
+    os << "<rect x=\"" << W - R + 15 << "\" y=\"" << T + 10 + 18 * i
+       << "\" width=\"10\" height=\"10\" fill=\"" << colors[i] << "\"/><text x=\"" << W - R + 30
+       << "\" y=\"" << T + 19 + 18 * i << "\" font-size=\"11\" font-family=\"sans-serif\">K_ii "
+       << kDof[i] << "</text>\n";
+  }
+  os << "</svg>\n";
+  return os.str();
+}
+
 }  // namespace
 
 std::string report_html(const CaseRun& run) {
@@ -669,6 +868,10 @@ std::string report_html(const CaseRun& run) {
     os << "<h2>Paper-style table</h2>\n<p>Deviations: stiffx analytic against the paper's "
           "analytic column; stiffx FE models against the paper's FEA column.</p>\n"
        << paper_table(run).html();
+  if (!c.paper.empty() && has_paper_diagonal(run))
+    os << "<p>The paper's K_ii rows again, with stiffx evaluating 1/C_ii (the stiffness a "
+          "single-load FE test measures, other dofs free) instead of K_ii:</p>\n"
+       << paper_table(run, true).html();
   os << "<h2>K_ii against 1/C_ii</h2>\n" << kii_svg(run) << kii_table(run).html();
   if (!run.load.isZero()) {
     const Table t = deflection_table(run);
@@ -682,7 +885,14 @@ std::string report_html(const CaseRun& run) {
        << matrix_table(mr.C).html();
     if (std::string(m) != "analytic" && run.models.at("analytic").available)
       os << "<p>Entry-wise deviation from the analytic K:</p>\n"
-         << deviation_table(mr.K, run.models.at("analytic").K).html();
+         << deviation_table(mr.K, run.models.at("analytic").K).html()
+         << "<p>Entry-wise deviation from the analytic C:</p>\n"
+         << deviation_table(mr.C, run.models.at("analytic").C).html();
+    if (std::string(m) == "solid" && run.models.at("beam").available)
+      os << "<p>Entry-wise deviation of the solid K from the beam K:</p>\n"
+         << deviation_table(mr.K, run.models.at("beam").K).html()
+         << "<p>Entry-wise deviation of the solid C from the beam C:</p>\n"
+         << deviation_table(mr.C, run.models.at("beam").C).html();
   }
   os << "<h2>Eigen-stiffnesses</h2>\n" << eigen_table(run).html();
   for (auto m : kModels)
@@ -691,9 +901,17 @@ std::string report_html(const CaseRun& run) {
          << eigenscrew_table(run, m).html();
       break;
     }
-  os << "<h2>Solid mesh convergence</h2>\n<p>" << esc(run.models.at("solid").status)
-     << ". No convergence study is reported.</p>\n";
-  os << "<h2>Attribution of the analytic-vs-FE gap</h2>\n" << attribution_table(run).html();
+  os << "<h2>Solid mesh convergence</h2>\n";
+  if (!run.models.at("solid").available)
+    os << "<p>" << esc(run.models.at("solid").status) << ".</p>\n";
+  else if (run.convergence.empty())
+    os << "<p>No study: " << esc(run.convergence_note) << ".</p>\n";
+  else
+    os << "<p>" << esc(convergence_intro(run)) << "</p>\n"
+       << convergence_svg(run) << convergence_table(run).html() << gci_table(run).html();
+  os << "<h2>Attribution of the analytic-vs-FE gap</h2>\n<p>" << esc(attribution_intro())
+     << "</p>\n"
+     << attribution_table(run).html();
   os << "<h2>Checks</h2>\n" << checks_table(run).html();
   if (!c.notes.empty()) {
     os << "<h2>Interpretations stated by the case</h2>\n<ul>\n";
@@ -739,6 +957,9 @@ std::string write_case_outputs(const CaseRun& run, const std::string& out_dir) {
     put("report.md", report_markdown(run));
     put("report.html", report_html(run));
     write_vtk_outputs(run, tmp.string());
+    if (run.solid_model)
+      write_solid_ccx_deck(*run.solid_model, (tmp / "model.inp").string(),
+                           "stiffx solid model of " + run.c->name + ", six unit wrenches");
   } catch (...) {
     fs::remove_all(tmp);
     throw;

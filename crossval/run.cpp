@@ -1,7 +1,9 @@
 #include "crossval/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <regex>
 #include <sstream>
 
@@ -26,6 +28,19 @@ void progress(const RunOptions& o, const std::string& s) {
   if (o.progress) o.progress(s);
 }
 
+// Representative element size (V / N)^(1/3) of a solid model [m], V from the corner
+// tetrahedra (Celik et al. 2008, eq. 1; only ratios between levels enter the GCI).
+double effective_size(const SolidModel& sm) {
+  double V = 0;
+  for (const auto& e : sm.model.solids) {
+    const Vec3& a = sm.model.nodes[e.nodes[0]].x;
+    const Vec3 b = sm.model.nodes[e.nodes[1]].x - a, c = sm.model.nodes[e.nodes[2]].x - a,
+               d = sm.model.nodes[e.nodes[3]].x - a;
+    V += std::abs(b.dot(c.cross(d))) / 6;
+  }
+  return sm.n_elements > 0 ? std::cbrt(V / sm.n_elements) : 0;
+}
+
 bool wants(const RunOptions& o, const std::string& m) {
   for (const auto& x : o.models)
     if (x == m) return true;
@@ -37,6 +52,47 @@ bool wants(const RunOptions& o, const std::string& m) {
 double relative_deviation(double v, double r) {
   if (std::abs(r) < 1e-300) return std::abs(v - r);
   return std::abs(v - r) / std::abs(r);
+}
+
+ConvergenceEstimate richardson_gci(const double h[3], const double phi[3], double formal_order) {
+  // Celik et al. 2008: 1 = finest, 3 = coarsest.
+  ConvergenceEstimate e;
+  const double h1 = h[2], h2 = h[1], h3 = h[0];
+  const double f1 = phi[2], f2 = phi[1], f3 = phi[0];
+  e.r21 = h2 / h1;
+  e.r32 = h3 / h2;
+  const double e21 = f2 - f1, e32 = f3 - f2;
+  e.e_a21 = std::abs(e21 / f1);
+  if (!(e.r21 > 1 && e.r32 > 1)) {
+    e.note = "refinement ratios not > 1";
+    return e;
+  }
+  if (std::abs(e21) <= 1e-12 * std::abs(f1) || std::abs(e32) <= 1e-12 * std::abs(f1)) {
+    e.note = "changes at round-off level";
+    return e;
+  }
+  const double ratio = e32 / e21;
+  const double s = ratio > 0 ? 1.0 : -1.0;
+  double p = std::abs(std::log(std::abs(ratio))) / std::log(e.r21);
+  for (int it = 0; it < 200; ++it) {
+    const double q = std::log((std::pow(e.r21, p) - s) / (std::pow(e.r32, p) - s));
+    const double pn = std::abs(std::log(std::abs(ratio)) + q) / std::log(e.r21);
+    if (!std::isfinite(pn)) break;
+    const bool done = std::abs(pn - p) < 1e-12 * std::max(1.0, p);
+    p = pn;
+    if (done) break;
+  }
+  e.order = p;
+  const double rp = std::pow(e.r21, p);
+  e.extrapolated = (rp * f1 - f2) / (rp - 1);
+  e.p_gci = std::min(p, formal_order);
+  e.gci_fine = 1.25 * e.e_a21 / (std::pow(e.r21, e.p_gci) - 1);
+  e.valid = s > 0 && std::isfinite(p) && p > 0;
+  e.note = s < 0                 ? "oscillatory (ε32/ε21 < 0): GCI not reliable"
+           : p > formal_order ? "monotone; p above the formal order: coarsest level "
+                                "pre-asymptotic, GCI uses the formal order"
+                              : "monotone";
+  return e;
 }
 
 Quantity parse_quantity(const std::string& s) {
@@ -208,30 +264,28 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
           BeamModel bm2 = build_beam_model(c, pl, b2);
           fem::PlatformStiffnessData d2;
           row.K = solve_beam(bm2, d2).K;
+          row.K_on = run.beam->K;
           row.applicable = true;
         }
         run.attribution.push_back(row);
       }
       AttributionRow plat;
       plat.source = "platform flexibility";
-      plat.note = "the platform is rigid in this case (a meshed platform is not built yet)";
+      plat.note =
+          "not modelled: the platform is rigid in every model (no flexible-platform option yet)";
       run.attribution.push_back(plat);
-      AttributionRow coup;
-      coup.source = "joint-face couplings";
-      coup.note = "only the solid model has couplings; it is not built in this version";
-      run.attribution.push_back(coup);
     }
   }
   if (wants(opt, "solid")) {
     auto& m = run.models["solid"];
     try {
-      progress(opt, "solid FE model");
+      progress(opt, "solid FE model (" + opt.mesh_level + " mesh)");
       const double t = now();
       SolidOptions so;
       so.level = opt.mesh_level;
-      const SolidModel sm = build_solid_model(c, pl, so);
+      SolidModel sm = build_solid_model(c, pl, so);
       fem::PlatformStiffnessData data;
-      const SolidResult sr = solve_solid(sm, data);
+      SolidResult sr = solve_solid(sm, data);
       m.available = true;
       m.status = "ok";
       m.K = sr.K;
@@ -244,6 +298,109 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
            << " connectors";
       m.mesh = mesh.str();
       for (const auto& s : sr.idle_modes) m.notes.push_back("idle mode suppressed: " + s);
+      if (sm.n_straightened_elements > 0)
+        m.notes.push_back(std::to_string(sm.n_straightened_elements) +
+                          " curved tet10 made straight-edged (invalid Jacobian)");
+
+      // Mesh convergence study (its failure leaves the solid result standing).
+      if (opt.convergence_levels >= 3) {
+        try {
+          for (int k = opt.convergence_levels - 1; k >= 0; --k) {
+            ConvergenceLevel lv;
+            lv.size_factor = sm.size_factor * std::pow(opt.convergence_ratio, k);
+            if (k == 0) {
+              lv.n_elements = sm.n_elements;
+              lv.n_dofs = sr.n_dofs;
+              lv.seconds = m.seconds;
+              lv.h_eff = effective_size(sm);
+              lv.K_ii = sr.K.diagonal();
+              lv.K = sr.K;
+              for (int i = 0; i < 6; ++i) lv.inv_C_ii[i] = 1 / sr.C(i, i);
+            } else {
+              std::ostringstream st;
+              st << "convergence: solid model at h = " << lv.size_factor << " d";
+              progress(opt, st.str());
+              const double t2 = now();
+              SolidOptions sf = so;
+              sf.size_factor = lv.size_factor;
+              const SolidModel smf = build_solid_model(c, pl, sf);
+              fem::PlatformStiffnessData df;
+              const SolidResult rf = solve_solid(smf, df);
+              lv.n_elements = smf.n_elements;
+              lv.n_dofs = rf.n_dofs;
+              lv.seconds = now() - t2;
+              lv.h_eff = effective_size(smf);
+              lv.K_ii = rf.K.diagonal();
+              lv.K = rf.K;
+              for (int i = 0; i < 6; ++i) lv.inv_C_ii[i] = 1 / rf.C(i, i);
+            }
+            run.convergence.push_back(lv);
+          }
+          const std::size_t n = run.convergence.size();
+          const auto& l3 = run.convergence[n - 3];
+          const auto& l2 = run.convergence[n - 2];
+          const auto& l1 = run.convergence[n - 1];
+          const double h[3] = {l3.h_eff, l2.h_eff, l1.h_eff};
+          for (int i = 0; i < 6; ++i) {
+            const double phi[3] = {l3.K_ii[i], l2.K_ii[i], l1.K_ii[i]};
+            run.convergence_K_ii.push_back(richardson_gci(h, phi));
+          }
+          std::ostringstream note;
+          note << run.convergence.size() << " levels, target sizes h = f · d with f = ";
+          for (std::size_t k = 0; k < n; ++k)
+            note << (k ? ", " : "") << std::setprecision(4) << run.convergence[k].size_factor;
+          note << " (ratio " << opt.convergence_ratio << "; the finest is the '" << opt.mesh_level
+               << "' level of this run)";
+          run.convergence_note = note.str();
+        } catch (const Error& e) {
+          run.convergence.clear();
+          run.convergence_K_ii.clear();
+          run.convergence_note = std::string("convergence study failed: ") + e.what();
+        }
+      } else {
+        run.convergence_note = "not run (convergence_levels = 0 for this command)";
+      }
+      // Coupling row of the attribution: RBE2 against RBE3 end faces on one mesh, the run's
+      // level coarsened once by the convergence ratio (its RBE2 solve is the convergence
+      // study's second-finest level when that ran).
+      if (opt.attribution && opt.coupling_attribution) {
+        AttributionRow row;
+        row.source = "joint-face couplings (RBE2 → RBE3)";
+        row.model = "solid";
+        try {
+          SolidOptions s3 = so;
+          s3.size_factor = sm.size_factor * opt.convergence_ratio;
+          bool have_rbe2 = false;
+          for (const auto& lv : run.convergence)
+            if (std::abs(lv.size_factor - s3.size_factor) < 1e-9 * s3.size_factor) {
+              row.K_on = lv.K;
+              have_rbe2 = true;
+            }
+          if (!have_rbe2) {
+            progress(opt, "attribution: solid model with RBE2 end faces, coarser mesh");
+            const SolidModel sm2 = build_solid_model(c, pl, s3);
+            fem::PlatformStiffnessData d2;
+            row.K_on = solve_solid(sm2, d2).K;
+          }
+          progress(opt, "attribution: solid model with RBE3 end faces");
+          s3.coupling = FaceCoupling::distributing;
+          const SolidModel sm3 = build_solid_model(c, pl, s3);
+          fem::PlatformStiffnessData d3;
+          row.K = solve_solid(sm3, d3).K;
+          row.applicable = true;
+          std::ostringstream note;
+          note << "solid model at h = " << std::setprecision(4) << s3.size_factor
+               << " d with RBE2 and with RBE3 end faces";
+          row.note = note.str();
+        } catch (const Error& e) {
+          row.note = std::string("RBE2/RBE3 solid models failed: ") + e.what();
+        }
+        run.attribution.push_back(row);
+      }
+      if (opt.keep_solid_model) {
+        run.solid_model.emplace(std::move(sm));
+        run.solid.emplace(std::move(sr));
+      }
     } catch (const Error& e) {
       m.status = std::string("solid model not built: ") + e.what();
     }

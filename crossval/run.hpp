@@ -13,6 +13,7 @@
 #include "crossval/beam_builder.hpp"
 #include "crossval/case.hpp"
 #include "crossval/pose.hpp"
+#include "crossval/solid_builder.hpp"
 
 namespace stiffx::crossval {
 
@@ -21,6 +22,17 @@ struct RunOptions {
   std::vector<std::string> models{"analytic", "beam", "solid"};  ///< subset to build
   std::string mesh_level = "default";                            ///< quick | default | fine
   bool attribution = true;  ///< re-solve the beam model with each compliance source off
+  /// Solve the solid model with distributing (RBE3) and rigid (RBE2) end faces on one mesh for
+  /// the coupling row of the attribution. The mesh is the run's level coarsened by
+  /// convergence_ratio (to keep the main job in budget; reused from the convergence study).
+  bool coupling_attribution = true;
+  /// Solid mesh convergence study: this many levels (0 = none, else ≥ 3) with size factors
+  /// f · r^k, k = n−1 … 0, f the run's level factor and r = convergence_ratio, so the run's own
+  /// mesh is the finest level (reused, not re-solved).
+  int convergence_levels = 0;
+  double convergence_ratio = 1.5;  ///< constant refinement ratio of the target sizes [-]
+  /// Keep the solid model in the CaseRun (for VTK output and the CalculiX deck).
+  bool keep_solid_model = true;
   /// Progress callback (stage description); may be empty. The library never prints.
   std::function<void(const std::string&)> progress;
 };
@@ -66,12 +78,48 @@ struct CheckResult {
   std::string message;  ///< reason when not evaluated
 };
 
+/// One level of the solid mesh convergence study.
+struct ConvergenceLevel {
+  double size_factor = 0;  ///< h / d [-]
+  int n_elements = 0;      ///< tet10 elements
+  int n_dofs = 0;          ///< full dofs
+  double h_eff = 0;        ///< representative size (V / n_elements)^(1/3) [m] (Celik et al. 2008)
+  double seconds = 0;      ///< build + solve wall time [s]
+  Vec6 K_ii = Vec6::Zero();
+  Vec6 inv_C_ii = Vec6::Zero();
+  Mat6 K = Mat6::Zero();  ///< the level's full K (RBE2 end faces)
+};
+
+/// Richardson extrapolation and GCI of one quantity on the three finest levels (Roache; the
+/// procedure of Celik et al. 2008, J. Fluids Eng. 130, 078001, for non-constant ratios).
+struct ConvergenceEstimate {
+  bool valid = false;   ///< false: oscillatory or converged to round-off (see note)
+  std::string note;     ///< e.g. "oscillatory convergence"
+  double r21 = 0, r32 = 0;  ///< refinement ratios h2/h1, h3/h2 (1 = finest)
+  double order = 0;         ///< observed order p
+  double extrapolated = 0;  ///< φ_ext
+  double gci_fine = 0;      ///< GCI of the finest level, Fs = 1.25, order p_gci (relative)
+  /// Order used in the GCI: min(p, formal order) (Roache's conservative choice when the observed
+  /// order exceeds the formal one, i.e. the coarse level is not yet asymptotic).
+  double p_gci = 0;
+  double e_a21 = 0;         ///< |φ1 − φ2| / |φ1|
+};
+
+/// Richardson / GCI for values phi[0..2] on levels with sizes h[0..2], coarse to fine.
+/// \param formal_order the discretisation's formal order of convergence of phi (tet10
+///        stiffness: 4, twice the displacement order in energy) caps the order in the GCI.
+ConvergenceEstimate richardson_gci(const double h[3], const double phi[3],
+                                   double formal_order = 4);
+
 /// One row of the attribution study.
 struct AttributionRow {
   std::string source;  ///< compliance source switched off
   bool applicable = false;
   std::string note;       ///< why not applicable / what it means
-  Mat6 K = Mat6::Zero();  ///< beam K with the source off
+  Mat6 K = Mat6::Zero();  ///< K with the source off (beam model; solid for the couplings)
+  /// The model the row re-solves ("beam" or "solid"), and its K with every source on.
+  std::string model = "beam";
+  Mat6 K_on = Mat6::Zero();
 };
 
 /// Everything computed for one case at one pose.
@@ -82,6 +130,11 @@ struct CaseRun {
   std::optional<AnalyticResult> analytic;
   std::optional<BeamModel> beam_model;  ///< kept for VTK output
   std::optional<BeamResult> beam;
+  std::optional<SolidModel> solid_model;  ///< kept for VTK output and model.inp
+  std::optional<SolidResult> solid;
+  std::vector<ConvergenceLevel> convergence;  ///< coarse to fine
+  std::vector<ConvergenceEstimate> convergence_K_ii;  ///< per dof (6) when ≥ 3 levels
+  std::string convergence_note;  ///< what was run, or why not
   std::vector<CheckResult> checks;
   std::vector<AttributionRow> attribution;
   Wrench load = Wrench::Zero();  ///< applied wrench incl. platform gravity, about the ref. point

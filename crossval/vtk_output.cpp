@@ -15,14 +15,16 @@
 #include "crossval/eigenscrew_view.hpp"
 #include "fem/dof_map.hpp"
 
+#include "fem/io/von_mises.hpp"
 #include "fem/io/vtk.hpp"
 
 namespace stiffx::crossval {
 namespace {
 
 void write_eigenscrews(const CaseRun& run, const std::string& path) {
-  const auto& K =
-      run.models.at("beam").available ? run.models.at("beam").K : run.models.at("analytic").K;
+  const auto& K = run.models.at("beam").available    ? run.models.at("beam").K
+                  : run.models.at("solid").available ? run.models.at("solid").K
+                                                     : run.models.at("analytic").K;
   const auto es = eigenscrews(K, run.placement.reference_point);
   // Axis segments as long as the mechanism, centred on the axis point.
   double span = 0;
@@ -130,32 +132,59 @@ void write_beam_vtu(const std::string& path, const BeamModel& bm, const fem::Dof
 }  // namespace
 
 int write_vtk_outputs(const CaseRun& run, const std::string& dir) {
-  if (!run.beam || !run.beam_model) return 0;
-  const auto& bm = *run.beam_model;
-  const fem::DofMap dofs = fem::build_dof_map(bm.model);
   const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   std::vector<fem::PvdEntry> entries;
   int n = 0;
-  for (int k = 0; k < 6; ++k) {
-    const std::string file = std::string("beam_") + names[k] + ".vtu";
-    VecX u = run.beam->displacements.cols() == 6 ? VecX(run.beam->displacements.col(k)) : VecX();
-    write_beam_vtu(dir + "/" + file, bm, dofs, u);
-    entries.push_back({static_cast<double>(k), 0, file});
+  if (run.beam && run.beam_model) {
+    const auto& bm = *run.beam_model;
+    const fem::DofMap dofs = fem::build_dof_map(bm.model);
+    for (int k = 0; k < 6; ++k) {
+      const std::string file = std::string("beam_") + names[k] + ".vtu";
+      VecX u = run.beam->displacements.cols() == 6 ? VecX(run.beam->displacements.col(k)) : VecX();
+      write_beam_vtu(dir + "/" + file, bm, dofs, u);
+      entries.push_back({static_cast<double>(k), 0, file});
+      ++n;
+    }
+  }
+  if (run.solid && run.solid_model) {
+    n += write_solid_vtus(*run.solid_model, *run.solid, dir, "solid_", &entries);
+  }
+  if (n == 0) return 0;
+  bool any_k = false;
+  for (const char* m : {"beam", "solid", "analytic"}) any_k = any_k || run.models.at(m).available;
+  if (any_k) {
+    write_eigenscrews(run, dir + "/eigenscrews.vtu");
+    entries.push_back({0.0, 2, "eigenscrews.vtu"});
     ++n;
   }
-  write_eigenscrews(run, dir + "/eigenscrews.vtu");
-  entries.push_back({0.0, 2, "eigenscrews.vtu"});
-  ++n;
-  // The .pvd collection: timestep = unit load case, part 0 = beam model, 2 = eigenscrews.
-  std::ofstream pvd(dir + "/" + run.c->name + ".pvd");
-  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
-      << "  <Collection>\n";
-  for (const auto& e : entries)
-    pvd << "    <DataSet timestep=\"" << e.timestep << "\" part=\"" << e.part << "\" file=\""
-        << e.file << "\"/>\n";
-  pvd << "  </Collection>\n</VTKFile>\n";
-  if (!pvd) throw Error("cannot write the .pvd in " + dir);
+  // The .pvd collection: timestep = unit load case, part 0 = beam, 1 = solid, 2 = eigenscrews.
+  fem::write_pvd(dir + "/" + run.c->name + ".pvd", entries);
   return n + 1;
+}
+
+int write_solid_vtus(const SolidModel& sm, const SolidResult& sr, const std::string& dir,
+                     const std::string& prefix, std::vector<fem::PvdEntry>* entries) {
+  const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  const fem::DofMap dofs = fem::build_dof_map(sm.model);
+  fem::VtkArray limb;
+  limb.name = "limb";
+  limb.location = fem::VtkArray::Location::Solids;
+  limb.values.assign(sm.solid_limb.begin(), sm.solid_limb.end());
+  int n = 0;
+  for (int k = 0; k < 6; ++k) {
+    const std::string file = prefix + names[k] + ".vtu";
+    STIFFX_CHECK(sr.displacements.cols() == 6 && sr.displacements.rows() == dofs.n_dofs, Error,
+                 "solid result has no unit-wrench displacements to write");
+    const VecX u = sr.displacements.col(k);
+    fem::SolidStressData st;
+    fem::compute_solid_stresses(sm.model, dofs, u, st);
+    std::vector<fem::VtkArray> extra = fem::solid_stress_vtk_arrays(st);
+    extra.push_back(limb);
+    fem::write_vtu(dir + "/" + file, sm.model, dofs, u, extra);
+    if (entries) entries->push_back({static_cast<double>(k), 1, file});
+    ++n;
+  }
+  return n;
 }
 
 }  // namespace stiffx::crossval

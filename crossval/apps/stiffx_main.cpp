@@ -2,13 +2,18 @@
 //
 //   stiffx                               run every case in cases/ into out/, print a summary
 //   stiffx run CASE... [--out DIR] [--models analytic,beam,solid] [--mesh quick|default|fine]
+//              [--convergence N]
 //   stiffx check CASE... [--mesh LEVEL] [--junit FILE] [--out DIR]   exit 1 if a check fails
-//   stiffx export CASE --format vtu|inp|msh [--out DIR]
+//   stiffx export CASE --format vtu|inp|msh [--out DIR] [--mesh LEVEL]
 //
 // Exit status: 0 success, 1 a check failed or a case could not be run, 2 bad command line.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
@@ -19,6 +24,7 @@
 #include "crossval/case.hpp"
 #include "crossval/report.hpp"
 #include "crossval/run.hpp"
+#include "crossval/solid_export.hpp"
 #include "crossval/vtk_output.hpp"
 
 namespace fs = std::filesystem;
@@ -109,25 +115,39 @@ void print_summary(const std::vector<Outcome>& outs) {
   for (const auto& o : outs) {
     if (!o.run || o.c->paper.empty()) continue;
     std::cout << "\n" << o.name << " (" << o.run->placement.pose_name << ")\n";
-    std::cout << "  " << std::left << std::setw(10) << "quantity" << std::right << std::setw(13)
-              << "paper anal." << std::setw(13) << "paper FEA" << std::setw(13) << "stiffx anal."
-              << std::setw(13) << "stiffx beam"
+    std::cout << "  " << std::left << std::setw(10) << "quantity" << std::right << std::setw(12)
+              << "paper anal." << std::setw(12) << "paper FEA" << std::setw(12) << "stx anal."
+              << std::setw(9) << "Δ p.an." << std::setw(12) << "stx beam" << std::setw(9)
+              << "Δ p.FEA" << std::setw(12) << "stx solid" << std::setw(9) << "Δ p.FEA"
+              << std::setw(9) << "Δ beam"
               << "  unit\n";
     for (const auto& pv : o.c->paper) {
       const Quantity q = parse_quantity(pv.quantity);
-      auto v = [&](const char* m) {
+      auto val = [&](const char* m) {
         const auto& mr = o.run->models.at(m);
-        return mr.available ? fmt(evaluate(q, mr, o.run->load)) : std::string("-");
+        return mr.available ? evaluate(q, mr, o.run->load) : NAN;
       };
-      std::cout << "  " << std::left << std::setw(10) << pv.name << std::right << std::setw(13)
-                << (pv.analytic ? fmt(*pv.analytic) : "-") << std::setw(13)
-                << (pv.fea ? fmt(*pv.fea) : "-") << std::setw(13) << v("analytic") << std::setw(13)
-                << v("beam") << "  " << unit_of(q) << "\n";
+      auto dev = [](double v, const std::optional<double>& r) {
+        if (!r || !std::isfinite(v) || std::abs(*r) < 1e-300) return std::string("-");
+        std::ostringstream os;
+        os << std::showpos << std::fixed << std::setprecision(1) << 100 * (v - *r) / std::abs(*r)
+           << "%";
+        return os.str();
+      };
+      const double a = val("analytic"), b = val("beam"), so = val("solid");
+      std::cout << "  " << std::left << std::setw(10) << pv.name << std::right << std::setw(12)
+                << (pv.analytic ? fmt(*pv.analytic) : "-") << std::setw(12)
+                << (pv.fea ? fmt(*pv.fea) : "-") << std::setw(12) << fmt(a) << std::setw(9)
+                << dev(a, pv.analytic) << std::setw(12) << fmt(b) << std::setw(9) << dev(b, pv.fea)
+                << std::setw(12) << fmt(so) << std::setw(9) << dev(so, pv.fea) << std::setw(9)
+                << dev(so, std::isfinite(b) ? std::optional<double>(b) : std::nullopt) << "  "
+                << unit_of(q) << "\n";
     }
   }
 }
 
-/// Gu 2020's comparison: type I against type II by the beam FE at the same pose and unit wrench,
+/// Gu 2020's comparison: type I against type II by the beam and solid FE at the same pose and
+/// unit wrench,
 /// against the paper's analytic conclusion ("type I deforms less in every direction except y,
 /// where they are close"). Printed and written to <out>/gu2020_type1_vs_type2.md.
 void gu2020_comparison(const std::vector<Outcome>& outs, const std::string& out_dir) {
@@ -147,7 +167,7 @@ void gu2020_comparison(const std::vector<Outcome>& outs, const std::string& out_
      << "| dof | model | type I | type II | I/II | paper's claim | agrees "
         "|\n|---|---|---:|---:|---:|---|---|\n";
   const char* dof[6] = {"x", "y", "z", "θx", "θy", "θz"};
-  for (const char* m : {"analytic", "beam"}) {
+  for (const char* m : {"analytic", "beam", "solid"}) {
     const auto& ma = a->run->models.at(m);
     const auto& mb = b->run->models.at(m);
     if (!ma.available || !mb.available) continue;
@@ -185,6 +205,10 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output directory (one folder per case)");
   run->add_option("--models", models, "comma-separated subset of analytic,beam,solid");
   run->add_option("--mesh", mesh, "mesh level")->check(CLI::IsMember({"quick", "default", "fine"}));
+  int convergence_levels = 3;
+  run->add_option("--convergence", convergence_levels,
+                  "solid mesh convergence levels (0 = none, else >= 3; the finest is --mesh)")
+      ->check(CLI::Range(0, 6));
   auto* check = app.add_subcommand("check", "evaluate the checks of cases; exit 1 on failure");
   check->add_option("cases", check_cases, "case files (.yaml)")
       ->required()
@@ -193,13 +217,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"quick", "default", "fine"}));
   check->add_option("--junit", junit, "write JUnit XML to this file");
   check->add_option("--out", check_out, "also write the reports to this directory");
-  std::string export_case, format, export_out = "out";
+  std::string export_case, format, export_out = "out", export_mesh = "default";
   auto* exp = app.add_subcommand("export", "export a case's FE model");
   exp->add_option("case", export_case, "case file (.yaml)")->required()->check(CLI::ExistingFile);
   exp->add_option("--format", format, "vtu | inp | msh")
       ->required()
       ->check(CLI::IsMember({"vtu", "inp", "msh"}));
-  exp->add_option("--out", export_out, "output directory");
+  exp->add_option("--out", export_out, "output directory (writes <out>/<case>_export/)");
+  exp->add_option("--mesh", export_mesh, "solid mesh level")
+      ->check(CLI::IsMember({"quick", "default", "fine"}));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -210,6 +236,10 @@ int main(int argc, char** argv) {
   if (*check) {
     RunOptions opt;
     opt.mesh_level = check_mesh;
+    // A gate: no convergence study and no RBE3 re-solve (reports written with --out say so).
+    opt.convergence_levels = 0;
+    opt.coupling_attribution = false;
+    opt.keep_solid_model = !check_out.empty();
     std::vector<Outcome> outs;
     int i = 0;
     for (const auto& f : check_cases)
@@ -247,27 +277,49 @@ int main(int argc, char** argv) {
   }
 
   if (*exp) {
+    fs::path tmp;
     try {
       const Case c = load_case(export_case);
-      if (format != "vtu") {
-        std::cerr << "error: --format " << format
-                  << " exports the solid model, whose builder is not available in this version\n";
-        return 1;
-      }
       RunOptions opt;
-      opt.models = {"beam"};
+      opt.models = format == "vtu" ? std::vector<std::string>{"beam", "solid"}
+                                   : std::vector<std::string>{"solid"};
+      opt.mesh_level = export_mesh;
       opt.attribution = false;
+      opt.progress = [&](const std::string& st) { std::cerr << c.name << ": " << st << "\n"; };
       const CaseRun r = run_case(c, opt);
+      const auto& solid = r.models.at("solid");
+      if (format != "vtu" && !solid.available)
+        throw stiffx::Error("--format " + format + " exports the solid model, which failed: " +
+                            solid.status);
       const fs::path dir = fs::path(export_out) / (c.name + "_export");
-      const fs::path tmp = fs::path(export_out) / ("." + c.name + "_export.tmp");
+      tmp = fs::path(export_out) / ("." + c.name + "_export.tmp." + std::to_string(::getpid()));
       fs::remove_all(tmp);
       fs::create_directories(tmp);
-      const int n = write_vtk_outputs(r, tmp.string());
-      fs::remove_all(dir);
+      int n = 0;
+      if (format == "vtu") {
+        n = write_vtk_outputs(r, tmp.string());
+      } else if (format == "inp") {
+        write_solid_ccx_deck(*r.solid_model, (tmp / "model.inp").string(),
+                             "stiffx solid model of " + c.name + ", six unit wrenches");
+        n = 1;
+      } else {
+        std::vector<std::string> limbs;
+        for (const auto& l : c.limbs) limbs.push_back(l.name);
+        write_solid_msh(*r.solid_model, limbs, (tmp / "model.msh").string());
+        n = 1;
+      }
+      // Swap the finished directory into place; the old one goes only after that succeeded.
+      const fs::path old =
+          fs::path(export_out) / ("." + c.name + "_export.old." + std::to_string(::getpid()));
+      if (fs::exists(dir)) fs::rename(dir, old);
       fs::rename(tmp, dir);
-      std::cout << "wrote " << n << " files to " << dir.string() << "\n";
+      fs::remove_all(old);
+      std::cout << "wrote " << n << " file" << (n == 1 ? "" : "s") << " (" << format << ") to "
+                << dir.string() << "\n";
       return 0;
     } catch (const std::exception& e) {
+      std::error_code ec;
+      if (!tmp.empty()) fs::remove_all(tmp, ec);
       std::cerr << "error: " << e.what() << "\n";
       return 1;
     }
@@ -283,6 +335,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   opt.mesh_level = mesh;
+  if (convergence_levels == 1 || convergence_levels == 2) {
+    std::cerr << "error: --convergence: need 0 or at least 3 levels, got " << convergence_levels
+              << "\n";
+    return 2;
+  }
+  opt.convergence_levels = convergence_levels;
   std::vector<std::string> files = *run ? run_cases : default_cases();
   if (files.empty()) {
     std::cerr << "error: no case files found in cases/\n";

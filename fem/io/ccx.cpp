@@ -131,29 +131,78 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
       }
     }
   }
-  // Connector springs: SPRING2 between corresponding dofs, axis-aligned joint frames only.
+  // Connector springs. A component along a base axis is a SPRING2 between the corresponding
+  // dofs of the two (rotation) nodes. Any other direction n (a rotated joint frame) gets an
+  // auxiliary node X whose dof 1 is tied by *EQUATION to the relative motion,
+  // u_X1 = n·(u_b − u_a) (translations) or n·(θ_b − θ_a) (rotations), with a SPRING1 of the
+  // component's stiffness on it: energy ½ k (n·Δu)², the same as stiffx's connector spring.
+  // X's dofs 2 and 3 are held. The equation is written in independent dofs only (no chains).
+  std::vector<std::pair<CcxDof, std::vector<std::pair<CcxDof, double>>>> spring_equations;
+  std::vector<CcxDof> spring_held;
+  std::vector<std::pair<int, Vec3>> aux_nodes;  // (ccx id, position)
+  // Written after the auxiliary nodes, which are only known once every spring is seen.
+  std::ostringstream sp;
+  sp << std::scientific << std::setprecision(12);
   int spring_id = 0;
   for (const Connector& c : model.connectors) {
     for (int i = 0; i < 6; ++i) {
       if (c.components[i].kind != JointComponent::Kind::Spring) continue;
       const Mat3& R = c.R_base_joint;
+      const Vec3 n = R.col(i % 3);
       int axis = -1;
       for (int k = 0; k < 3; ++k)
-        if (std::abs(std::abs(R(k, i % 3)) - 1.0) < 1e-12) axis = k;
-      STIFFX_CHECK(axis >= 0, InputError,
-                   "CalculiX export: spring component " << i << " of joint '" << c.name
-                                                        << "' is not along a base axis");
+        if (std::abs(std::abs(n(k)) - 1.0) < 1e-12) axis = k;
       const bool rot = i >= 3;
-      const int na = rot ? info.ccx_rot_node[c.node_a] : info.ccx_node[c.node_a];
-      const int nb = rot ? info.ccx_rot_node[c.node_b] : info.ccx_node[c.node_b];
       const std::string elset = "SPR" + std::to_string(spring_id++);
-      os << "*ELEMENT, TYPE=SPRING2, ELSET=" << elset << "\n"
-         << element_id++ << ", " << na << ", " << nb << "\n";
-      os << "*SPRING, ELSET=" << elset << "\n"
-         << axis + 1 << ", " << axis + 1 << "\n"
-         << c.components[i].stiffness << "\n";
+      if (axis >= 0) {
+        const int na = rot ? info.ccx_rot_node[c.node_a] : info.ccx_node[c.node_a];
+        const int nb = rot ? info.ccx_rot_node[c.node_b] : info.ccx_node[c.node_b];
+        sp << "*ELEMENT, TYPE=SPRING2, ELSET=" << elset << "\n"
+           << element_id++ << ", " << na << ", " << nb << "\n";
+        sp << "*SPRING, ELSET=" << elset << "\n"
+           << axis + 1 << ", " << axis + 1 << "\n"
+           << c.components[i].stiffness << "\n";
+        continue;
+      }
+      // n·(u_b − u_a) in terms of independent dofs.
+      std::map<int, double> comb;  // full dof → coefficient
+      for (int k = 0; k < 3; ++k) {
+        if (std::abs(n(k)) < 1e-15) continue;
+        for (int side = 0; side < 2; ++side) {
+          const int node = side == 0 ? c.node_a : c.node_b;
+          const double sgn = side == 0 ? -1.0 : 1.0;
+          STIFFX_CHECK(dofs.n_node_dofs[node] == 6 || !rot, InputError,
+                       "CalculiX export: rotational spring of joint '"
+                           << c.name << "' on a 3-DOF node");
+          for (const MpcTerm& t : set.resolve(dofs.first_dof[node] + (rot ? 3 : 0) + k))
+            comb[t.dof] += sgn * n(k) * t.coef;
+        }
+      }
+      double cmax = 0;
+      for (const auto& [d, v] : comb) cmax = std::max(cmax, std::abs(v));
+      std::vector<std::pair<CcxDof, double>> rhs;
+      for (const auto& [d, v] : comb)
+        if (std::abs(v) > 1e-15 * cmax) rhs.push_back({ccx_dof(dofs, info, d), v});
+      const int x = next++;
+      aux_nodes.push_back({x, model.nodes[c.node_a].x});
+      sp << "*ELEMENT, TYPE=SPRING1, ELSET=" << elset << "\n" << element_id++ << ", " << x << "\n";
+      sp << "*SPRING, ELSET=" << elset << "\n1\n" << c.components[i].stiffness << "\n";
+      spring_held.push_back({x, 2});
+      spring_held.push_back({x, 3});
+      // With every dof of both ends held (rhs empty) the spring carries nothing: hold X too.
+      if (rhs.empty())
+        spring_held.push_back({x, 1});
+      else
+        spring_equations.push_back({{x, 1}, rhs});
     }
   }
+  if (!aux_nodes.empty()) {
+    os << "*NODE, NSET=NSPRINGAUX\n";
+    for (const auto& [id, p] : aux_nodes)
+      os << id << ", " << p.x() << ", " << p.y() << ", " << p.z() << "\n";
+  }
+  os << sp.str();
+  info.n_spring_aux_nodes = static_cast<int>(aux_nodes.size());
   // RBE2 as ccx rigid bodies.
   if (options.rigid_style == CcxRigidStyle::RigidBody) {
     for (std::size_t k = 0; k < model.rigid_couplings.size(); ++k) {
@@ -190,6 +239,8 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
     else
       equations.push_back({ccx_dof(dofs, info, c.slave_dof), rhs});
   }
+  held.insert(held.end(), spring_held.begin(), spring_held.end());
+  equations.insert(equations.end(), spring_equations.begin(), spring_equations.end());
   if (!held.empty()) {
     os << "*BOUNDARY\n";
     for (const CcxDof& d : held) os << d.node << ", " << d.dof << ", " << d.dof << "\n";

@@ -13,8 +13,9 @@
 ///  - RBE3, rigid connector components and suppressed idle modes → *EQUATION, one per slave dof
 ///    of stiffx's elimination, written in terms of independent dofs only (no chains, which ccx
 ///    mishandles);
-///  - connector springs → SPRING2 elements between the (rotation) nodes, only for joint frames
-///    aligned with the base axes (otherwise InputError).
+///  - connector springs → SPRING2 between the (rotation) nodes for a component along a base
+///    axis; any other direction n gets an auxiliary node X (NSET NSPRINGAUX) with
+///    *EQUATION u_X1 = n·(u_b − u_a) (or n·(θ_b − θ_a)), dofs 2–3 held, and a SPRING1 on dof 1.
 /// One *STEP (*STATIC) per load case with *CLOAD and *NODE PRINT,NSET=NALLMODEL U (every node).
 /// Beams are not exported (InputError): the deck is the solid model's.
 #include <map>
@@ -55,11 +56,12 @@ struct CcxDeckInfo {
   int n_steps = 0;
   int n_equations = 0;
   int n_boundary_dofs = 0;
+  int n_spring_aux_nodes = 0;  ///< auxiliary nodes of springs in rotated joint frames
 };
 
 /// Writes the deck to `path` (.inp). Runs the mechanism diagnosis first (ccx solves
 /// unsupported models silently): throws SingularStiffness for a mechanism, InputError for
-/// beams or an unsupported spring orientation.
+/// beams.
 CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& load_cases,
                            const std::string& path, const CcxDeckOptions& options = {});
 

@@ -1,6 +1,16 @@
 # crossval tests: loader errors, model agreement, CLI behaviour, VTK read-back, report rendering.
 file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER _sources EXCLUDE REGEX ".*_heavy_test\\.cpp$")
 stiffx_add_test(crossval_tests SOURCES ${_sources} LIBS stiffx::crossval)
+
+# crossval_heavy_tests (label `heavy`: excluded from the ASan pass, run in the release pass):
+# solid-model outputs against ccx and VTK, and a run with the convergence study.
+file(GLOB _heavy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_heavy_test.cpp)
+add_executable(crossval_heavy_tests ${_heavy_sources})
+target_link_libraries(crossval_heavy_tests PRIVATE stiffx::crossval GTest::gtest GTest::gtest_main)
+stiffx_target_defaults(crossval_heavy_tests)
+target_compile_definitions(crossval_heavy_tests PRIVATE STIFFX_SOURCE_DIR="${STIFFX_ROOT}")
+gtest_discover_tests(crossval_heavy_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS heavy)
 add_dependencies(crossval_tests stiffx)
 target_compile_definitions(crossval_tests PRIVATE STIFFX_BIN="$<TARGET_FILE:stiffx>")
 

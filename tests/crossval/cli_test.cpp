@@ -115,17 +115,35 @@ TEST(Cli, BadInputPrintsFileLineFieldAndExitsNonZero) {
 TEST(Cli, VtuAndPvdOutputsLoadInVtkWithDisplacementEqualToComplianceColumn) {
   const fs::path d = scratch("vtk");
   std::string out;
-  ASSERT_EQ(stiffx("run '" + kCases + "stewart_6sps.yaml' --out out --mesh quick", d, &out), 0)
+  // No convergence study here (its run is covered by crossval_heavy_tests): keeps the test fast.
+  ASSERT_EQ(stiffx("run '" + kCases + "stewart_6sps.yaml' --out out --mesh quick --convergence 0",
+                   d, &out),
+            0)
       << out;
   const fs::path cd = d / "out" / "stewart_6sps";
   const nlohmann::json j = nlohmann::json::parse(read(cd / "results.json"));
   const auto& C = j["models"]["beam"]["C"];
-  // The .pvd lists 6 load cases of the beam model and the eigenscrew axes; every file loads.
+  // The .pvd lists 6 load cases of the beam model, 6 of the solid model and the eigenscrew
+  // axes; every file loads.
   const std::string pvd = read(cd / "stewart_6sps.pvd");
   int n_sets = 0;
   for (auto p = pvd.find("<DataSet"); p != std::string::npos; p = pvd.find("<DataSet", p + 1))
     ++n_sets;
-  EXPECT_EQ(n_sets, 7);
+  EXPECT_EQ(n_sets, 13);
+  EXPECT_NE(pvd.find("part=\"1\" file=\"solid_Fx.vtu\""), std::string::npos) << pvd;
+  // results.json carries the solid model, the CalculiX deck is written, and the skipped
+  // convergence study says why.
+  const auto& js = j["models"]["solid"];
+  ASSERT_TRUE(js["available"].get<bool>()) << js["status"];
+  EXPECT_EQ(js["K"].size(), 6u);
+  EXPECT_GT(js["n_dofs"].get<int>(), 0);
+  EXPECT_TRUE(js.contains("seconds"));
+  EXPECT_NE(js["mesh"].get<std::string>().find("tet10"), std::string::npos);
+  EXPECT_TRUE(fs::exists(cd / "model.inp"));
+  EXPECT_NE(read(cd / "model.inp").find("*STEP"), std::string::npos);
+  const auto& conv = j["solid_convergence"];
+  EXPECT_EQ(conv["levels"].size(), 0u);
+  EXPECT_NE(conv["note"].get<std::string>().find("not run"), std::string::npos) << conv["note"];
   const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   for (int k = 0; k < 6; ++k) {
     const fs::path f = cd / (std::string("beam_") + names[k] + ".vtu");
@@ -157,5 +175,27 @@ TEST(Cli, VtuAndPvdOutputsLoadInVtkWithDisplacementEqualToComplianceColumn) {
   EXPECT_EQ(r->GetOutput()->GetNumberOfCells(), 6);
   EXPECT_NE(r->GetOutput()->GetPointData()->GetArray("eigenstiffness"), nullptr);
   EXPECT_NE(r->GetOutput()->GetPointData()->GetArray("pitch"), nullptr);
+  fs::remove_all(d);
+}
+
+TEST(Cli, ExportWritesTheSolidDeckAndMeshAtomicallyAndRejectsAnUnknownFormat) {
+  const fs::path d = scratch("export");
+  std::string out;
+  const std::string c = "'" + kCases + "stewart_6sps.yaml'";
+  ASSERT_EQ(stiffx("export " + c + " --format inp --mesh quick --out ex", d, &out), 0) << out;
+  const std::string inp = read(d / "ex" / "stewart_6sps_export" / "model.inp");
+  int n_steps = 0;
+  for (auto p = inp.find("*STEP"); p != std::string::npos; p = inp.find("*STEP", p + 1)) ++n_steps;
+  EXPECT_EQ(n_steps, 6);
+  EXPECT_NE(inp.find("C3D10"), std::string::npos);
+  ASSERT_EQ(stiffx("export " + c + " --format msh --mesh quick --out ex", d, &out), 0) << out;
+  const std::string msh = read(d / "ex" / "stewart_6sps_export" / "model.msh");
+  EXPECT_EQ(msh.rfind("$MeshFormat\n4.1 0 8", 0), 0u);
+  // The msh export replaced the inp export as a whole: no stale file, no temporary left.
+  EXPECT_FALSE(fs::exists(d / "ex" / "stewart_6sps_export" / "model.inp"));
+  for (const auto& e : fs::directory_iterator(d / "ex"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  EXPECT_EQ(stiffx("export " + c + " --format stl --out ex", d, &out), 2) << out;
+  EXPECT_NE(out.find("--format"), std::string::npos) << out;
   fs::remove_all(d);
 }

@@ -1,0 +1,97 @@
+#include "crossval/solid_export.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace stiffx::crossval {
+
+fem::CcxDeckInfo write_solid_ccx_deck(const SolidModel& sm, const std::string& path,
+                                      const std::string& heading) {
+  fem::CcxDeckOptions o;
+  // The rigid platform ties 6-DOF joint nodes, which *RIGID BODY cannot take; every rigid
+  // coupling is written as *EQUATION rows in independent dofs (no chains).
+  o.rigid_style = fem::CcxRigidStyle::Equation;
+  o.heading = heading;
+  return fem::write_ccx_deck(sm.model, fem::unit_wrench_load_cases(sm.reference_node), path, o);
+}
+
+void write_solid_msh(const SolidModel& sm, const std::vector<std::string>& limb_names,
+                     const std::string& path) {
+  const auto& m = sm.model;
+  STIFFX_CHECK(sm.solid_limb.size() == m.solids.size(), Error,
+               "solid model: limb bookkeeping does not match its " << m.solids.size()
+                                                                   << " elements");
+  // Per limb: its elements and nodes (each segment mesh has its own nodes).
+  std::map<int, std::vector<std::size_t>> elems;
+  std::map<int, std::set<int>> nodes;
+  for (std::size_t e = 0; e < m.solids.size(); ++e) {
+    STIFFX_CHECK(m.solids[e].type == fem::SolidType::Tet10, Error,
+                 ".msh export: element " << e << " is not a tet10");
+    const int l = sm.solid_limb[e];
+    elems[l].push_back(e);
+    for (int a = 0; a < 10; ++a) nodes[l].insert(m.solids[e].nodes[a]);
+  }
+  std::ostringstream os;
+  os << std::setprecision(17);
+  os << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  os << "$PhysicalNames\n" << elems.size() << "\n";
+  for (const auto& [l, v] : elems) {
+    const std::string name =
+        l >= 0 && l < static_cast<int>(limb_names.size()) ? limb_names[l] : "limb" + std::to_string(l);
+    os << "3 " << l + 1 << " \"" << name << "\"\n";
+  }
+  os << "$EndPhysicalNames\n";
+  os << "$Entities\n0 0 0 " << elems.size() << "\n";
+  for (const auto& [l, ns] : nodes) {
+    Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+    for (int n : ns) {
+      lo = lo.cwiseMin(m.nodes[n].x);
+      hi = hi.cwiseMax(m.nodes[n].x);
+    }
+    os << l + 1 << " " << lo.x() << " " << lo.y() << " " << lo.z() << " " << hi.x() << " "
+       << hi.y() << " " << hi.z() << " 1 " << l + 1 << " 0\n";
+  }
+  os << "$EndEntities\n";
+  std::size_t n_nodes = 0;
+  int max_node = 0;
+  for (const auto& [l, ns] : nodes) {
+    n_nodes += ns.size();
+    max_node = std::max(max_node, *ns.rbegin());
+  }
+  // Node tag = model node index + 1.
+  os << "$Nodes\n" << nodes.size() << " " << n_nodes << " 1 " << max_node + 1 << "\n";
+  for (const auto& [l, ns] : nodes) {
+    os << "3 " << l + 1 << " 0 " << ns.size() << "\n";
+    for (int n : ns) os << n + 1 << "\n";
+    for (int n : ns) {
+      const Vec3& x = m.nodes[n].x;
+      os << x.x() << " " << x.y() << " " << x.z() << "\n";
+    }
+  }
+  os << "$EndNodes\n";
+  os << "$Elements\n" << elems.size() << " " << m.solids.size() << " 1 " << m.solids.size() << "\n";
+  // stiffx keeps VTK order; gmsh's tet10 swaps the last two midside nodes (DESIGN §6).
+  static const int vtk_of_gmsh[10] = {0, 1, 2, 3, 4, 5, 6, 7, 9, 8};
+  for (const auto& [l, es] : elems) {
+    os << "3 " << l + 1 << " 11 " << es.size() << "\n";
+    for (std::size_t e : es) {
+      os << e + 1;
+      for (int a = 0; a < 10; ++a) os << " " << m.solids[e].nodes[vtk_of_gmsh[a]] + 1;
+      os << "\n";
+    }
+  }
+  os << "$EndElements\n";
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  STIFFX_CHECK(f.good(), Error, "cannot write '" << path << "'");
+  f << os.str();
+  f.close();
+  STIFFX_CHECK(f.good(), Error, "write failed: '" << path << "'");
+}
+
+}  // namespace stiffx::crossval
