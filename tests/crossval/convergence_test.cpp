@@ -25,8 +25,10 @@ TEST(Convergence, RichardsonGciRecoversOrderAndLimitOfAManufacturedSequence) {
   EXPECT_NEAR(e.p_gci, p, 1e-8);  // below the formal order 4: the observed order is used
   EXPECT_NEAR(e.gci_fine, 1.25 * e21 / (std::pow(h[1] / h[2], p) - 1), 1e-10);
   // An observed order above the formal one is capped in the GCI (conservative), not in p.
+  // φ0 = 1 and c = 1e8 keep the differences (~1e-4) far above the rounding of φ (1e-16), so the
+  // recovered order is exact to the fixed-point tolerance.
   double fast[3];
-  for (int k = 0; k < 3; ++k) fast[k] = phi0 + c * std::pow(h[k], 6.0);
+  for (int k = 0; k < 3; ++k) fast[k] = 1.0 + 1e8 * std::pow(h[k], 6.0);
   const ConvergenceEstimate f = richardson_gci(h, fast, 4);
   EXPECT_NEAR(f.order, 6.0, 1e-8);
   EXPECT_EQ(f.p_gci, 4);
