@@ -119,3 +119,9 @@ checks:
     reference: {model: analytic}
     tolerance: 0.02
     why: "the generic screw model omits only Timoshenko shear of the legs (slenderness ~40, shear share below 1%); 2% bounds it"
+  - name: solid_equals_beam_deflection_norm
+    model: solid
+    quantity: "|dt|"
+    reference: {model: beam}
+    tolerance: 0.01
+    why: "the same legs as curved tet10 solids: the Timoshenko beam is exact for prismatic legs under end loads, so the gap is the RBE2 end faces (0.3% in the report's coupling row) plus discretisation (GCI below 0.02% at the default level); 1% bounds both"

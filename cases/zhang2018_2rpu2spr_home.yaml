@@ -114,3 +114,21 @@ checks:
     reference: {paper: K15.analytic}
     tolerance: 0.01
     why: "K15 = -z * K11 coupling from the SPR actuation lines; 1% covers rounding of the printed 4 digits and of A"
+  - name: solid_k_z_vs_beam
+    model: solid
+    quantity: "K[3,3]"
+    reference: {model: beam}
+    tolerance: 0.01
+    why: "the same four rods meshed as curved tet10 solids; the Timoshenko beam is exact for a prismatic rod under end loads, so the gap is the rigid (RBE2) end faces, which suppress the Poisson contraction at the rod ends (+0.3% by the report's RBE2-vs-RBE3 row), plus discretisation (GCI about 0.02% at the default level; the quick level is within 0.1% of it); 1% bounds both"
+  - name: solid_k_z_vs_paper_fea
+    model: solid
+    quantity: "K[3,3]"
+    reference: {paper: k_z.fea}
+    tolerance: 0.02
+    why: "as beam_k_z_vs_paper_fea: ANSYS solid legs with joint blocks, unknown joint modelling; the paper's own analytic-vs-FEA gap is 0.5%, 2% allows for it plus the 0.3% end-face stiffening"
+  - name: solid_k_x_vs_paper_fea
+    model: solid
+    quantity: "K[1,1]"
+    reference: {paper: k_x.fea}
+    tolerance: 0.06
+    why: "as beam_k_x_vs_paper_fea: the paper's analytic-vs-FEA gap is 4%, 6% allows it plus shear and the 0.3% end-face stiffening"

@@ -30,7 +30,10 @@ struct RunOptions {
   /// f · r^k, k = n−1 … 0, f the run's level factor and r = convergence_ratio, so the run's own
   /// mesh is the finest level (reused, not re-solved).
   int convergence_levels = 0;
-  double convergence_ratio = 1.5;  ///< constant refinement ratio of the target sizes [-]
+  /// Constant refinement ratio of the target sizes [-]. 1.3 (Celik et al. 2008's lower bound)
+  /// keeps the coarsest level of a default-level study at 0.51 d: gmsh's Delaunay fails on
+  /// the thin-walled tubes of some cases at 0.675 d (ratio 1.5).
+  double convergence_ratio = 1.3;
   /// Keep the solid model in the CaseRun (for VTK output and the CalculiX deck).
   bool keep_solid_model = true;
   /// Progress callback (stage description); may be empty. The library never prints.

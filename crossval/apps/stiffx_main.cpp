@@ -2,7 +2,7 @@
 //
 //   stiffx                               run every case in cases/ into out/, print a summary
 //   stiffx run CASE... [--out DIR] [--models analytic,beam,solid] [--mesh quick|default|fine]
-//              [--convergence N]
+//              [--convergence N] [--convergence-ratio R]
 //   stiffx check CASE... [--mesh LEVEL] [--junit FILE] [--out DIR]   exit 1 if a check fails
 //   stiffx export CASE --format vtu|inp|msh [--out DIR] [--mesh LEVEL]
 //
@@ -209,6 +209,10 @@ int main(int argc, char** argv) {
   run->add_option("--convergence", convergence_levels,
                   "solid mesh convergence levels (0 = none, else >= 3; the finest is --mesh)")
       ->check(CLI::Range(0, 6));
+  double convergence_ratio = RunOptions{}.convergence_ratio;
+  run->add_option("--convergence-ratio", convergence_ratio,
+                  "ratio of the target element sizes of successive convergence levels")
+      ->check(CLI::Range(1.05, 3.0));
   auto* check = app.add_subcommand("check", "evaluate the checks of cases; exit 1 on failure");
   check->add_option("cases", check_cases, "case files (.yaml)")
       ->required()
@@ -341,6 +345,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   opt.convergence_levels = convergence_levels;
+  opt.convergence_ratio = convergence_ratio;
   std::vector<std::string> files = *run ? run_cases : default_cases();
   if (files.empty()) {
     std::cerr << "error: no case files found in cases/\n";
