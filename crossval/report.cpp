@@ -124,8 +124,10 @@ Table matrix_table(const Mat6& M) {
   return t;
 }
 
-/// Entry-wise deviation of M from Ref, relative to the entry; entries below 1e-6 of the
-/// largest entry of their 3×3 block are shown as "~0" (round-off of zero couplings).
+/// Entry-wise deviation of M from Ref, relative to the entry. An off-diagonal entry below 1e-4
+/// of the natural scale √(Ref_ii Ref_jj) in both matrices (|Ref_ij| ≤ that scale for an SPD
+/// matrix) is a coupling that vanishes up to mesh asymmetry or round-off: shown as "~0", with
+/// the larger of the two relative to that scale in parentheses when above 1e-9.
 Table deviation_table(const Mat6& M, const Mat6& Ref) {
   Table t;
   t.head = {""};
@@ -133,10 +135,10 @@ Table deviation_table(const Mat6& M, const Mat6& Ref) {
   for (int i = 0; i < 6; ++i) {
     std::vector<std::string> r{kDof[i]};
     for (int j = 0; j < 6; ++j) {
-      const double blk = std::max(Ref.block<3, 3>(i / 3 * 3, j / 3 * 3).cwiseAbs().maxCoeff(),
-                                  M.block<3, 3>(i / 3 * 3, j / 3 * 3).cwiseAbs().maxCoeff());
-      if (std::abs(Ref(i, j)) < 1e-6 * blk && std::abs(M(i, j)) < 1e-6 * blk)
-        r.push_back("~0");
+      const double scale = std::sqrt(std::abs(Ref(i, i) * Ref(j, j)));
+      const double a = std::abs(M(i, j)) / scale, b = std::abs(Ref(i, j)) / scale;
+      if (i != j && a < 1e-4 && b < 1e-4)
+        r.push_back(std::max(a, b) < 1e-9 ? "~0" : "~0 (" + fmt(std::max(a, b), 2) + ")");
       else
         r.push_back(signed_pct(M(i, j), Ref(i, j)));
     }
@@ -144,6 +146,10 @@ Table deviation_table(const Mat6& M, const Mat6& Ref) {
   }
   return t;
 }
+
+const char* kDeviationNote =
+    " (~0: an off-diagonal coupling below 1e-4 of √(X_ii X_jj) in both matrices, with the larger "
+    "of the two relative to that scale in parentheses)";
 
 std::string unit_of_dof(int i) {
   return i < 3 ? "N/m" : "N·m/rad";
@@ -616,7 +622,8 @@ std::string report_markdown(const CaseRun& run) {
        << matrix_table(mr.K).md() << "\nC = K⁻¹:\n\n"
        << matrix_table(mr.C).md() << "\n";
     if (std::string(m) != "analytic" && run.models.at("analytic").available)
-      os << "Entry-wise deviation of the " << m << " K from the analytic K:\n\n"
+      os << "Entry-wise deviation of the " << m << " K from the analytic K" << kDeviationNote
+         << ":\n\n"
          << deviation_table(mr.K, run.models.at("analytic").K).md() << "\n"
          << "Entry-wise deviation of the " << m << " C from the analytic C:\n\n"
          << deviation_table(mr.C, run.models.at("analytic").C).md() << "\n";
@@ -780,9 +787,10 @@ std::string kii_svg(const CaseRun& run) {
 std::string convergence_svg(const CaseRun& run) {
   const auto& L = run.convergence;
   if (L.size() < 2) return "";
-  double hmax = 0, lo = 1e300, hi = -1e300;
+  double hmax = 0, hmin = 1e300, lo = 1e300, hi = -1e300;
   for (const auto& l : L) {
     hmax = std::max(hmax, l.h_eff);
+    hmin = std::min(hmin, l.h_eff);
     for (int i = 0; i < 6; ++i) {
       const double v = l.K_ii[i] / L.back().K_ii[i];
       lo = std::min(lo, v);
@@ -797,7 +805,8 @@ std::string convergence_svg(const CaseRun& run) {
   lo -= pad_v;
   hi += pad_v;
   const double W = 640, H = 300, Lm = 80, R = 150, T = 20, B = 45;
-  auto X = [&](double h) { return Lm + (W - Lm - R) * h / (1.05 * hmax); };
+  const double h0 = hmin - 0.1 * (hmax - hmin), h1 = hmax + 0.1 * (hmax - hmin);
+  auto X = [&](double h) { return Lm + (W - Lm - R) * (h - h0) / (h1 - h0); };
   auto Y = [&](double v) { return T + (H - T - B) * (1 - (v - lo) / (hi - lo)); };
   const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
   std::ostringstream os;
@@ -884,7 +893,7 @@ std::string report_html(const CaseRun& run) {
        << matrix_table(mr.K).html() << "<p>C = K⁻¹:</p>\n"
        << matrix_table(mr.C).html();
     if (std::string(m) != "analytic" && run.models.at("analytic").available)
-      os << "<p>Entry-wise deviation from the analytic K:</p>\n"
+      os << "<p>Entry-wise deviation from the analytic K" << kDeviationNote << ":</p>\n"
          << deviation_table(mr.K, run.models.at("analytic").K).html()
          << "<p>Entry-wise deviation from the analytic C:</p>\n"
          << deviation_table(mr.C, run.models.at("analytic").C).html();
