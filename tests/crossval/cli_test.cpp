@@ -181,18 +181,19 @@ TEST(Cli, VtuAndPvdOutputsLoadInVtkWithDisplacementEqualToComplianceColumn) {
 TEST(Cli, ExportWritesTheSolidDeckAndMeshAtomicallyAndRejectsAnUnknownFormat) {
   const fs::path d = scratch("export");
   std::string out;
-  const std::string c = "'" + kCases + "stewart_6sps.yaml'";
+  // The smallest case (three legs, one rod each): two quick solid builds.
+  const std::string c = "'" + kCases + "zhang2018_2rpu_spr_home.yaml'";
   ASSERT_EQ(stiffx("export " + c + " --format inp --mesh quick --out ex", d, &out), 0) << out;
-  const std::string inp = read(d / "ex" / "stewart_6sps_export" / "model.inp");
+  const std::string inp = read(d / "ex" / "zhang2018_2rpu_spr_home_export" / "model.inp");
   int n_steps = 0;
   for (auto p = inp.find("*STEP"); p != std::string::npos; p = inp.find("*STEP", p + 1)) ++n_steps;
   EXPECT_EQ(n_steps, 6);
   EXPECT_NE(inp.find("C3D10"), std::string::npos);
   ASSERT_EQ(stiffx("export " + c + " --format msh --mesh quick --out ex", d, &out), 0) << out;
-  const std::string msh = read(d / "ex" / "stewart_6sps_export" / "model.msh");
+  const std::string msh = read(d / "ex" / "zhang2018_2rpu_spr_home_export" / "model.msh");
   EXPECT_EQ(msh.rfind("$MeshFormat\n4.1 0 8", 0), 0u);
   // The msh export replaced the inp export as a whole: no stale file, no temporary left.
-  EXPECT_FALSE(fs::exists(d / "ex" / "stewart_6sps_export" / "model.inp"));
+  EXPECT_FALSE(fs::exists(d / "ex" / "zhang2018_2rpu_spr_home_export" / "model.inp"));
   for (const auto& e : fs::directory_iterator(d / "ex"))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   EXPECT_EQ(stiffx("export " + c + " --format stl --out ex", d, &out), 2) << out;
