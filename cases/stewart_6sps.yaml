@@ -11,12 +11,14 @@ description: |
   idle spins of the S-S legs are suppressed and reported.
 notes:
   - "A synthetic case (no paper): geometry chosen to be non-singular with legs inclined about 45 deg."
+  - "platform.flexibility is a what-if: a platform of six d 80 mm arms, to show what the rigid-platform assumption of all three models costs."
 units: {length: mm, force: N, angle: deg, modulus: GPa}
 materials:
   steel: {E: 210, nu: 0.3, density: 7850}
 sections:
   cylinder: {shape: tube, d: 50, d_in: 40}
   rod: {shape: circle, d: 25}
+  platform_arm: {shape: circle, d: 80}
 base:
   points:
     B1: [482.9629, -129.4095, 0]
@@ -27,6 +29,9 @@ base:
     B6: [-129.4095, -482.9629, 0]
 platform:
   reference_point: [0, 0, 0]
+  # The models keep the platform rigid; the attribution's platform-flexibility row re-solves the
+  # beam model with the platform as six steel arms (d 80 mm) from the centre to the joints.
+  flexibility: {model: beam_spider, section: platform_arm, material: steel}
   points:
     A1: [212.1320, -212.1320, 0]
     A2: [212.1320, 212.1320, 0]

@@ -2,6 +2,10 @@
 
 #include "crossval/analytic_builder.hpp"
 
+#include <cmath>
+
+#include "core/errors.hpp"
+
 namespace stiffx::crossval {
 namespace {
 
@@ -60,6 +64,17 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
   fem::RigidCoupling platform;
   platform.name = "platform";
   platform.reference_node = bm.reference_node;
+  int spider_section = -1, spider_material = -1;
+  if (opt.platform_spider) {
+    STIFFX_CHECK(!c.platform_spider_section.empty(), InputError,
+                 "platform spider requested, but the case has no platform.flexibility");
+    const auto& sec = c.sections.at(c.platform_spider_section);
+    const auto& mat = c.materials.at(c.platform_spider_material);
+    const double kap = opt.shear ? shear_factor(sec, mat.nu) : 0.0;
+    spider_section =
+        m.add_section(fem::Section::general(sec.A, sec.Iy, sec.Iz, sec.J, kap * sec.A, kap * sec.A));
+    spider_material = mat_index.at(c.platform_spider_material);
+  }
 
   for (std::size_t li = 0; li < pl.limbs.size(); ++li) {
     const PlacedLimb& l = pl.limbs[li];
@@ -92,9 +107,21 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
       cur = end;
       joints_at(s + 1, seg.end);
     }
-    platform.nodes.push_back(cur);
+    const Vec3 arm = m.nodes[cur].x - pl.reference_point;
+    if (spider_section >= 0 && arm.norm() > 1e-9) {
+      // Section y axis: any direction normal to the arm (spider sections are meant to be
+      // round; for a rectangle this picks the orientation).
+      const Vec3 e = arm.normalized();
+      const Vec3 helper = std::abs(e.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
+      const Vec3 y = (helper - helper.dot(e) * e).normalized();
+      m.add_beam_chain(bm.reference_node, cur, opt.elements_per_segment, spider_material,
+                       spider_section, y, -1);
+      for (int e2 = 0; e2 < opt.elements_per_segment; ++e2) bm.beam_limb.push_back(-1);
+    } else {
+      platform.nodes.push_back(cur);
+    }
   }
-  m.add_rigid_coupling(platform);
+  if (!platform.nodes.empty()) m.add_rigid_coupling(platform);
   return bm;
 }
 

@@ -17,6 +17,10 @@ struct BeamOptions {
   int elements_per_segment = 8;  ///< Timoshenko elements per link segment
   bool shear = true;             ///< Timoshenko shear of the links (false: Euler–Bernoulli)
   bool joint_springs = true;     ///< finite joint stiffnesses (false: those components rigid)
+  /// Platform as a beam spider (Case::platform_spider_section; elements_per_segment Timoshenko
+  /// elements from the reference point to each platform joint point) instead of rigid offsets.
+  /// Needs the case's platform.flexibility; a joint point at the reference point stays rigid.
+  bool platform_spider = false;
 };
 
 /// The beam FE model and the bookkeeping needed to report on it.

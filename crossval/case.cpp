@@ -528,13 +528,26 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
   for (const auto& k : base["points"].map_keys())
     c.base_points[k] = base["points"][k].vec3() * u.length;
   const Field plat = root["platform"];
-  plat.keys({"points", "reference_point", "type"});
+  plat.keys({"points", "reference_point", "type", "flexibility"});
   for (const auto& k : plat["points"].map_keys())
     c.platform_points[k] = plat["points"][k].vec3() * u.length;
   if (plat.has("reference_point")) c.reference_point = plat["reference_point"].vec3() * u.length;
   if (plat.has("type")) {
     const std::string t = plat["type"].str();
     if (t != "rigid") plat["type"].fail("only 'rigid' platforms are supported by this version");
+  }
+  if (plat.has("flexibility")) {
+    const Field fl = plat["flexibility"];
+    fl.keys({"model", "section", "material"});
+    if (fl["model"].str() != "beam_spider")
+      fl["model"].fail("unknown platform flexibility model '" + fl["model"].str() +
+                       "' (expected beam_spider)");
+    c.platform_spider_section = fl["section"].str();
+    if (!c.sections.count(c.platform_spider_section))
+      fl["section"].fail("no section named '" + c.platform_spider_section + "'");
+    c.platform_spider_material = fl["material"].str();
+    if (!c.materials.count(c.platform_spider_material))
+      fl["material"].fail("no material named '" + c.platform_spider_material + "'");
   }
 
   const Field limbs = root["limbs"];

@@ -176,6 +176,11 @@ struct Case {
   std::map<std::string, Vec3> base_points;      ///< base frame [m]
   std::map<std::string, Vec3> platform_points;  ///< platform frame [m]
   Vec3 reference_point = Vec3::Zero();          ///< platform frame [m] (usually the origin)
+  /// Optional beam-spider model of the platform's flexibility (`platform.flexibility`), used only
+  /// by the attribution's "platform flexibility" row: the beam model re-solved with each platform
+  /// joint point tied to the reference point by Timoshenko beams of this section and material
+  /// instead of a rigid offset. Empty when not given (the row then says "not modelled").
+  std::string platform_spider_section, platform_spider_material;
   bool platform_rigid = true;
   std::vector<LimbSpec> limbs;
   std::vector<PoseSpec> poses;

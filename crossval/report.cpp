@@ -322,7 +322,10 @@ Table attribution_table(const CaseRun& run) {
         if (std::abs(gap) > 1e-9 * std::abs(Ka(i, i))) share = pct(expl / gap);
       }
       t.rows.push_back({row.source, in_analytic ? "yes" : "no",
-                        row.model == "solid" ? row.note : row.model, kDof[i],
+                        row.model == "solid" || row.source == "platform flexibility"
+                            ? row.model + ": " + row.note
+                            : row.model,
+                        kDof[i],
                         fmt(Kon(i, i)), fmt(row.K(i, i)), signed_pct(Kon(i, i), row.K(i, i)),
                         fmt(Ka(i, i)), share});
     }
@@ -441,8 +444,11 @@ std::string attribution_intro() {
          "with distributing (RBE3) instead of rigid (RBE2) end faces on the same mesh (so 'off' "
          "means RBE3 and a negative effect means RBE2 stiffens). Effect = K_ii,all / K_ii,off − "
          "1. For a source the analytic model lacks, its share of the gap is (K_ii,all − "
-         "K_ii,off) / (K_ii,FE − K_ii,analytic) of that FE model. Platform flexibility is not "
-         "modelled: the platform is rigid in all three models.";
+         "K_ii,off) / (K_ii,FE − K_ii,analytic) of that FE model. Platform flexibility: all "
+         "three models keep the case's rigid platform; when the case gives "
+         "platform.flexibility, the beam model is re-solved with a beam-spider platform, and "
+         "that row's 'all on' is the spider model and 'off' the rigid one (what the rigid "
+         "assumption costs); without it the row says 'not modelled'.";
 }
 
 std::string convergence_intro(const CaseRun& run) {

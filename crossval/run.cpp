@@ -271,8 +271,23 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
       }
       AttributionRow plat;
       plat.source = "platform flexibility";
-      plat.note =
-          "not modelled: the platform is rigid in every model (no flexible-platform option yet)";
+      if (c.platform_spider_section.empty()) {
+        plat.note =
+            "not modelled: the platform is rigid in every model (the case gives no "
+            "platform.flexibility)";
+      } else {
+        // The case's models keep the rigid platform; this row asks what a beam-spider platform
+        // would change: "all on" = spider, "off" = the rigid platform of the beam model.
+        progress(opt, "attribution: beam model with a beam-spider platform");
+        BeamOptions b2 = bo;
+        b2.platform_spider = true;
+        const BeamModel bm2 = build_beam_model(c, pl, b2);
+        fem::PlatformStiffnessData d2;
+        plat.K_on = solve_beam(bm2, d2).K;
+        plat.K = run.beam->K;
+        plat.applicable = true;
+        plat.note = "beam spider of section '" + c.platform_spider_section + "'";
+      }
       run.attribution.push_back(plat);
     }
   }
