@@ -404,7 +404,7 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
           row.K = solve_solid(sm3, d3).K;
           row.applicable = true;
           std::ostringstream note;
-          note << "solid, h = " << std::setprecision(3) << s3.size_factor << " d";
+          note << "h = " << std::setprecision(3) << s3.size_factor << " d";
           row.note = note.str();
         } catch (const Error& e) {
           row.note = std::string("RBE2/RBE3 solid models failed: ") + e.what();
