@@ -18,14 +18,22 @@ examples::BuiltModel stewart() {
   return examples::gough_stewart(0.5, 0.3, 0.6, steel, Section::circle(0.03, 0.3), 5e7, 2);
 }
 
-TEST(ReducedAssembly, UpperTriangleEqualsTransposeTKTOfTheFullMatrixForBeamsAndSprings) {
-  const auto b = stewart();
-  const DofMap dofs = build_dof_map(b.model);
-  const Reduction red = build_reduction(build_model_constraints(b.model, dofs));
-  const MatX K_ref = MatX(reduce_matrix(red, assemble_stiffness(b.model, dofs)));
+/// The Stewart model with its dof map, elimination and directly assembled reduced stiffness.
+struct Assembled {
+  examples::BuiltModel b = stewart();
+  DofMap dofs = build_dof_map(b.model);
+  Reduction red = build_reduction(build_model_constraints(b.model, dofs));
   ReducedPattern p;
-  build_reduced_pattern(b.model, dofs, red, p);
-  assemble_reduced_values(b.model, dofs, red, p);
+  explicit Assembled(int n_threads = 0) {
+    build_reduced_pattern(b.model, dofs, red, p, n_threads);
+    assemble_reduced_values(b.model, dofs, red, p, n_threads);
+  }
+};
+
+TEST(ReducedAssembly, UpperTriangleEqualsTransposeTKTOfTheFullMatrixForBeamsAndSprings) {
+  const Assembled a;
+  const ReducedPattern& p = a.p;
+  const MatX K_ref = MatX(reduce_matrix(a.red, assemble_stiffness(a.b.model, a.dofs)));
   const MatX U = MatX(SparseMatrix(full_from_upper(p.K)));
   // Same sums in a different order (Teᵀ Ke Te per element vs the global product): round-off.
   EXPECT_LT((U - K_ref).cwiseAbs().maxCoeff(), 1e-13 * K_ref.cwiseAbs().maxCoeff());
@@ -41,14 +49,8 @@ TEST(ReducedAssembly, UpperTriangleEqualsTransposeTKTOfTheFullMatrixForBeamsAndS
 }
 
 TEST(ReducedAssembly, ThreadCountDoesNotChangeASingleBit) {
-  const auto b = stewart();
-  const DofMap dofs = build_dof_map(b.model);
-  const Reduction red = build_reduction(build_model_constraints(b.model, dofs));
-  ReducedPattern p1, p3;
-  build_reduced_pattern(b.model, dofs, red, p1, 1);
-  build_reduced_pattern(b.model, dofs, red, p3, 3);
-  assemble_reduced_values(b.model, dofs, red, p1, 1);
-  assemble_reduced_values(b.model, dofs, red, p3, 3);
+  const Assembled a1(1), a3(3);
+  const ReducedPattern &p1 = a1.p, &p3 = a3.p;
   ASSERT_EQ(p1.K.nonZeros(), p3.K.nonZeros());
   // Elements of one colour share no entry and colours run in a fixed order: identical sums.
   for (std::int64_t k = 0; k < p1.K.nonZeros(); ++k) {
@@ -58,12 +60,8 @@ TEST(ReducedAssembly, ThreadCountDoesNotChangeASingleBit) {
 }
 
 TEST(ReducedAssembly, SymmetricProductAndNormEqualTheFullMatrixOnes) {
-  const auto b = stewart();
-  const DofMap dofs = build_dof_map(b.model);
-  const Reduction red = build_reduction(build_model_constraints(b.model, dofs));
-  ReducedPattern p;
-  build_reduced_pattern(b.model, dofs, red, p);
-  assemble_reduced_values(b.model, dofs, red, p);
+  const Assembled a;
+  const ReducedPattern& p = a.p;
   const SparseMatrix A = full_from_upper(p.K);
   const MatX X = MatX::Random(A.rows(), 3);
   const MatX Y_ref = A * X;
@@ -93,12 +91,8 @@ TEST(ReducedAssembly, NodeGraphOrderingGivesTheDefaultOrderingsPlatformStiffness
 }
 
 TEST(CholmodSolver, ReleaseFreesTheFactorAndTheNextFactorizeAnalyzesAgain) {
-  const auto b = stewart();
-  const DofMap dofs = build_dof_map(b.model);
-  const Reduction red = build_reduction(build_model_constraints(b.model, dofs));
-  ReducedPattern p;
-  build_reduced_pattern(b.model, dofs, red, p);
-  assemble_reduced_values(b.model, dofs, red, p);
+  Assembled a;
+  ReducedPattern& p = a.p;
   // Make it SPD whatever the idle modes (leg spins): K + 1e3·I (only the solver is under test).
   for (Eigen::Index j = 0; j < p.K.outerSize(); ++j)
     for (UpperMatrix::InnerIterator it(p.K, j); it; ++it)
