@@ -71,8 +71,8 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
     const auto& sec = c.sections.at(c.platform_spider_section);
     const auto& mat = c.materials.at(c.platform_spider_material);
     const double kap = opt.shear ? shear_factor(sec, mat.nu) : 0.0;
-    spider_section =
-        m.add_section(fem::Section::general(sec.A, sec.Iy, sec.Iz, sec.J, kap * sec.A, kap * sec.A));
+    spider_section = m.add_section(
+        fem::Section::general(sec.A, sec.Iy, sec.Iz, sec.J, kap * sec.A, kap * sec.A));
     spider_material = mat_index.at(c.platform_spider_material);
   }
 

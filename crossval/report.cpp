@@ -295,9 +295,15 @@ Table eigenscrew_table(const CaseRun& run, const std::string& model) {
 
 Table attribution_table(const CaseRun& run) {
   Table t;
-  t.head = {"source switched off",  "in the analytic model", "FE model", "dof",
-            "K_ii (all on)",        "K_ii (source off)",     "effect of the source",
-            "analytic K_ii",        "share of the FE−analytic gap"};
+  t.head = {"source switched off",
+            "in the analytic model",
+            "FE model",
+            "dof",
+            "K_ii (all on)",
+            "K_ii (source off)",
+            "effect of the source",
+            "analytic K_ii",
+            "share of the FE−analytic gap"};
   if (!run.models.at("analytic").available) return t;
   const Mat6& Ka = run.models.at("analytic").K;
   const bool analytic_shear =
@@ -325,9 +331,8 @@ Table attribution_table(const CaseRun& run) {
                         row.model == "solid" || row.source == "platform flexibility"
                             ? row.model + ": " + row.note
                             : row.model,
-                        kDof[i],
-                        fmt(Kon(i, i)), fmt(row.K(i, i)), signed_pct(Kon(i, i), row.K(i, i)),
-                        fmt(Ka(i, i)), share});
+                        kDof[i], fmt(Kon(i, i)), fmt(row.K(i, i)),
+                        signed_pct(Kon(i, i), row.K(i, i)), fmt(Ka(i, i)), share});
     }
   }
   return t;
@@ -340,9 +345,9 @@ Table convergence_table(const CaseRun& run) {
   for (int i = 0; i < 6; ++i) t.head.push_back(std::string("K_ii ") + kDof[i]);
   for (std::size_t k = 0; k < run.convergence.size(); ++k) {
     const auto& l = run.convergence[k];
-    std::vector<std::string> r{std::to_string(k + 1),        fmt(l.size_factor, 3),
-                               std::to_string(l.n_elements), std::to_string(l.n_dofs),
-                               fmt(l.h_eff, 3),              fmt(l.seconds, 3)};
+    std::vector<std::string> r{
+        std::to_string(k + 1),    fmt(l.size_factor, 3), std::to_string(l.n_elements),
+        std::to_string(l.n_dofs), fmt(l.h_eff, 3),       fmt(l.seconds, 3)};
     for (int i = 0; i < 6; ++i) r.push_back(fmt(l.K_ii[i], 6));
     t.rows.push_back(r);
   }
@@ -351,9 +356,17 @@ Table convergence_table(const CaseRun& run) {
 
 Table gci_table(const CaseRun& run) {
   Table t;
-  t.head = {"dof",          "unit",         "K_ii finest", "r21",     "r32",
-            "observed p",   "K_ii Richardson", "finest vs Richardson", "p in GCI",
-            "GCI_fine (Fs = 1.25)", "note"};
+  t.head = {"dof",
+            "unit",
+            "K_ii finest",
+            "r21",
+            "r32",
+            "observed p",
+            "K_ii Richardson",
+            "finest vs Richardson",
+            "p in GCI",
+            "GCI_fine (Fs = 1.25)",
+            "note"};
   for (std::size_t i = 0; i < run.convergence_K_ii.size() && i < 6; ++i) {
     const auto& e = run.convergence_K_ii[i];
     const double f1 = run.convergence.back().K_ii[static_cast<int>(i)];
@@ -361,8 +374,7 @@ Table gci_table(const CaseRun& run) {
     t.rows.push_back({kDof[i], unit_of_dof(static_cast<int>(i)), fmt(f1, 6), fmt(e.r21, 3),
                       fmt(e.r32, 3), ok ? fmt(e.order, 3) : "—", ok ? fmt(e.extrapolated, 6) : "—",
                       ok ? sig_pct((f1 - e.extrapolated) / std::abs(e.extrapolated)) : "—",
-                      ok ? fmt(e.p_gci, 3) : "—", ok ? sig_pct(e.gci_fine) : "—",
-                      e.note});
+                      ok ? fmt(e.p_gci, 3) : "—", ok ? sig_pct(e.gci_fine) : "—", e.note});
   }
   return t;
 }
@@ -556,10 +568,8 @@ json results_json(const CaseRun& run) {
   j["paper"] = paper;
   json attr = json::array();
   for (const auto& a : run.attribution) {
-    json ja{{"source", a.source},
-            {"applicable", a.applicable},
-            {"note", a.note},
-            {"model", a.model}};
+    json ja{
+        {"source", a.source}, {"applicable", a.applicable}, {"note", a.note}, {"model", a.model}};
     if (a.applicable) {
       ja["K"] = mat_json(a.K);
       ja["K_all_on"] = mat_json(a.K_on);
@@ -650,7 +660,8 @@ std::string report_markdown(const CaseRun& run) {
       break;
     }
   os << "## Solid mesh convergence\n\n" << convergence_text(run);
-  os << "## Attribution of the analytic-vs-FE gap\n\n" << attribution_intro() << "\n\n"
+  os << "## Attribution of the analytic-vs-FE gap\n\n"
+     << attribution_intro() << "\n\n"
      << attribution_table(run).md() << "\n";
   os << "## Checks\n\n" << checks_table(run).md() << "\n";
   if (!c.notes.empty()) {

@@ -88,7 +88,7 @@ ConvergenceEstimate richardson_gci(const double h[3], const double phi[3], doubl
   e.p_gci = std::min(p, formal_order);
   e.gci_fine = 1.25 * e.e_a21 / (std::pow(e.r21, e.p_gci) - 1);
   e.valid = s > 0 && std::isfinite(p) && p > 0;
-  e.note = s < 0                 ? "oscillatory (ε32/ε21 < 0): GCI not reliable"
+  e.note = s < 0              ? "oscillatory (ε32/ε21 < 0): GCI not reliable"
            : p > formal_order ? "monotone; p above the formal order: coarsest level "
                                 "pre-asymptotic, GCI uses the formal order"
                               : "monotone";

@@ -96,8 +96,8 @@ struct ConvergenceLevel {
 /// Richardson extrapolation and GCI of one quantity on the three finest levels (Roache; the
 /// procedure of Celik et al. 2008, J. Fluids Eng. 130, 078001, for non-constant ratios).
 struct ConvergenceEstimate {
-  bool valid = false;   ///< false: oscillatory or converged to round-off (see note)
-  std::string note;     ///< e.g. "oscillatory convergence"
+  bool valid = false;       ///< false: oscillatory or converged to round-off (see note)
+  std::string note;         ///< e.g. "oscillatory convergence"
   double r21 = 0, r32 = 0;  ///< refinement ratios h2/h1, h3/h2 (1 = finest)
   double order = 0;         ///< observed order p
   double extrapolated = 0;  ///< φ_ext
@@ -105,14 +105,13 @@ struct ConvergenceEstimate {
   /// Order used in the GCI: min(p, formal order) (Roache's conservative choice when the observed
   /// order exceeds the formal one, i.e. the coarse level is not yet asymptotic).
   double p_gci = 0;
-  double e_a21 = 0;         ///< |φ1 − φ2| / |φ1|
+  double e_a21 = 0;  ///< |φ1 − φ2| / |φ1|
 };
 
 /// Richardson / GCI for values phi[0..2] on levels with sizes h[0..2], coarse to fine.
 /// \param formal_order the discretisation's formal order of convergence of phi (tet10
 ///        stiffness: 4, twice the displacement order in energy) caps the order in the GCI.
-ConvergenceEstimate richardson_gci(const double h[3], const double phi[3],
-                                   double formal_order = 4);
+ConvergenceEstimate richardson_gci(const double h[3], const double phi[3], double formal_order = 4);
 
 /// One row of the attribution study.
 struct AttributionRow {
@@ -135,9 +134,9 @@ struct CaseRun {
   std::optional<BeamResult> beam;
   std::optional<SolidModel> solid_model;  ///< kept for VTK output and model.inp
   std::optional<SolidResult> solid;
-  std::vector<ConvergenceLevel> convergence;  ///< coarse to fine
+  std::vector<ConvergenceLevel> convergence;          ///< coarse to fine
   std::vector<ConvergenceEstimate> convergence_K_ii;  ///< per dof (6) when ≥ 3 levels
-  std::string convergence_note;  ///< what was run, or why not
+  std::string convergence_note;                       ///< what was run, or why not
   std::vector<CheckResult> checks;
   std::vector<AttributionRow> attribution;
   Wrench load = Wrench::Zero();  ///< applied wrench incl. platform gravity, about the ref. point

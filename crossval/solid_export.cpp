@@ -24,9 +24,9 @@ fem::CcxDeckInfo write_solid_ccx_deck(const SolidModel& sm, const std::string& p
 void write_solid_msh(const SolidModel& sm, const std::vector<std::string>& limb_names,
                      const std::string& path) {
   const auto& m = sm.model;
-  STIFFX_CHECK(sm.solid_limb.size() == m.solids.size(), Error,
-               "solid model: limb bookkeeping does not match its " << m.solids.size()
-                                                                   << " elements");
+  STIFFX_CHECK(
+      sm.solid_limb.size() == m.solids.size(), Error,
+      "solid model: limb bookkeeping does not match its " << m.solids.size() << " elements");
   // Per limb: its elements and nodes (each segment mesh has its own nodes).
   std::map<int, std::vector<std::size_t>> elems;
   std::map<int, std::set<int>> nodes;
@@ -42,8 +42,9 @@ void write_solid_msh(const SolidModel& sm, const std::vector<std::string>& limb_
   os << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
   os << "$PhysicalNames\n" << elems.size() << "\n";
   for (const auto& [l, v] : elems) {
-    const std::string name =
-        l >= 0 && l < static_cast<int>(limb_names.size()) ? limb_names[l] : "limb" + std::to_string(l);
+    const std::string name = l >= 0 && l < static_cast<int>(limb_names.size())
+                                 ? limb_names[l]
+                                 : "limb" + std::to_string(l);
     os << "3 " << l + 1 << " \"" << name << "\"\n";
   }
   os << "$EndPhysicalNames\n";
@@ -54,8 +55,8 @@ void write_solid_msh(const SolidModel& sm, const std::vector<std::string>& limb_
       lo = lo.cwiseMin(m.nodes[n].x);
       hi = hi.cwiseMax(m.nodes[n].x);
     }
-    os << l + 1 << " " << lo.x() << " " << lo.y() << " " << lo.z() << " " << hi.x() << " "
-       << hi.y() << " " << hi.z() << " 1 " << l + 1 << " 0\n";
+    os << l + 1 << " " << lo.x() << " " << lo.y() << " " << lo.z() << " " << hi.x() << " " << hi.y()
+       << " " << hi.z() << " 1 " << l + 1 << " 0\n";
   }
   os << "$EndEntities\n";
   std::size_t n_nodes = 0;

@@ -12,12 +12,12 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cmath>
-#include <optional>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -293,8 +293,8 @@ int main(int argc, char** argv) {
       const CaseRun r = run_case(c, opt);
       const auto& solid = r.models.at("solid");
       if (format != "vtu" && !solid.available)
-        throw stiffx::Error("--format " + format + " exports the solid model, which failed: " +
-                            solid.status);
+        throw stiffx::Error("--format " + format +
+                            " exports the solid model, which failed: " + solid.status);
       const fs::path dir = fs::path(export_out) / (c.name + "_export");
       tmp = fs::path(export_out) / ("." + c.name + "_export.tmp." + std::to_string(::getpid()));
       fs::remove_all(tmp);

@@ -171,9 +171,9 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
         for (int side = 0; side < 2; ++side) {
           const int node = side == 0 ? c.node_a : c.node_b;
           const double sgn = side == 0 ? -1.0 : 1.0;
-          STIFFX_CHECK(dofs.n_node_dofs[node] == 6 || !rot, InputError,
-                       "CalculiX export: rotational spring of joint '"
-                           << c.name << "' on a 3-DOF node");
+          STIFFX_CHECK(
+              dofs.n_node_dofs[node] == 6 || !rot, InputError,
+              "CalculiX export: rotational spring of joint '" << c.name << "' on a 3-DOF node");
           for (const MpcTerm& t : set.resolve(dofs.first_dof[node] + (rot ? 3 : 0) + k))
             comb[t.dof] += sgn * n(k) * t.coef;
         }

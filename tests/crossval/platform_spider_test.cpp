@@ -54,8 +54,7 @@ TEST(PlatformSpider, StiffArmsReproduceTheRigidPlatform) {
 
 // A case without platform.flexibility cannot be asked for a spider: a clear input error.
 TEST(PlatformSpider, RequestedWithoutPlatformFlexibilityIsAnInputError) {
-  const Case c =
-      load_case(std::string(STIFFX_SOURCE_DIR) + "/cases/zhang2018_2rpu2spr_home.yaml");
+  const Case c = load_case(std::string(STIFFX_SOURCE_DIR) + "/cases/zhang2018_2rpu2spr_home.yaml");
   const Placement pl = solve_pose(c, c.poses[0]);
   BeamOptions o;
   o.platform_spider = true;

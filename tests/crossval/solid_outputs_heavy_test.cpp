@@ -53,7 +53,9 @@ struct Stewart {
   SolidResult sr;
 };
 
-bool skip_heavy() { return std::getenv("STIFFX_SKIP_HEAVY") != nullptr; }
+bool skip_heavy() {
+  return std::getenv("STIFFX_SKIP_HEAVY") != nullptr;
+}
 
 const Stewart& stewart() {
   static const Stewart s = [] {
@@ -138,8 +140,7 @@ TEST(SolidVtu, VtkReaderFindsTet10CellsDisplacementAndVonMisesPerLoadCase) {
     ASSERT_NE(vm, nullptr);
     EXPECT_EQ(vm->GetNumberOfTuples(), g->GetNumberOfCells());
     double vmax = 0;
-    for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c)
-      vmax = std::max(vmax, vm->GetTuple1(c));
+    for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c) vmax = std::max(vmax, vm->GetTuple1(c));
     EXPECT_GT(vmax, 0) << names[k];  // a unit wrench stresses the legs
     ASSERT_NE(g->GetCellData()->GetArray("limb"), nullptr);
     double u[3];
@@ -173,8 +174,9 @@ TEST(SolidMsh, ReadBackGivesTheModelsTet10sAndOnePhysicalVolumePerLimb) {
   double worst = 0;
   for (std::size_t e = 0; e < m.tets.size(); ++e)
     for (int a = 0; a < 10; ++a)
-      worst = std::max(worst, (m.nodes[m.tets[e][a]] - s.sm.model.nodes[s.sm.model.solids[e].nodes[a]].x)
-                                  .norm());
+      worst = std::max(
+          worst,
+          (m.nodes[m.tets[e][a]] - s.sm.model.nodes[s.sm.model.solids[e].nodes[a]].x).norm());
   EXPECT_LE(worst, 1e-12);  // 17 significant digits written: exact to round-off of metres
   fs::remove_all(d);
 }
@@ -199,8 +201,7 @@ TEST(SolidRun, ConvergenceStudyRefinesToTheRunsMeshAndRbe3IsNeverStifferThanRbe2
   EXPECT_LT(r.convergence[0].n_elements, r.convergence[1].n_elements);
   EXPECT_LT(r.convergence[1].n_elements, r.convergence[2].n_elements);
   EXPECT_GT(r.convergence[0].h_eff, r.convergence[2].h_eff);
-  for (int i = 0; i < 6; ++i)
-    EXPECT_EQ(r.convergence[2].K_ii[i], r.models.at("solid").K(i, i));
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(r.convergence[2].K_ii[i], r.models.at("solid").K(i, i));
   ASSERT_EQ(r.convergence_K_ii.size(), 6u);
   for (const auto& e : r.convergence_K_ii) EXPECT_GT(e.r21, 1) << e.note;
   const AttributionRow* coup = nullptr;
