@@ -14,6 +14,12 @@ option(STIFFX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(STIFFX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STIFFX_BUILD_BENCH "Build the benchmarks in bench/" ON)
 
+# ccache, when installed, makes rebuilds in several build trees (release, asan, worktrees) cheap.
+find_program(STIFFX_CCACHE ccache)
+if(STIFFX_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${STIFFX_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(StiffxDeps)
 include(StiffxWarnings)

@@ -10,7 +10,7 @@ PKGS=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   calculix-ccx chromium
-  clang-format clang-tidy
+  clang-format clang-tidy ccache
 )
 missing=()
 for p in "${PKGS[@]}"; do
