@@ -134,3 +134,10 @@ checks:
     reference: {model: analytic}
     tolerance: 0.02
     why: "the x deflection under the unit wrench mixes actuation and constraint rows; the only modelling difference is link shear (legs L/d > 10), 2% bounds it"
+compare:
+  - name: gu2020_type1_vs_type2
+    title: "Gu 2020: type I 4-(2PRR) against type II 4-(2RPR)"
+    with: gu2020_type2_4_2rpr.yaml
+    claim: "Gu 2020 Section 6: type I deforms less than type II in every direction except y, where the two are close (read here as a ratio between 0.8 and 1.25)."
+    expect: {x: less, y: close, z: less, rx: less, ry: less, rz: less}
+    close_band: [0.8, 1.25]

@@ -1,6 +1,7 @@
 # stiffx_crossval: the case schema, model builders, comparisons and reports; the stiffx CLI.
 # The only module where fem/ and analytic/ meet.
-file(GLOB STIFFX_CROSSVAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB STIFFX_CROSSVAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/stages/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp)
 add_library(stiffx_crossval ${STIFFX_CROSSVAL_SOURCES})
 add_library(stiffx::crossval ALIAS stiffx_crossval)
 target_link_libraries(stiffx_crossval PUBLIC stiffx::core stiffx::analytic Eigen3::Eigen yaml-cpp

@@ -38,8 +38,8 @@ struct BeamModel {
 /// platform as one reference node rigidly coupled to its joint points.
 BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions& opt = {});
 
-/// Result of the beam model at one pose.
-struct BeamResult {
+/// Result of an FE model (beam or solid) at one pose.
+struct FeResult {
   Mat6 K = Mat6::Zero();  ///< base frame, about the reference point
   Mat6 C = Mat6::Zero();
   int n_dofs = 0;                       ///< full dofs
@@ -50,8 +50,11 @@ struct BeamResult {
   MatX displacements;                   ///< n_full × 6, unit-wrench load cases
 };
 
+/// Result of the beam model at one pose.
+using BeamResult = FeResult;
+
 /// The result fields every FE model reports, taken from a finished platform-stiffness solve.
-BeamResult fe_result_from(const fem::PlatformStiffnessData& data);
+FeResult fe_result_from(const fem::PlatformStiffnessData& data);
 
 /// Solves the beam model for its 6×6 platform stiffness.
 /// \throws SingularStiffness naming the joints when the case is a mechanism.

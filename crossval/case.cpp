@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "crossval/run.hpp"
+#include "crossval/quantity.hpp"
 
 namespace stiffx::crossval {
 namespace {
@@ -374,7 +374,13 @@ PoseSpec parse_pose(const Field& f, const Units& u) {
   f.keys({"name", "x", "y", "z", "alpha", "beta", "gamma", "leg_lengths", "guess"});
   PoseSpec p;
   p.src = f.src();
-  p.name = f.has("name") ? f["name"].str() : "pose";
+  if (f.has("name")) {
+    p.name = f["name"].str();
+    for (char ch : p.name)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+        f["name"].fail("expected letters, digits, '_', '-' or '.' (it names output files)");
+    if (p.name.empty()) f["name"].fail("expected a non-empty name");
+  }
   for (const char* k : {"x", "y", "z"})
     if (f.has(k)) p.given[k] = f[k].num() * u.length;
   for (const char* k : {"alpha", "beta", "gamma"})
@@ -391,31 +397,51 @@ PoseSpec parse_pose(const Field& f, const Units& u) {
   return p;
 }
 
-CheckSpec parse_check(const Field& f) {
-  f.keys({"name", "model", "quantity", "reference", "tolerance", "why"});
+ModelKind model_kind(const Field& f) {
+  const auto m = parse_model_kind(f.str());
+  if (!m) f.fail("unknown model '" + f.str() + "' (expected analytic, beam or solid)");
+  return *m;
+}
+
+Quantity quantity(const Field& f) {
+  try {
+    return parse_quantity(f.str());
+  } catch (const InputError& e) {
+    f.fail(e.what());
+  }
+}
+
+// A check, resolved against the case's poses and paper values (both parsed before the checks).
+CheckSpec parse_check(const Field& f, const Case& cs) {
+  f.keys({"name", "model", "quantity", "reference", "tolerance", "why", "pose"});
   CheckSpec c;
   c.src = f.src();
   c.name = f["name"].str();
-  c.model = f["model"].str();
-  if (c.model != "analytic" && c.model != "beam" && c.model != "solid")
-    f["model"].fail("expected analytic, beam or solid");
+  c.model = model_kind(f["model"]);
   c.quantity = f["quantity"].str();
-  try {
-    parse_quantity(c.quantity);
-  } catch (const InputError& e) {
-    f["quantity"].fail(e.what());
-  }
+  c.q = quantity(f["quantity"]);
   const Field r = f["reference"];
   r.keys({"model", "paper", "value"});
   int n = 0;
   if (r.has("model")) {
-    c.ref_model = r["model"].str();
-    if (c.ref_model != "analytic" && c.ref_model != "beam" && c.ref_model != "solid")
-      r["model"].fail("expected analytic, beam or solid");
+    c.ref_model = model_kind(r["model"]);
     ++n;
   }
   if (r.has("paper")) {
     c.ref_paper = r["paper"].str();
+    const auto dot = c.ref_paper.rfind('.');
+    const std::string name = c.ref_paper.substr(0, dot);
+    const std::string col = dot == std::string::npos ? "" : c.ref_paper.substr(dot + 1);
+    for (std::size_t i = 0; i < cs.paper.size(); ++i) {
+      const auto& pv = cs.paper[i];
+      if (pv.name == name && ((col == "fea" && pv.fea) || (col == "analytic" && pv.analytic))) {
+        c.ref_paper_index = static_cast<int>(i);
+        c.ref_paper_column = col == "fea" ? PaperColumn::fea : PaperColumn::analytic;
+      }
+    }
+    if (c.ref_paper_index < 0)
+      r["paper"].fail("no paper value '" + c.ref_paper +
+                      "' (expected <name>.analytic or <name>.fea of a paper: entry)");
     ++n;
   }
   if (r.has("value")) {
@@ -426,6 +452,56 @@ CheckSpec parse_check(const Field& f) {
   c.tolerance = f["tolerance"].positive();
   c.why = f["why"].str();
   if (c.why.size() < 8) f["why"].fail("justify the tolerance in a sentence");
+  if (f.has("pose")) {
+    const std::string pn = f["pose"].str();
+    c.pose = -1;
+    for (std::size_t i = 0; i < cs.poses.size(); ++i)
+      if (cs.poses[i].name == pn) c.pose = static_cast<int>(i);
+    if (c.pose < 0) f["pose"].fail("no pose named '" + pn + "'");
+  }
+  return c;
+}
+
+ComparisonSpec parse_comparison(const Field& f, const std::string& case_file) {
+  f.keys({"name", "title", "with", "claim", "expect", "close_band"});
+  ComparisonSpec c;
+  c.src = f.src();
+  c.name = f["name"].str();
+  for (char ch : c.name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+      f["name"].fail("expected letters, digits, '_' or '-' (it names the output file)");
+  c.title = f.has("title") ? f["title"].str() : c.name;
+  const std::string with = f["with"].str();
+  const std::string dir = case_file.find('/') == std::string::npos
+                              ? std::string(".")
+                              : case_file.substr(0, case_file.rfind('/'));
+  c.other_file = with.empty() || with[0] == '/' ? with : dir + "/" + with;
+  c.claim = f["claim"].str();
+  const Field e = f["expect"];
+  e.keys({"x", "y", "z", "rx", "ry", "rz"});
+  const char* dofs[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  for (int i = 0; i < 6; ++i) {
+    if (!e.has(dofs[i])) continue;
+    const std::string rel = e[dofs[i]].str();
+    using R = ComparisonSpec::Relation;
+    if (rel == "less")
+      c.expect[i] = R::less;
+    else if (rel == "greater")
+      c.expect[i] = R::greater;
+    else if (rel == "close")
+      c.expect[i] = R::close;
+    else if (rel == "none")
+      c.expect[i] = R::none;
+    else
+      e[dofs[i]].fail("expected less, greater, close or none");
+  }
+  if (f.has("close_band")) {
+    const Field b = f["close_band"];
+    if (b.size() != 2) b.fail("expected [low, high]");
+    c.close_low = b.at(0).positive();
+    c.close_high = b.at(1).positive();
+    if (!(c.close_low < 1 && c.close_high > 1)) b.fail("expected low < 1 < high");
+  }
   return c;
 }
 
@@ -448,25 +524,15 @@ void cross_check(const Case& c, const Field& root) {
       if (c.limbs[j].name == l.name) lf["name"].fail("duplicate limb name '" + l.name + "'");
   }
   for (std::size_t p = 0; p < c.poses.size(); ++p) {
+    for (std::size_t q = 0; q < p; ++q)
+      if (c.poses[q].name == c.poses[p].name)
+        root["poses"].at(p).fail("duplicate pose name '" + c.poses[p].name +
+                                 "' (poses name their report sections and output files)");
     for (const auto& [k, v] : c.poses[p].leg_lengths) {
       bool found = false;
       for (const auto& l : c.limbs) found = found || l.name == k;
       if (!found) root["poses"].at(p)["leg_lengths"].fail("no limb named '" + k + "'");
     }
-  }
-  for (std::size_t i = 0; i < c.checks.size(); ++i) {
-    const auto& ch = c.checks[i];
-    if (ch.ref_paper.empty()) continue;
-    const auto dot = ch.ref_paper.rfind('.');
-    const std::string name = ch.ref_paper.substr(0, dot);
-    const std::string col = dot == std::string::npos ? "" : ch.ref_paper.substr(dot + 1);
-    bool ok = false;
-    for (const auto& pv : c.paper)
-      if (pv.name == name && ((col == "fea" && pv.fea) || (col == "analytic" && pv.analytic)))
-        ok = true;
-    if (!ok)
-      root["checks"].at(i)["reference"]["paper"].fail("no paper value '" + ch.ref_paper +
-                                                      "' (expected <name>.analytic or <name>.fea)");
   }
 }
 
@@ -504,7 +570,8 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
   const Field root(doc, "", &c.file);
   if (!doc.IsMap()) root.fail("a case file is a YAML mapping");
   root.keys({"name", "title", "description", "citation", "notes", "units", "materials", "sections",
-             "base", "platform", "limbs", "poses", "loads", "mesh", "analytic", "paper", "checks"});
+             "base", "platform", "limbs", "poses", "loads", "mesh", "analytic", "paper", "checks",
+             "compare"});
   c.name = root["name"].str();
   for (char ch : c.name)
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
@@ -555,7 +622,10 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
   if (c.limbs.empty()) limbs.fail("a case needs at least one limb");
 
   const Field poses = root["poses"];
-  for (std::size_t i = 0; i < poses.size(); ++i) c.poses.push_back(parse_pose(poses.at(i), u));
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    c.poses.push_back(parse_pose(poses.at(i), u));
+    if (c.poses.back().name.empty()) c.poses.back().name = "pose" + std::to_string(i + 1);
+  }
   if (c.poses.empty()) poses.fail("a case needs at least one pose");
 
   if (root.has("loads")) {
@@ -582,7 +652,7 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
     if (m.has("solid_size")) {
       const Field s = m["solid_size"];
       s.keys({"quick", "default", "fine"});
-      for (const auto& k : s.map_keys()) c.mesh.solid_size[k] = s[k].positive();
+      for (const auto& k : s.map_keys()) c.mesh.solid_size[*parse_mesh_level(k)] = s[k].positive();
     }
   }
   if (root.has("analytic")) {
@@ -591,8 +661,11 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
     c.analytic.model = a["model"].str();
     if (c.analytic.model != "generic")
       a["model"].fail("unknown analytic model '" + c.analytic.model + "' (expected generic)");
-    if (a.has("params"))
+    if (a.has("params")) {
+      a["params"].keys({"shear"});
       for (const auto& k : a["params"].map_keys()) c.analytic.params[k] = a["params"][k].num();
+    }
+    c.analytic.shear = c.analytic.params.count("shear") && c.analytic.params.at("shear") != 0;
   }
   if (root.has("paper")) {
     const Field p = root["paper"];
@@ -602,11 +675,7 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
       PaperValue pv;
       pv.name = v["name"].str();
       pv.quantity = v["quantity"].str();
-      try {
-        parse_quantity(pv.quantity);
-      } catch (const InputError& e) {
-        v["quantity"].fail(e.what());
-      }
+      pv.q = quantity(v["quantity"]);
       const double f = v.has("unit") ? paper_unit(v["unit"]) : 1.0;
       if (v.has("analytic")) pv.analytic = v["analytic"].num() * f;
       if (v.has("fea")) pv.fea = v["fea"].num() * f;
@@ -617,7 +686,12 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
   }
   if (root.has("checks")) {
     const Field ch = root["checks"];
-    for (std::size_t i = 0; i < ch.size(); ++i) c.checks.push_back(parse_check(ch.at(i)));
+    for (std::size_t i = 0; i < ch.size(); ++i) c.checks.push_back(parse_check(ch.at(i), c));
+  }
+  if (root.has("compare")) {
+    const Field cmp = root["compare"];
+    for (std::size_t i = 0; i < cmp.size(); ++i)
+      c.comparisons.push_back(parse_comparison(cmp.at(i), c.file));
   }
   cross_check(c, root);
   return c;

@@ -6,12 +6,16 @@
 /// Everything here is SI (m, N, Pa, rad); the loader converts the file's `units`. Points of the
 /// base are in the base frame, points of the platform in the platform frame (origin = the
 /// platform reference point's frame origin, axes u v w).
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/types.hpp"
+#include "crossval/mesh_level.hpp"
+#include "crossval/model_kind.hpp"
+#include "crossval/quantity.hpp"
 
 namespace stiffx::crossval {
 
@@ -130,38 +134,61 @@ struct LoadSpec {
 /// A value published by the paper the case reproduces, in SI.
 struct PaperValue {
   std::string name;                ///< e.g. "k_x"
-  std::string quantity;            ///< stiffx quantity it corresponds to, e.g. "K[1,1]"
+  std::string quantity;            ///< stiffx quantity it corresponds to, as written ("K[1,1]")
+  Quantity q;                      ///< the same, parsed at load
   std::optional<double> analytic;  ///< paper's analytic/theoretical value (SI)
   std::optional<double> fea;       ///< paper's FE value (SI)
   std::string where;               ///< table/equation cited
   std::string note;                ///< interpretation of garbled text, if any
 };
 
-/// A check turned into a pass/fail by `stiffx check`.
+/// Which column of a paper value a check refers to.
+enum class PaperColumn { analytic, fea };
+
+/// A check turned into a pass/fail by `stiffx check`. Everything is resolved at load time.
 struct CheckSpec {
   std::string name;
-  std::string model;     ///< analytic | beam | solid
-  std::string quantity;  ///< see quantity syntax in docs/case-format.md
-  /// Reference: another model's same quantity, a paper value ("k_x.fea"), or a number (SI).
-  std::string ref_model;
-  std::string ref_paper;
+  ModelKind model = ModelKind::beam;  ///< the model whose value is checked
+  std::string quantity;               ///< as written (docs/case-format.md, "Quantities")
+  Quantity q;                         ///< the same, parsed
+  /// Reference: another model's same quantity, a paper value ("k_x.fea"), or a number (SI);
+  /// exactly one is set.
+  std::optional<ModelKind> ref_model;
+  std::string ref_paper;     ///< as written, e.g. "k_x.fea" (empty when not a paper reference)
+  int ref_paper_index = -1;  ///< index into Case::paper
+  PaperColumn ref_paper_column = PaperColumn::analytic;
   std::optional<double> ref_value;
   double tolerance = 0;  ///< relative deviation allowed
   std::string why;       ///< justification of the tolerance (required)
+  int pose = 0;          ///< index into Case::poses the check is evaluated at (`pose:` by name)
   SourceRef src;
 };
 
-/// FE mesh settings.
-struct MeshSpec {
-  int beam_elements_per_segment = 8;  ///< Timoshenko elements per link segment
-  /// Solid mesh size relative to the link diameter per level (quick/default/fine).
-  std::map<std::string, double> solid_size;
+/// A comparison of this case with another case run in the same invocation (`compare:` block):
+/// per dof, the ratio of the deflection magnitudes |d_i(this)| / |d_i(other)| under each case's
+/// own load at each case's first pose, by every model both cases have, against a stated claim.
+struct ComparisonSpec {
+  /// Expected relation of one dof's ratio r.
+  enum class Relation {
+    none,     ///< shown, not judged
+    less,     ///< r < 1
+    greater,  ///< r > 1
+    close,    ///< close_low < r < close_high
+  };
+  std::string name;                  ///< names the output file <out>/<name>.md
+  std::string title;                 ///< heading
+  std::string other_file;            ///< the other case file, resolved against this file's folder
+  std::string claim;                 ///< the claim in words (e.g. the paper's conclusion)
+  std::array<Relation, 6> expect{};  ///< per dof x y z θx θy θz
+  double close_low = 0.8, close_high = 1.25;  ///< band of `close` [-]
+  SourceRef src;
 };
 
 /// The analytic model to compare with.
 struct AnalyticSpec {
   std::string model = "generic";  ///< "generic" = limb compliance on its wrench system
   std::map<std::string, double> params;
+  bool shear = false;  ///< params.shear != 0: Timoshenko shear energy of the links included
 };
 
 /// The whole case.
@@ -189,6 +216,7 @@ struct Case {
   AnalyticSpec analytic;
   std::vector<PaperValue> paper;
   std::vector<CheckSpec> checks;
+  std::vector<ComparisonSpec> comparisons;
   std::vector<std::string> notes;  ///< interpretations stated by the case author
 };
 

@@ -31,14 +31,7 @@ double section_size(const SectionSpec& s) {
 }
 
 double level_factor(const Case& c, const SolidOptions& opt) {
-  if (opt.size_factor > 0) return opt.size_factor;
-  const auto it = c.mesh.solid_size.find(opt.level);
-  if (it != c.mesh.solid_size.end()) return it->second;
-  if (opt.level == "quick") return 0.5;
-  if (opt.level == "fine") return 0.2;
-  STIFFX_CHECK(opt.level == "default", InputError,
-               "solid mesh level '" << opt.level << "': expected quick, default or fine");
-  return 0.3;
+  return opt.size_factor > 0 ? opt.size_factor : solid_size_factor(c.mesh, opt.level);
 }
 
 // Meshes a segment of section `s` and length L in its local frame (axis +z from 0 to L; local x =

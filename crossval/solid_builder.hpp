@@ -22,10 +22,9 @@ enum class FaceCoupling {
 
 /// Settings of the solid model.
 struct SolidOptions {
-  /// Mesh level: "quick", "default" or "fine". The element size is h = factor · d with d the
-  /// section's outer diameter (rectangle: its smaller side) and factor from the case's
-  /// mesh.solid_size[level] when given, else 0.5 / 0.3 / 0.2.
-  std::string level = "default";
+  /// Mesh level. The element size is h = factor · d with d the section's outer diameter
+  /// (rectangle: its smaller side) and factor = solid_size_factor(case mesh, level).
+  MeshLevel level = MeshLevel::standard;
   /// If > 0, overrides the level: h = size_factor · d [-].
   double size_factor = 0;
   FaceCoupling coupling = FaceCoupling::rigid;  ///< end-face ties

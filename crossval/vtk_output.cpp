@@ -12,7 +12,9 @@
 
 #include <vtkCellData.h>
 #include "core/errors.hpp"
+#include "crossval/beam_builder.hpp"
 #include "crossval/eigenscrew_view.hpp"
+#include "crossval/solid_builder.hpp"
 #include "fem/dof_map.hpp"
 
 #include "fem/io/von_mises.hpp"
@@ -21,14 +23,14 @@
 namespace stiffx::crossval {
 namespace {
 
-void write_eigenscrews(const CaseRun& run, const std::string& path) {
-  const auto& K = run.models.at("beam").available    ? run.models.at("beam").K
-                  : run.models.at("solid").available ? run.models.at("solid").K
-                                                     : run.models.at("analytic").K;
-  const auto es = eigenscrews(K, run.placement.reference_point);
+void write_eigenscrews(const PoseRun& pose, const std::string& path) {
+  const auto& K = pose.model(ModelKind::beam).available    ? pose.model(ModelKind::beam).K
+                  : pose.model(ModelKind::solid).available ? pose.model(ModelKind::solid).K
+                                                           : pose.model(ModelKind::analytic).K;
+  const auto es = eigenscrews(K, pose.placement.reference_point);
   // Axis segments as long as the mechanism, centred on the axis point.
   double span = 0;
-  for (const auto& l : run.placement.limbs) span = std::max(span, l.length);
+  for (const auto& l : pose.placement.limbs) span = std::max(span, l.length);
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkDoubleArray> lam, pitch, dir;
@@ -131,38 +133,43 @@ void write_beam_vtu(const std::string& path, const BeamModel& bm, const fem::Dof
 
 }  // namespace
 
-int write_vtk_outputs(const CaseRun& run, const std::string& dir) {
+int write_vtk_outputs(const Case& c, const PoseRun& pose, const std::string& dir,
+                      const std::string& prefix) {
   const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   std::vector<fem::PvdEntry> entries;
   int n = 0;
-  if (run.beam && run.beam_model) {
-    const auto& bm = *run.beam_model;
+  if (pose.beam && pose.beam_model) {
+    const auto& bm = *pose.beam_model;
     const fem::DofMap dofs = fem::build_dof_map(bm.model);
     for (int k = 0; k < 6; ++k) {
-      const std::string file = std::string("beam_") + names[k] + ".vtu";
-      VecX u = run.beam->displacements.cols() == 6 ? VecX(run.beam->displacements.col(k)) : VecX();
+      const std::string file = prefix + "beam_" + names[k] + ".vtu";
+      VecX u =
+          pose.beam->displacements.cols() == 6 ? VecX(pose.beam->displacements.col(k)) : VecX();
       write_beam_vtu(dir + "/" + file, bm, dofs, u);
       entries.push_back({static_cast<double>(k), 0, file});
       ++n;
     }
   }
-  if (run.solid && run.solid_model) {
-    n += write_solid_vtus(*run.solid_model, *run.solid, dir, "solid_", &entries);
+  if (pose.solid && pose.solid_model) {
+    n += write_solid_vtus(*pose.solid_model, *pose.solid, dir, prefix + "solid_", &entries);
   }
   if (n == 0) return 0;
   bool any_k = false;
-  for (const char* m : {"beam", "solid", "analytic"}) any_k = any_k || run.models.at(m).available;
+  for (ModelKind m : kModelKinds) any_k = any_k || pose.model(m).available;
   if (any_k) {
-    write_eigenscrews(run, dir + "/eigenscrews.vtu");
-    entries.push_back({0.0, 2, "eigenscrews.vtu"});
+    write_eigenscrews(pose, dir + "/" + prefix + "eigenscrews.vtu");
+    entries.push_back({0.0, 2, prefix + "eigenscrews.vtu"});
     ++n;
   }
   // The .pvd collection: timestep = unit load case, part 0 = beam, 1 = solid, 2 = eigenscrews.
-  fem::write_pvd(dir + "/" + run.c->name + ".pvd", entries);
+  const std::string pvd = prefix.empty()
+                              ? c.name + ".pvd"
+                              : c.name + "_" + prefix.substr(0, prefix.size() - 1) + ".pvd";
+  fem::write_pvd(dir + "/" + pvd, entries);
   return n + 1;
 }
 
-int write_solid_vtus(const SolidModel& sm, const SolidResult& sr, const std::string& dir,
+int write_solid_vtus(const SolidModel& sm, const FeResult& sr, const std::string& dir,
                      const std::string& prefix, std::vector<fem::PvdEntry>* entries) {
   const char* names[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
   const fem::DofMap dofs = fem::build_dof_map(sm.model);

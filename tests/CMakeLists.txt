@@ -17,3 +17,6 @@ foreach(module core fem meshes analytic crossval)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The include graph against docs/architecture.md (needs nothing but the source tree).
+add_subdirectory(architecture)

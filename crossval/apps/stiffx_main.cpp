@@ -7,8 +7,7 @@
 //   stiffx export CASE --format vtu|inp|msh [--out DIR] [--mesh LEVEL]
 //
 // Exit status: 0 success, 1 a check failed or a case could not be run, 2 bad command line.
-#include <unistd.h>
-
+// The CLI is the only place that prints (docs/architecture.md, "Layers").
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -17,14 +16,20 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
 #include "core/errors.hpp"
 #include "crossval/case.hpp"
-#include "crossval/report.hpp"
+#include "crossval/output/case_outputs.hpp"
+#include "crossval/output/comparison_report.hpp"
+#include "crossval/output/format.hpp"
+#include "crossval/output/junit.hpp"
+#include "crossval/output/output_dir.hpp"
 #include "crossval/run.hpp"
 #include "crossval/solid_export.hpp"
+#include "crossval/stages/compare_cases.hpp"
 #include "crossval/vtk_output.hpp"
 
 namespace fs = std::filesystem;
@@ -32,15 +37,6 @@ using namespace stiffx;
 using namespace stiffx::crossval;
 
 namespace {
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, sep))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 std::vector<std::string> default_cases() {
   fs::path dir = "cases";
@@ -53,6 +49,7 @@ std::vector<std::string> default_cases() {
   return out;
 }
 
+/// One case file's outcome in this invocation.
 struct Outcome {
   std::string file;
   std::string name;
@@ -63,7 +60,7 @@ struct Outcome {
   double seconds = 0;
 };
 
-Outcome run_one(const std::string& file, const RunOptions& base, int idx, int n, bool write,
+Outcome run_one(const std::string& file, const RunOptions& base, int idx, int n,
                 const std::string& out_dir) {
   Outcome o;
   o.file = file;
@@ -76,7 +73,7 @@ Outcome run_one(const std::string& file, const RunOptions& base, int idx, int n,
     const std::string tag = "[" + std::to_string(idx) + "/" + std::to_string(n) + "] " + o.name;
     opt.progress = [tag](const std::string& s) { std::cerr << tag << ": " << s << "\n"; };
     o.run = std::make_unique<CaseRun>(run_case(*o.c, opt));
-    if (write) {
+    if (!out_dir.empty()) {
       std::cerr << tag << ": writing outputs\n";
       o.out_dir = write_case_outputs(*o.run, out_dir);
     }
@@ -92,10 +89,26 @@ Outcome run_one(const std::string& file, const RunOptions& base, int idx, int n,
   return o;
 }
 
-void print_summary(const std::vector<Outcome>& outs) {
-  std::cout << std::left << std::setw(34) << "case" << std::setw(10) << "analytic" << std::setw(10)
-            << "beam" << std::setw(10) << "solid" << std::setw(9) << "checks" << std::setw(9)
-            << "seconds"
+std::vector<Outcome> run_all(const std::vector<std::string>& files, const RunOptions& opt,
+                             const std::string& out_dir) {
+  std::vector<Outcome> outs;
+  int i = 0;
+  for (const auto& f : files)
+    outs.push_back(run_one(f, opt, ++i, static_cast<int>(files.size()), out_dir));
+  return outs;
+}
+
+std::string signed_percent(double v, const std::optional<double>& r) {
+  if (!r || !std::isfinite(v) || std::abs(*r) < 1e-300) return "-";
+  std::ostringstream os;
+  os << std::showpos << std::fixed << std::setprecision(1) << 100 * (v - *r) / std::abs(*r) << "%";
+  return os.str();
+}
+
+void print_status_table(const std::vector<Outcome>& outs) {
+  std::cout << std::left << std::setw(34) << "case" << std::setw(7) << "poses" << std::setw(10)
+            << "analytic" << std::setw(10) << "beam" << std::setw(10) << "solid" << std::setw(9)
+            << "checks" << std::setw(9) << "seconds"
             << "report\n";
   for (const auto& o : outs) {
     std::cout << std::left << std::setw(34) << o.name;
@@ -103,18 +116,30 @@ void print_summary(const std::vector<Outcome>& outs) {
       std::cout << "ERROR: " << o.error << "\n";
       continue;
     }
-    for (const char* m : {"analytic", "beam", "solid"})
-      std::cout << std::setw(10) << (o.run->models.at(m).available ? "ok" : "-");
+    std::cout << std::setw(7) << o.run->poses.size();
+    for (ModelKind m : kModelKinds) {
+      int ok = 0;
+      for (const auto& p : o.run->poses) ok += p.model(m).available ? 1 : 0;
+      std::cout << std::setw(10)
+                << (ok == 0                          ? "-"
+                    : ok == int(o.run->poses.size()) ? "ok"
+                                                     : "some");
+    }
+    const auto checks = o.run->all_checks();
     int pass = 0;
-    for (const auto& r : o.run->checks) pass += r.passed ? 1 : 0;
-    std::cout << std::setw(9) << (std::to_string(pass) + "/" + std::to_string(o.run->checks.size()))
+    for (const CheckResult* r : checks) pass += r->passed ? 1 : 0;
+    std::cout << std::setw(9) << (std::to_string(pass) + "/" + std::to_string(checks.size()))
               << std::setw(9) << fmt(o.seconds, 3)
               << (o.out_dir.empty() ? "" : o.out_dir + "/report.html") << "\n";
   }
-  // The headline comparison per case: the paper table rows, beam vs paper FEA.
+}
+
+// The headline comparison per case: the paper table rows at the first pose.
+void print_paper_tables(const std::vector<Outcome>& outs) {
   for (const auto& o : outs) {
     if (!o.run || o.c->paper.empty()) continue;
-    std::cout << "\n" << o.name << " (" << o.run->placement.pose_name << ")\n";
+    const PoseRun& pose = o.run->first();
+    std::cout << "\n" << o.name << " (" << pose.placement.pose_name << ")\n";
     std::cout << "  " << std::left << std::setw(10) << "quantity" << std::right << std::setw(12)
               << "paper anal." << std::setw(12) << "paper FEA" << std::setw(12) << "stx anal."
               << std::setw(9) << "Δ p.an." << std::setw(12) << "stx beam" << std::setw(9)
@@ -122,73 +147,167 @@ void print_summary(const std::vector<Outcome>& outs) {
               << std::setw(9) << "Δ beam"
               << "  unit\n";
     for (const auto& pv : o.c->paper) {
-      const Quantity q = parse_quantity(pv.quantity);
-      auto val = [&](const char* m) {
-        const auto& mr = o.run->models.at(m);
-        return mr.available ? evaluate(q, mr, o.run->load) : NAN;
+      auto val = [&](ModelKind m) {
+        return pose.model(m).available ? evaluate(pv.q, pose, m) : NAN;
       };
-      auto dev = [](double v, const std::optional<double>& r) {
-        if (!r || !std::isfinite(v) || std::abs(*r) < 1e-300) return std::string("-");
-        std::ostringstream os;
-        os << std::showpos << std::fixed << std::setprecision(1) << 100 * (v - *r) / std::abs(*r)
-           << "%";
-        return os.str();
-      };
-      const double a = val("analytic"), b = val("beam"), so = val("solid");
+      const double a = val(ModelKind::analytic), b = val(ModelKind::beam),
+                   so = val(ModelKind::solid);
       std::cout << "  " << std::left << std::setw(10) << pv.name << std::right << std::setw(12)
                 << (pv.analytic ? fmt(*pv.analytic) : "-") << std::setw(12)
                 << (pv.fea ? fmt(*pv.fea) : "-") << std::setw(12) << fmt(a) << std::setw(9)
-                << dev(a, pv.analytic) << std::setw(12) << fmt(b) << std::setw(9) << dev(b, pv.fea)
-                << std::setw(12) << fmt(so) << std::setw(9) << dev(so, pv.fea) << std::setw(9)
-                << dev(so, std::isfinite(b) ? std::optional<double>(b) : std::nullopt) << "  "
-                << unit_of(q) << "\n";
+                << signed_percent(a, pv.analytic) << std::setw(12) << fmt(b) << std::setw(9)
+                << signed_percent(b, pv.fea) << std::setw(12) << fmt(so) << std::setw(9)
+                << signed_percent(so, pv.fea) << std::setw(9)
+                << signed_percent(so, std::isfinite(b) ? std::optional<double>(b) : std::nullopt)
+                << "  " << unit_of(pv.q) << "\n";
     }
   }
 }
 
-/// Gu 2020's comparison: type I against type II by the beam and solid FE at the same pose and
-/// unit wrench,
-/// against the paper's analytic conclusion ("type I deforms less in every direction except y,
-/// where they are close"). Printed and written to <out>/gu2020_type1_vs_type2.md.
-void gu2020_comparison(const std::vector<Outcome>& outs, const std::string& out_dir) {
-  const Outcome *a = nullptr, *b = nullptr;
-  for (const auto& o : outs) {
-    if (!o.run) continue;
-    if (o.name.rfind("gu2020_type1", 0) == 0) a = &o;
-    if (o.name.rfind("gu2020_type2", 0) == 0) b = &o;
-  }
-  if (!a || !b) return;
-  std::ostringstream os;
-  os << "# Gu 2020: type I 4-(2PRR) against type II 4-(2RPR)\n\n"
-     << "Deflection of P under the unit wrench [1 1 1 1 1 1] (N, N*m) at the pose of " << a->name
-     << " / " << b->name << " (" << a->run->placement.pose_name
-     << "). Paper conclusion: type I deforms less in every direction except y, where they are "
-        "close.\n\n"
-     << "| dof | model | type I | type II | I/II | paper's claim | agrees "
-        "|\n|---|---|---:|---:|---:|---|---|\n";
-  const char* dof[6] = {"x", "y", "z", "θx", "θy", "θz"};
-  for (const char* m : {"analytic", "beam", "solid"}) {
-    const auto& ma = a->run->models.at(m);
-    const auto& mb = b->run->models.at(m);
-    if (!ma.available || !mb.available) continue;
-    const Twist da = ma.C * a->run->load, db = mb.C * b->run->load;
-    for (int i = 0; i < 6; ++i) {
-      const double r = std::abs(da[i]) / std::abs(db[i]);
-      const bool close = r > 0.8 && r < 1.25;
-      const std::string claim = i == 1 ? "close (ratio 0.8-1.25)" : "type I smaller";
-      const bool ok = i == 1 ? close : r < 1;
-      os << "| " << dof[i] << " | " << m << " | " << fmt(da[i]) << " | " << fmt(db[i]) << " | "
-         << fmt(r, 3) << " | " << claim << " | " << (ok ? "yes" : "NO") << " |\n";
+std::string canonical(const std::string& f) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(f, ec);
+  return ec ? f : p.string();
+}
+
+// Every `compare:` block whose other case ran in this invocation: printed and written to
+// <out>/<name>.md. Returns false when a page could not be written.
+bool write_comparisons(const std::vector<Outcome>& outs, const std::string& out_dir) {
+  bool ok = true;
+  for (const auto& a : outs) {
+    if (!a.run) continue;
+    for (const auto& spec : a.c->comparisons) {
+      const Outcome* b = nullptr;
+      for (const auto& o : outs)
+        if (o.run && canonical(o.file) == canonical(spec.other_file)) b = &o;
+      if (!b) {
+        std::cerr << "note: comparison '" << spec.name << "' of " << a.name
+                  << " skipped: " << spec.other_file << " was not run in this invocation\n";
+        continue;
+      }
+      const std::string text = comparison_markdown(compare_cases(spec, *a.run, *b->run));
+      std::cout << "\n" << text;
+      if (out_dir.empty()) continue;
+      try {
+        write_file_atomic((fs::path(out_dir) / (spec.name + ".md")).string(), text);
+      } catch (const stiffx::Error& e) {
+        std::cerr << "error: " << e.what() << "\n";
+        ok = false;
+      }
     }
   }
-  const std::string text = os.str();
-  std::cout << "\n" << text;
-  try {
-    fs::create_directories(out_dir);
-    write_file_atomic((fs::path(out_dir) / "gu2020_type1_vs_type2.md").string(), text);
-  } catch (const stiffx::Error& e) {
-    std::cerr << "error: " << e.what() << "\n";
+  return ok;
+}
+
+int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::string& junit,
+              const std::string& out) {
+  RunOptions opt;
+  opt.mesh_level = mesh;
+  // A gate: no convergence study and no RBE3 re-solve (reports written with --out say so).
+  opt.convergence_levels = 0;
+  opt.coupling_attribution = false;
+  opt.keep_solid_model = !out.empty();
+  const std::vector<Outcome> outs = run_all(files, opt, out);
+  bool ok = true;
+  std::vector<CaseOutcome> co;
+  for (const auto& o : outs) {
+    co.push_back({o.name, o.file, o.run.get(), o.error, o.seconds});
+    if (!o.run) {
+      ok = false;
+      continue;
+    }
+    for (const auto& pose : o.run->poses)
+      for (const auto& r : pose.checks) {
+        std::cout << (r.passed ? "PASS " : "FAIL ") << o.name << " " << r.spec->name;
+        if (pose.index > 0) std::cout << " @ " << pose.placement.pose_name;
+        if (r.evaluated)
+          std::cout << ": " << to_string(r.spec->model) << " " << r.spec->quantity << " = "
+                    << fmt(r.value, 6) << " vs " << fmt(r.reference, 6) << ", deviation "
+                    << fmt(100 * r.deviation, 3) << "% (tolerance "
+                    << fmt(100 * r.spec->tolerance, 3) << "%)";
+        else
+          std::cout << ": " << r.message;
+        std::cout << "\n";
+        ok = ok && r.passed;
+      }
   }
+  if (!junit.empty()) {
+    try {
+      write_file_atomic(junit, junit_xml(co));
+    } catch (const stiffx::Error& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  return ok ? 0 : 1;
+}
+
+int cmd_export(const std::string& file, const std::string& format, MeshLevel mesh,
+               const std::string& out) {
+  try {
+    const Case c = load_case(file);
+    RunOptions opt;
+    opt.models = format == "vtu" ? std::array<bool, 3>{false, true, true}
+                                 : std::array<bool, 3>{false, false, true};
+    opt.mesh_level = mesh;
+    opt.attribution = false;
+    opt.progress = [&](const std::string& st) { std::cerr << c.name << ": " << st << "\n"; };
+    const CaseRun r = run_case(c, opt);
+    const PoseRun& pose = r.first();
+    const ModelResult& solid = pose.model(ModelKind::solid);
+    if (format != "vtu" && !solid.available)
+      throw stiffx::Error("--format " + format +
+                          " exports the solid model, which failed: " + solid.status);
+    OutputDir dir(out, c.name + "_export");
+    int n = 0;
+    if (format == "vtu") {
+      n = write_vtk_outputs(c, pose, dir.staging());
+    } else if (format == "inp") {
+      write_solid_ccx_deck(*pose.solid_model, dir.path("model.inp"),
+                           "stiffx solid model of " + c.name + ", six unit wrenches");
+      n = 1;
+    } else {
+      std::vector<std::string> limbs;
+      for (const auto& l : c.limbs) limbs.push_back(l.name);
+      write_solid_msh(*pose.solid_model, limbs, dir.path("model.msh"));
+      n = 1;
+    }
+    const std::string final_dir = dir.commit();
+    std::cout << "wrote " << n << " file" << (n == 1 ? "" : "s") << " (" << format << ") to "
+              << final_dir << "\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int cmd_run(const std::vector<std::string>& files, const RunOptions& opt, const std::string& out) {
+  if (files.empty()) {
+    std::cerr << "error: no case files found in cases/\n";
+    return 1;
+  }
+  const std::vector<Outcome> outs = run_all(files, opt, out);
+  bool ok = true;
+  for (const auto& o : outs) ok = ok && o.run != nullptr;
+  print_status_table(outs);
+  print_paper_tables(outs);
+  ok = write_comparisons(outs, out) && ok;
+  return ok ? 0 : 1;
+}
+
+// Parses a comma-separated model list into RunOptions::models.
+std::optional<std::string> parse_models(const std::string& list, RunOptions& opt) {
+  opt.models = {false, false, false};
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    const auto m = parse_model_kind(item);
+    if (!m) return "unknown model '" + item + "' (expected analytic, beam, solid)";
+    opt.models[index_of(*m)] = true;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -197,6 +316,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "stiffx: analytic vs beam FE vs solid FE platform stiffness of parallel manipulators"};
   app.require_subcommand(0, 1);
+  const std::vector<std::string> levels{"quick", "default", "fine"};
   std::vector<std::string> run_cases, check_cases;
   std::string out_dir = "out", models = "analytic,beam,solid", mesh = "default";
   std::string check_mesh = "quick", junit, check_out;
@@ -204,7 +324,7 @@ int main(int argc, char** argv) {
   run->add_option("cases", run_cases, "case files (.yaml)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out_dir, "output directory (one folder per case)");
   run->add_option("--models", models, "comma-separated subset of analytic,beam,solid");
-  run->add_option("--mesh", mesh, "mesh level")->check(CLI::IsMember({"quick", "default", "fine"}));
+  run->add_option("--mesh", mesh, "mesh level")->check(CLI::IsMember(levels));
   int convergence_levels = 3;
   run->add_option("--convergence", convergence_levels,
                   "solid mesh convergence levels (0 = none, else >= 3; the finest is --mesh)")
@@ -217,8 +337,7 @@ int main(int argc, char** argv) {
   check->add_option("cases", check_cases, "case files (.yaml)")
       ->required()
       ->check(CLI::ExistingFile);
-  check->add_option("--mesh", check_mesh, "mesh level")
-      ->check(CLI::IsMember({"quick", "default", "fine"}));
+  check->add_option("--mesh", check_mesh, "mesh level")->check(CLI::IsMember(levels));
   check->add_option("--junit", junit, "write JUnit XML to this file");
   check->add_option("--out", check_out, "also write the reports to this directory");
   std::string export_case, format, export_out = "out", export_mesh = "default";
@@ -228,8 +347,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"vtu", "inp", "msh"}));
   exp->add_option("--out", export_out, "output directory (writes <out>/<case>_export/)");
-  exp->add_option("--mesh", export_mesh, "solid mesh level")
-      ->check(CLI::IsMember({"quick", "default", "fine"}));
+  exp->add_option("--mesh", export_mesh, "solid mesh level")->check(CLI::IsMember(levels));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -237,108 +355,16 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
 
-  if (*check) {
-    RunOptions opt;
-    opt.mesh_level = check_mesh;
-    // A gate: no convergence study and no RBE3 re-solve (reports written with --out say so).
-    opt.convergence_levels = 0;
-    opt.coupling_attribution = false;
-    opt.keep_solid_model = !check_out.empty();
-    std::vector<Outcome> outs;
-    int i = 0;
-    for (const auto& f : check_cases)
-      outs.push_back(run_one(f, opt, ++i, static_cast<int>(check_cases.size()), !check_out.empty(),
-                             check_out));
-    bool ok = true;
-    std::vector<CaseOutcome> co;
-    for (const auto& o : outs) {
-      co.push_back({o.name, o.file, o.run.get(), o.error, o.seconds});
-      if (!o.run) {
-        ok = false;
-        continue;
-      }
-      for (const auto& r : o.run->checks) {
-        std::cout << (r.passed ? "PASS " : "FAIL ") << o.name << " " << r.spec->name;
-        if (r.evaluated)
-          std::cout << ": " << r.spec->model << " " << r.spec->quantity << " = " << fmt(r.value, 6)
-                    << " vs " << fmt(r.reference, 6) << ", deviation " << fmt(100 * r.deviation, 3)
-                    << "% (tolerance " << fmt(100 * r.spec->tolerance, 3) << "%)";
-        else
-          std::cout << ": " << r.message;
-        std::cout << "\n";
-        ok = ok && r.passed;
-      }
-    }
-    if (!junit.empty()) {
-      try {
-        write_file_atomic(junit, junit_xml(co));
-      } catch (const stiffx::Error& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        return 1;
-      }
-    }
-    return ok ? 0 : 1;
-  }
-
-  if (*exp) {
-    fs::path tmp;
-    try {
-      const Case c = load_case(export_case);
-      RunOptions opt;
-      opt.models = format == "vtu" ? std::vector<std::string>{"beam", "solid"}
-                                   : std::vector<std::string>{"solid"};
-      opt.mesh_level = export_mesh;
-      opt.attribution = false;
-      opt.progress = [&](const std::string& st) { std::cerr << c.name << ": " << st << "\n"; };
-      const CaseRun r = run_case(c, opt);
-      const auto& solid = r.models.at("solid");
-      if (format != "vtu" && !solid.available)
-        throw stiffx::Error("--format " + format +
-                            " exports the solid model, which failed: " + solid.status);
-      const fs::path dir = fs::path(export_out) / (c.name + "_export");
-      tmp = fs::path(export_out) / ("." + c.name + "_export.tmp." + std::to_string(::getpid()));
-      fs::remove_all(tmp);
-      fs::create_directories(tmp);
-      int n = 0;
-      if (format == "vtu") {
-        n = write_vtk_outputs(r, tmp.string());
-      } else if (format == "inp") {
-        write_solid_ccx_deck(*r.solid_model, (tmp / "model.inp").string(),
-                             "stiffx solid model of " + c.name + ", six unit wrenches");
-        n = 1;
-      } else {
-        std::vector<std::string> limbs;
-        for (const auto& l : c.limbs) limbs.push_back(l.name);
-        write_solid_msh(*r.solid_model, limbs, (tmp / "model.msh").string());
-        n = 1;
-      }
-      // Swap the finished directory into place; the old one goes only after that succeeded.
-      const fs::path old =
-          fs::path(export_out) / ("." + c.name + "_export.old." + std::to_string(::getpid()));
-      if (fs::exists(dir)) fs::rename(dir, old);
-      fs::rename(tmp, dir);
-      fs::remove_all(old);
-      std::cout << "wrote " << n << " file" << (n == 1 ? "" : "s") << " (" << format << ") to "
-                << dir.string() << "\n";
-      return 0;
-    } catch (const std::exception& e) {
-      std::error_code ec;
-      if (!tmp.empty()) fs::remove_all(tmp, ec);
-      std::cerr << "error: " << e.what() << "\n";
-      return 1;
-    }
-  }
+  if (*check) return cmd_check(check_cases, *parse_mesh_level(check_mesh), junit, check_out);
+  if (*exp) return cmd_export(export_case, format, *parse_mesh_level(export_mesh), export_out);
 
   // `stiffx run ...` or `stiffx` alone (every case into out/).
   RunOptions opt;
-  opt.models = split(models, ',');
-  for (const auto& m : opt.models)
-    if (m != "analytic" && m != "beam" && m != "solid") {
-      std::cerr << "error: --models: unknown model '" << m
-                << "' (expected analytic, beam, solid)\n";
-      return 2;
-    }
-  opt.mesh_level = mesh;
+  if (const auto err = parse_models(models, opt)) {
+    std::cerr << "error: --models: " << *err << "\n";
+    return 2;
+  }
+  opt.mesh_level = *parse_mesh_level(mesh);
   if (convergence_levels == 1 || convergence_levels == 2) {
     std::cerr << "error: --convergence: need 0 or at least 3 levels, got " << convergence_levels
               << "\n";
@@ -346,19 +372,5 @@ int main(int argc, char** argv) {
   }
   opt.convergence_levels = convergence_levels;
   opt.convergence_ratio = convergence_ratio;
-  std::vector<std::string> files = *run ? run_cases : default_cases();
-  if (files.empty()) {
-    std::cerr << "error: no case files found in cases/\n";
-    return 1;
-  }
-  std::vector<Outcome> outs;
-  int i = 0;
-  bool ok = true;
-  for (const auto& f : files) {
-    outs.push_back(run_one(f, opt, ++i, static_cast<int>(files.size()), true, out_dir));
-    ok = ok && outs.back().run != nullptr;
-  }
-  print_summary(outs);
-  gu2020_comparison(outs, out_dir);
-  return ok ? 0 : 1;
+  return cmd_run(*run ? run_cases : default_cases(), opt, out_dir);
 }

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "crossval/run.hpp"
+#include "crossval/convergence.hpp"
 
 using namespace stiffx;
 using namespace stiffx::crossval;

@@ -94,10 +94,11 @@ TEST(Models, StewartBeamSuppressesSixIdleSpinsAndMatchesAxialLegModel) {
   const Case c = load_case(kCases + "stewart_6sps.yaml");
   RunOptions o;
   o.attribution = false;
-  o.models = {"analytic", "beam"};
-  const CaseRun r = run_case(c, o);
+  o.models = {true, true, false};
+  const CaseRun run = run_case(c, o);
+  const PoseRun& r = run.first();
   EXPECT_EQ(r.beam->idle_modes.size(), 6u);
-  EXPECT_LT(rel(r.models.at("beam").K, r.models.at("analytic").K), 1e-9);
+  EXPECT_LT(rel(r.model(ModelKind::beam).K, r.model(ModelKind::analytic).K), 1e-9);
   // Independent hand model: each S-P-S leg is a spring along its unit line w_i with
   // 1/k = L_cyl/(E A_cyl) + L_rod/(E A_rod) + 1/k_act; K = Σ k w wᵀ.
   Mat6 K = Mat6::Zero();
@@ -109,7 +110,7 @@ TEST(Models, StewartBeamSuppressesSixIdleSpinsAndMatchesAxialLegModel) {
     w << l.direction, (l.platform - r.placement.reference_point).cross(l.direction);
     K += kk * w * w.transpose();
   }
-  EXPECT_LT(rel(r.models.at("analytic").K, K), 1e-12);
+  EXPECT_LT(rel(r.model(ModelKind::analytic).K, K), 1e-12);
 }
 
 TEST(Models, RedundantZhang2Rpu2SprIsStifferThan2RpuSprInEveryDirection) {
@@ -117,16 +118,17 @@ TEST(Models, RedundantZhang2Rpu2SprIsStifferThan2RpuSprInEveryDirection) {
   // K(2RPU-2SPR) − K(2RPU-SPR) must be positive semi-definite, for the beam FE model as well.
   RunOptions o;
   o.attribution = false;
-  o.models = {"analytic", "beam"};
+  o.models = {true, true, false};
   const Case red = load_case(kCases + "zhang2018_2rpu2spr_home.yaml");
   const Case non = load_case(kCases + "zhang2018_2rpu_spr_home.yaml");
   const CaseRun rr = run_case(red, o), rn = run_case(non, o);
-  for (const char* m : {"analytic", "beam"}) {
-    const Mat6 D = rr.models.at(m).K - rn.models.at(m).K;
+  for (ModelKind m : {ModelKind::analytic, ModelKind::beam}) {
+    const Mat6 D = rr.first().model(m).K - rn.first().model(m).K;
     Eigen::SelfAdjointEigenSolver<Mat6> es(0.5 * (D + D.transpose()));
     // Round-off floor: 1e-9 of the largest stiffness entry.
-    EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9 * rr.models.at(m).K.cwiseAbs().maxCoeff()) << m;
+    EXPECT_GT(es.eigenvalues().minCoeff(), -1e-9 * rr.first().model(m).K.cwiseAbs().maxCoeff())
+        << m;
     // The SPR chain's actuation line adds real stiffness: K33 rises by one leg, 4/3.
-    EXPECT_NEAR(rr.models.at(m).K(2, 2) / rn.models.at(m).K(2, 2), 4.0 / 3.0, 1e-9) << m;
+    EXPECT_NEAR(rr.first().model(m).K(2, 2) / rn.first().model(m).K(2, 2), 4.0 / 3.0, 1e-9) << m;
   }
 }

@@ -39,7 +39,7 @@ const Zhang& zhang() {
 
 struct Solved {
   SolidModel model;
-  SolidResult result;
+  FeResult result;
   double asymmetry_C = 0;
 };
 

@@ -50,7 +50,7 @@ struct Stewart {
   Case c;
   Placement pl;
   SolidModel sm;
-  SolidResult sr;
+  FeResult sr;
 };
 
 bool skip_heavy() {
@@ -63,7 +63,7 @@ const Stewart& stewart() {
     r.c = load_case(std::string(STIFFX_SOURCE_DIR) + "/cases/stewart_6sps.yaml");
     r.pl = solve_pose(r.c, r.c.poses[0]);
     SolidOptions o;
-    o.level = "quick";
+    o.level = MeshLevel::quick;
     r.sm = build_solid_model(r.c, r.pl, o);
     fem::PlatformStiffnessData d;
     r.sr = solve_solid(r.sm, d);
@@ -191,22 +191,24 @@ TEST(SolidRun, ConvergenceStudyRefinesToTheRunsMeshAndRbe3IsNeverStifferThanRbe2
   if (skip_heavy()) GTEST_SKIP() << "STIFFX_SKIP_HEAVY is set";
   const Case c = load_case(std::string(STIFFX_SOURCE_DIR) + "/cases/zhang2018_2rpu2spr_home.yaml");
   RunOptions o;
-  o.models = {"solid"};
-  o.mesh_level = "quick";
+  o.models = {false, false, true};
+  o.mesh_level = MeshLevel::quick;
   o.convergence_levels = 3;
   o.convergence_ratio = 1.2;
-  const CaseRun r = run_case(c, o);
-  ASSERT_TRUE(r.models.at("solid").available) << r.models.at("solid").status;
-  ASSERT_EQ(r.convergence.size(), 3u) << r.convergence_note;
-  EXPECT_LT(r.convergence[0].n_elements, r.convergence[1].n_elements);
-  EXPECT_LT(r.convergence[1].n_elements, r.convergence[2].n_elements);
-  EXPECT_GT(r.convergence[0].h_eff, r.convergence[2].h_eff);
-  for (int i = 0; i < 6; ++i) EXPECT_EQ(r.convergence[2].K_ii[i], r.models.at("solid").K(i, i));
-  ASSERT_EQ(r.convergence_K_ii.size(), 6u);
-  for (const auto& e : r.convergence_K_ii) EXPECT_GT(e.r21, 1) << e.note;
+  const CaseRun run = run_case(c, o);
+  const PoseRun& r = run.first();
+  ASSERT_TRUE(r.model(ModelKind::solid).available) << r.model(ModelKind::solid).status;
+  ASSERT_EQ(r.convergence.levels.size(), 3u) << r.convergence.note;
+  EXPECT_LT(r.convergence.levels[0].n_elements, r.convergence.levels[1].n_elements);
+  EXPECT_LT(r.convergence.levels[1].n_elements, r.convergence.levels[2].n_elements);
+  EXPECT_GT(r.convergence.levels[0].h_eff, r.convergence.levels[2].h_eff);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_EQ(r.convergence.levels[2].K_ii[i], r.model(ModelKind::solid).K(i, i));
+  ASSERT_EQ(r.convergence.K_ii.size(), 6u);
+  for (const auto& e : r.convergence.K_ii) EXPECT_GT(e.r21, 1) << e.note;
   const AttributionRow* coup = nullptr;
   for (const auto& a : r.attribution)
-    if (a.model == "solid") coup = &a;
+    if (a.model == ModelKind::solid) coup = &a;
   // attribution rows need the beam model only for the beam rows: the solid row is there alone.
   ASSERT_NE(coup, nullptr);
   ASSERT_TRUE(coup->applicable) << coup->note;

@@ -1,0 +1,174 @@
+#include "crossval/output/case_report.hpp"
+
+#include "crossval/output/report_tables.hpp"
+#include "crossval/output/svg_plots.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+const char* kUnitsText =
+    "Units: SI. K maps a small platform twist (v; ω) [m, rad] at the reference point to the "
+    "wrench (f; m) [N, N·m] that holds it; base frame; order [x y z θx θy θz]. C = K⁻¹.";
+
+// K and C of every available model and their entry-wise deviations from the analytic model (and
+// the solid's from the beam's), at heading level `h`.
+void model_matrices(Document& d, const PoseRun& pose, int h) {
+  const ModelResult& an = pose.model(ModelKind::analytic);
+  const ModelResult& beam = pose.model(ModelKind::beam);
+  for (ModelKind m : kModelKinds) {
+    const ModelResult& mr = pose.model(m);
+    if (!mr.available) continue;
+    const std::string name = to_string(m);
+    d.heading(h, name + " model");
+    d.paragraph("K (base frame, about the reference point):");
+    d.table(matrix_table(mr.K));
+    d.paragraph("C = K⁻¹:");
+    d.table(matrix_table(mr.C));
+    if (m != ModelKind::analytic && an.available) {
+      d.paragraph("Entry-wise deviation of the " + name + " K from the analytic K" +
+                  kDeviationNote + ":");
+      d.table(deviation_table(mr.K, an.K));
+      d.paragraph("Entry-wise deviation of the " + name + " C from the analytic C:");
+      d.table(deviation_table(mr.C, an.C));
+    }
+    if (m == ModelKind::solid && beam.available) {
+      d.paragraph("Entry-wise deviation of the solid K from the beam K:");
+      d.table(deviation_table(mr.K, beam.K));
+      d.paragraph("Entry-wise deviation of the solid C from the beam C:");
+      d.table(deviation_table(mr.C, beam.C));
+    }
+  }
+}
+
+void kii_section(Document& d, const PoseRun& pose, int h) {
+  d.heading(h, "K_ii against 1/C_ii");
+  d.paragraph(
+      "K_ii is the paper convention (diagonal of K); 1/C_ii is what a single-load FE test "
+      "measures (the other dofs free). They differ where translations and rotations couple.");
+  d.svg(kii_svg(pose));
+  d.table(kii_table(pose));
+}
+
+void deflection_section(Document& d, const PoseRun& pose, int h) {
+  if (pose.load.isZero()) return;
+  d.heading(h, "Deflection under the case load");
+  d.paragraph(load_text(pose));
+  d.table(deflection_table(pose));
+}
+
+void eigen_section(Document& d, const PoseRun& pose, int h) {
+  d.heading(h, "Eigen-stiffnesses");
+  d.paragraph(
+      "Eigenvalues of the translational and rotational 3×3 blocks of K, and KSI = √(λmin/λmax) "
+      "per block.");
+  d.table(eigen_table(pose));
+  for (ModelKind m : kModelKinds)
+    if (pose.model(m).available) {
+      d.paragraph(std::string("Eigenscrews of the ") + to_string(m) +
+                  " K (K t = λ Δ t, Δ = [0 I; I 0]; Zhang 2018 eqs 28–31):");
+      d.table(eigenscrew_table(pose, m));
+      break;
+    }
+}
+
+void convergence_section(Document& d, const PoseRun& pose, int h) {
+  d.heading(h, "Solid mesh convergence");
+  const ModelResult& solid = pose.model(ModelKind::solid);
+  if (!solid.available) {
+    d.paragraph(solid.status + ".");
+  } else if (pose.convergence.levels.empty()) {
+    d.paragraph("No study: " + pose.convergence.note + ".");
+  } else {
+    d.paragraph(convergence_intro(pose));
+    d.svg(convergence_svg(pose.convergence));
+    d.table(convergence_table(pose));
+    d.table(gci_table(pose));
+  }
+}
+
+void attribution_section(const Case& c, Document& d, const PoseRun& pose, int h) {
+  d.heading(h, "Attribution of the analytic-vs-FE gap");
+  d.paragraph(attribution_intro());
+  d.table(attribution_table(c, pose));
+}
+
+void checks_section(Document& d, const PoseRun& pose, int h) {
+  d.heading(h, "Checks");
+  if (pose.checks.empty())
+    d.paragraph("No check of the case belongs to this pose.");
+  else
+    d.table(checks_table(pose));
+}
+
+void first_pose(const Case& c, Document& d, const PoseRun& pose) {
+  d.paragraph(pose_text(pose));
+  d.list(limb_lines(pose));
+  d.heading(2, "The mechanism at the pose");
+  d.svg(mechanism_svg(pose));
+  d.heading(2, "Models");
+  d.table(models_table(pose));
+  if (!c.paper.empty()) {
+    d.heading(2, "Paper-style table");
+    d.paragraph(
+        "Deviations: stiffx analytic against the paper's analytic column; stiffx FE models "
+        "against the paper's FEA column.");
+    d.table(paper_table(c, pose));
+    if (has_paper_diagonal(c)) {
+      d.paragraph(
+          "The paper's K_ii rows again, with stiffx evaluating 1/C_ii (the stiffness a "
+          "single-load FE test measures, other dofs free) instead of K_ii:");
+      d.table(paper_table(c, pose, true));
+    }
+  }
+  kii_section(d, pose, 2);
+  deflection_section(d, pose, 2);
+  model_matrices(d, pose, 2);
+  eigen_section(d, pose, 2);
+  convergence_section(d, pose, 2);
+  attribution_section(c, d, pose, 2);
+  checks_section(d, pose, 2);
+}
+
+// A further pose: its own section with the per-pose parts (the paper values and the solid
+// studies belong to the first pose).
+void further_pose(const Case& c, Document& d, const PoseRun& pose) {
+  d.heading(2, "Pose '" + pose.placement.pose_name + "'");
+  d.paragraph(pose_text(pose));
+  d.list(limb_lines(pose));
+  d.svg(mechanism_svg(pose));
+  d.heading(3, "Models");
+  d.table(models_table(pose));
+  kii_section(d, pose, 3);
+  deflection_section(d, pose, 3);
+  model_matrices(d, pose, 3);
+  eigen_section(d, pose, 3);
+  if (!pose.attribution.empty()) attribution_section(c, d, pose, 3);
+  checks_section(d, pose, 3);
+}
+
+}  // namespace
+
+Document case_report(const CaseRun& run) {
+  const Case& c = *run.c;
+  Document d;
+  d.title = c.title.empty() ? c.name : c.title;
+  if (!c.citation.empty()) d.paragraph("Source: " + c.citation);
+  if (!c.description.empty()) d.preformatted(c.description);
+  d.paragraph(kUnitsText);
+  if (run.poses.size() > 1) {
+    std::string names;
+    for (const auto& p : run.poses) names += (names.empty() ? "" : ", ") + p.placement.pose_name;
+    d.paragraph(std::to_string(run.poses.size()) + " poses: " + names +
+                ". The first is reported in full; each further pose has a section of its own "
+                "(the paper values and the solid mesh studies belong to the first pose).");
+  }
+  first_pose(c, d, run.first());
+  for (std::size_t p = 1; p < run.poses.size(); ++p) further_pose(c, d, run.poses[p]);
+  if (!c.notes.empty()) {
+    d.heading(2, "Interpretations stated by the case");
+    d.list(c.notes);
+  }
+  return d;
+}
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,59 @@
+#include "crossval/output/comparison_report.hpp"
+
+#include <sstream>
+
+#include "crossval/output/format.hpp"
+#include "crossval/output/table.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+std::string relation_text(const ComparisonSpec& s, ComparisonSpec::Relation r) {
+  using R = ComparisonSpec::Relation;
+  switch (r) {
+    case R::less:
+      return "ratio < 1";
+    case R::greater:
+      return "ratio > 1";
+    case R::close:
+      return "close (ratio " + fmt(s.close_low, 3) + "–" + fmt(s.close_high, 3) + ")";
+    case R::none:
+      break;
+  }
+  return "—";
+}
+
+std::string wrench_text(const Wrench& w) {
+  std::string s = "[";
+  for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + fmt(w[i]);
+  return s + "]";
+}
+
+}  // namespace
+
+std::string comparison_markdown(const ComparisonResult& r) {
+  const ComparisonSpec& s = *r.spec;
+  std::ostringstream os;
+  os << "# " << s.title << "\n\n"
+     << "Deflection of the reference point of " << r.case_a << " (pose '" << r.pose_a << "', load "
+     << wrench_text(r.load_a) << ") and of " << r.case_b << " (pose '" << r.pose_b << "', load "
+     << wrench_text(r.load_b) << ") [N, N·m], by every model both cases have; ratio = |d("
+     << r.case_a << ")| / |d(" << r.case_b << ")|. Base frame; m and rad.\n\n"
+     << "Claim: " << s.claim << "\n\n";
+  Table t;
+  t.head = {"dof", "model", r.case_a, r.case_b, "ratio", "expected", "agrees"};
+  int n_judged = 0, n_agree = 0;
+  for (const auto& row : r.rows) {
+    t.rows.push_back({kDofNames[row.dof], to_string(row.model), fmt(row.a), fmt(row.b),
+                      fmt(row.ratio, 3), relation_text(s, row.expect),
+                      row.judged ? (row.agrees ? "yes" : "NO") : "—"});
+    n_judged += row.judged ? 1 : 0;
+    n_agree += row.judged && row.agrees ? 1 : 0;
+  }
+  os << t.md() << "\n"
+     << n_agree << " of " << n_judged << " judged rows agree with the claim (declared in "
+     << s.src.file << ":" << s.src.line << ").\n";
+  return os.str();
+}
+
+}  // namespace stiffx::crossval

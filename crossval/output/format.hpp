@@ -1,0 +1,30 @@
+#pragma once
+/// \file
+/// Number and text formatting shared by every human-readable writer (Markdown, HTML, SVG, JUnit,
+/// the CLI's tables).
+#include <string>
+
+namespace stiffx::crossval {
+
+/// Names of the six platform dofs in report order: x y z θx θy θz.
+extern const char* const kDofNames[6];
+
+/// A number with `digits` significant digits ("—" for NaN or ±inf).
+std::string fmt(double v, int digits = 4);
+
+/// A fraction as a percentage with two decimals ("1.23%"; "—" if not finite).
+std::string pct(double fraction);
+
+/// A fraction as a percentage with 3 significant digits (for small GCIs).
+std::string sig_pct(double fraction);
+
+/// (v − ref) / |ref| as a signed percentage with two decimals ("+4.10%"; "—" when undefined).
+std::string signed_pct(double v, double ref);
+
+/// Escapes <, >, & and " for HTML and XML text and attributes.
+std::string html_escape(const std::string& s);
+
+/// SI unit of a K diagonal entry of dof i: "N/m" for translations, "N·m/rad" for rotations.
+std::string unit_of_dof(int i);
+
+}  // namespace stiffx::crossval

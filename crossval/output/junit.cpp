@@ -1,0 +1,70 @@
+#include "crossval/output/junit.hpp"
+
+#include <sstream>
+
+#include "crossval/output/format.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+std::string failure_message(const CheckResult& r) {
+  if (!r.evaluated) return r.message;
+  std::ostringstream msg;
+  msg << to_string(r.spec->model) << " " << r.spec->quantity << " = " << fmt(r.value, 6)
+      << ", reference " << fmt(r.reference, 6) << ": deviation " << pct(r.deviation)
+      << " exceeds tolerance " << pct(r.spec->tolerance) << " (" << r.spec->src.file << ":"
+      << r.spec->src.line << ")";
+  return msg.str();
+}
+
+}  // namespace
+
+std::string junit_xml(const std::vector<CaseOutcome>& outcomes) {
+  std::ostringstream os;
+  int n_tests = 0, n_fail = 0, n_err = 0;
+  for (const auto& o : outcomes) {
+    if (!o.run) {
+      ++n_tests;
+      ++n_err;
+      continue;
+    }
+    for (const CheckResult* r : o.run->all_checks()) {
+      ++n_tests;
+      if (!r->passed) ++n_fail;
+    }
+  }
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"stiffx check\" tests=\""
+     << n_tests << "\" failures=\"" << n_fail << "\" errors=\"" << n_err << "\">\n";
+  for (const auto& o : outcomes) {
+    const std::string suite = html_escape(o.case_name);
+    if (!o.run) {
+      os << "  <testsuite name=\"" << suite << "\" tests=\"1\" failures=\"0\" "
+         << "errors=\"1\" time=\"" << o.seconds << "\">\n    <testcase classname=\"" << suite
+         << "\" name=\"run\" time=\"" << o.seconds << "\">\n"
+         << "      <error message=\"" << html_escape(o.error) << "\">" << html_escape(o.error)
+         << "</error>\n    </testcase>\n  </testsuite>\n";
+      continue;
+    }
+    const auto checks = o.run->all_checks();
+    int f = 0;
+    for (const CheckResult* r : checks) f += r->passed ? 0 : 1;
+    os << "  <testsuite name=\"" << suite << "\" tests=\"" << checks.size() << "\" failures=\"" << f
+       << "\" errors=\"0\" time=\"" << o.seconds << "\">\n";
+    for (const auto& pose : o.run->poses)
+      for (const auto& r : pose.checks) {
+        std::string name = r.spec->name;
+        if (pose.index > 0) name += " @ " + pose.placement.pose_name;
+        os << "    <testcase classname=\"" << suite << "\" name=\"" << html_escape(name) << "\">\n";
+        if (!r.passed) {
+          const std::string msg = html_escape(failure_message(r));
+          os << "      <failure message=\"" << msg << "\">" << msg << "</failure>\n";
+        }
+        os << "    </testcase>\n";
+      }
+    os << "  </testsuite>\n";
+  }
+  os << "</testsuites>\n";
+  return os.str();
+}
+
+}  // namespace stiffx::crossval

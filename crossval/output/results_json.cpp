@@ -1,0 +1,154 @@
+#include "crossval/output/results_json.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+using nlohmann::json;
+
+std::vector<double> vec(const Vec6& v) {
+  return {v.data(), v.data() + 6};
+}
+
+json model_json(const ModelResult& mr, const Wrench& load) {
+  json jm;
+  jm["available"] = mr.available;
+  jm["status"] = mr.status;
+  if (!mr.available) return jm;
+  jm["K"] = matrix_json(mr.K);
+  jm["C"] = matrix_json(mr.C);
+  jm["seconds"] = mr.seconds;
+  jm["mesh"] = mr.mesh;
+  jm["notes"] = mr.notes;
+  if (mr.kind != ModelKind::analytic) jm["n_dofs"] = mr.n_dofs;
+  Vec6 ic;
+  for (int i = 0; i < 6; ++i) ic[i] = 1 / mr.C(i, i);
+  jm["K_ii"] = vec(mr.K.diagonal());
+  jm["inv_C_ii"] = vec(ic);
+  if (!load.isZero()) jm["deflection"] = vec(mr.C * load);
+  return jm;
+}
+
+json check_json(const CheckResult& r, const std::string& pose_name) {
+  json jc;
+  jc["name"] = r.spec->name;
+  jc["pose"] = pose_name;
+  jc["model"] = to_string(r.spec->model);
+  jc["quantity"] = r.spec->quantity;
+  jc["tolerance"] = r.spec->tolerance;
+  jc["why"] = r.spec->why;
+  jc["evaluated"] = r.evaluated;
+  jc["passed"] = r.passed;
+  if (r.evaluated) {
+    jc["value"] = r.value;
+    jc["reference"] = r.reference;
+    jc["deviation"] = r.deviation;
+  } else {
+    jc["value"] = nullptr;
+    jc["message"] = r.message;
+  }
+  return jc;
+}
+
+json convergence_json(const ConvergenceStudy& st) {
+  json conv;
+  conv["note"] = st.note;
+  json levels = json::array();
+  for (const auto& l : st.levels)
+    levels.push_back({{"size_factor", l.size_factor},
+                      {"n_elements", l.n_elements},
+                      {"n_dofs", l.n_dofs},
+                      {"h_eff", l.h_eff},
+                      {"seconds", l.seconds},
+                      {"K_ii", vec(l.K_ii)},
+                      {"inv_C_ii", vec(l.inv_C_ii)}});
+  conv["levels"] = levels;
+  json est = json::array();
+  for (const auto& e : st.K_ii)
+    est.push_back({{"r21", e.r21},
+                   {"r32", e.r32},
+                   {"observed_order", e.order},
+                   {"richardson", e.extrapolated},
+                   {"gci_fine", e.gci_fine},
+                   {"order_in_gci", e.p_gci},
+                   {"reliable", e.valid},
+                   {"note", e.note}});
+  conv["K_ii"] = est;
+  return conv;
+}
+
+}  // namespace
+
+json matrix_json(const Mat6& M) {
+  json a = json::array();
+  for (int i = 0; i < 6; ++i) {
+    json r = json::array();
+    for (int j = 0; j < 6; ++j) r.push_back(M(i, j));
+    a.push_back(r);
+  }
+  return a;
+}
+
+json pose_json(const PoseRun& pose) {
+  const Placement& pl = pose.placement;
+  json j;
+  j["pose"] = {{"name", pl.pose_name},
+               {"coordinates", vec(pl.coordinates)},
+               {"coordinate_names", {"x", "y", "z", "alpha", "beta", "gamma"}},
+               {"closure_residual", pl.closure_residual}};
+  j["reference_point"] = {pl.reference_point[0], pl.reference_point[1], pl.reference_point[2]};
+  j["load"] = vec(pose.load);
+  json models = json::object();
+  for (ModelKind m : kModelKinds) models[to_string(m)] = model_json(pose.model(m), pose.load);
+  j["models"] = models;
+  json checks = json::array();
+  for (const auto& r : pose.checks) checks.push_back(check_json(r, pl.pose_name));
+  j["checks"] = checks;
+  json attr = json::array();
+  for (const auto& a : pose.attribution) {
+    json ja{{"source", a.source},
+            {"applicable", a.applicable},
+            {"note", a.note},
+            {"model", to_string(a.model)}};
+    if (a.applicable) {
+      ja["K"] = matrix_json(a.K);
+      ja["K_all_on"] = matrix_json(a.K_on);
+    }
+    attr.push_back(ja);
+  }
+  j["attribution"] = attr;
+  return j;
+}
+
+json results_json(const CaseRun& run) {
+  const Case& c = *run.c;
+  json j;
+  j["case"] = c.name;
+  j["title"] = c.title;
+  j["file"] = c.file;
+  j["units"] = "SI: K blocks N/m, N/rad, N*m/rad; C = K^-1; order [x y z thx thy thz]";
+  j["frame"] = "base";
+  // The first pose's fields stay at the top level (the single-pose contract).
+  const json first = pose_json(run.first());
+  for (const char* k : {"pose", "reference_point", "load", "models", "attribution"})
+    j[k] = first[k];
+  json checks = json::array();
+  for (const auto& p : run.poses)
+    for (const auto& r : p.checks) checks.push_back(check_json(r, p.placement.pose_name));
+  j["checks"] = checks;
+  json paper = json::array();
+  for (const auto& pv : c.paper) {
+    json p{{"name", pv.name}, {"quantity", pv.quantity}, {"where", pv.where}};
+    if (pv.analytic) p["analytic"] = *pv.analytic;
+    if (pv.fea) p["fea"] = *pv.fea;
+    paper.push_back(p);
+  }
+  j["paper"] = paper;
+  j["solid_convergence"] = convergence_json(run.first().convergence);
+  json poses = json::array();
+  for (const auto& p : run.poses) poses.push_back(pose_json(p));
+  j["poses"] = poses;
+  j["seconds"] = run.seconds;
+  return j;
+}
+
+}  // namespace stiffx::crossval

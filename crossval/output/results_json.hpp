@@ -1,0 +1,24 @@
+#pragma once
+/// \file
+/// results.json, the machine-readable contract of a run (docs/outputs.md).
+#include <nlohmann/json.hpp>
+
+#include "crossval/results.hpp"
+
+namespace stiffx::crossval {
+
+/// The results.json document of a run. Top level: the case, then the first pose's fields
+/// (pose, reference_point, load, models.<name>.K/.C (6×6, SI, [x y z θx θy θz], base frame,
+/// about reference_point), attribution, solid_convergence), every check of every pose (each with
+/// its pose), the paper values, and `poses[]` with one object per pose carrying the same
+/// per-pose fields.
+nlohmann::json results_json(const CaseRun& run);
+
+/// The per-pose object of results.json `poses[]` (pose, reference_point, load, models, checks,
+/// attribution).
+nlohmann::json pose_json(const PoseRun& pose);
+
+/// A 6×6 matrix as a JSON array of 6 rows.
+nlohmann::json matrix_json(const Mat6& M);
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,42 @@
+#include "crossval/output/table.hpp"
+
+#include <sstream>
+
+#include "crossval/output/format.hpp"
+
+namespace stiffx::crossval {
+
+std::string Table::md() const {
+  std::ostringstream os;
+  os << "|";
+  for (const auto& h : head) os << ' ' << h << " |";
+  os << "\n|";
+  for (std::size_t i = 0; i < head.size(); ++i) os << (i == 0 ? "---|" : "---:|");
+  os << "\n";
+  for (const auto& r : rows) {
+    os << "|";
+    for (const auto& c : r) os << ' ' << c << " |";
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::string Table::html() const {
+  std::ostringstream os;
+  os << "<table><thead><tr>";
+  for (const auto& h : head) os << "<th>" << html_escape(h) << "</th>";
+  os << "</tr></thead><tbody>\n";
+  for (const auto& r : rows) {
+    os << "<tr>";
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const bool fail = r[i] == "FAIL";
+      os << (i == 0 ? "<th>" : (fail ? "<td class=\"fail\">" : "<td>")) << html_escape(r[i])
+         << (i == 0 ? "</th>" : "</td>");
+    }
+    os << "</tr>\n";
+  }
+  os << "</tbody></table>\n";
+  return os.str();
+}
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,21 @@
+#pragma once
+/// \file
+/// A table of preformatted cells, rendered to Markdown or HTML: the report writers build each
+/// table once and render it in both formats.
+#include <string>
+#include <vector>
+
+namespace stiffx::crossval {
+
+/// A table as plain strings. The first column is a row header; a cell reading "FAIL" is marked.
+struct Table {
+  std::vector<std::string> head;               ///< column titles
+  std::vector<std::vector<std::string>> rows;  ///< cells, one vector per row
+
+  /// GitHub-flavoured Markdown (first column left-aligned, the others right-aligned).
+  std::string md() const;
+  /// An HTML <table> with escaped cells; "FAIL" cells get class "fail".
+  std::string html() const;
+};
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,145 @@
+#pragma once
+/// \file
+/// What a run computes, as plain data: per pose, every model's 6×6 K and C, the checks, the
+/// attribution and the convergence study. This header sits below the builders (see
+/// docs/architecture.md, "Layers"): the writers and the CLI read results without including any
+/// builder. The built FE models that the VTK and CalculiX writers need are held by pointer to
+/// types declared in crossval/built_models.hpp.
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "crossval/case.hpp"
+#include "crossval/convergence.hpp"
+#include "crossval/model_kind.hpp"
+#include "crossval/pose.hpp"
+
+namespace stiffx::crossval {
+
+struct AnalyticResult;
+struct BeamModel;
+struct SolidModel;
+struct FeResult;
+
+/// What to run.
+struct RunOptions {
+  std::array<bool, 3> models{true, true, true};  ///< per ModelKind: build it
+  MeshLevel mesh_level = MeshLevel::standard;    ///< discretisation of both FE models
+  bool attribution = true;  ///< re-solve the beam model with each compliance source off
+  /// Solve the solid model with distributing (RBE3) and rigid (RBE2) end faces on one mesh for
+  /// the coupling row of the attribution. The mesh is the run's level coarsened by
+  /// convergence_ratio (to keep the main job in budget; reused from the convergence study).
+  bool coupling_attribution = true;
+  /// Solid mesh convergence study: this many levels (0 = none, else ≥ 3) with size factors
+  /// f · r^k, k = n−1 … 0, f the run's level factor and r = convergence_ratio, so the run's own
+  /// mesh is the finest level (reused, not re-solved).
+  int convergence_levels = 0;
+  /// Constant refinement ratio of the target sizes [-]. 1.3 (Celik et al. 2008's lower bound)
+  /// keeps the coarsest level of a default-level study at 0.51 d: gmsh's Delaunay fails on
+  /// the thin-walled tubes of some cases at 0.675 d (ratio 1.5).
+  double convergence_ratio = 1.3;
+  /// Keep the solid model in the PoseRun (for VTK output and the CalculiX deck).
+  bool keep_solid_model = true;
+  /// Progress callback (stage description); may be empty. The library never prints.
+  std::function<void(const std::string&)> progress;
+
+  /// True when model `m` is requested.
+  bool wants(ModelKind m) const { return models[index_of(m)]; }
+  /// Calls the progress callback, if any.
+  void report(const std::string& stage) const {
+    if (progress) progress(stage);
+  }
+};
+
+/// One model's 6×6 result about the reference point, base frame, SI.
+struct ModelResult {
+  ModelKind kind = ModelKind::analytic;
+  bool available = false;                ///< false: not requested or not buildable
+  std::string status = "not requested";  ///< why not available, or "ok"
+  Mat6 K = Mat6::Zero();                 ///< [N/m, N/rad, N·m/rad] blocks, maps (v; ω) to (f; m)
+  Mat6 C = Mat6::Zero();                 ///< C = K⁻¹
+  int n_dofs = 0;                        ///< FE full dofs (0 for analytic)
+  double seconds = 0;                    ///< wall time to build and solve
+  std::string mesh;                ///< discretisation ("8 Timoshenko elements per segment, ...")
+  std::vector<std::string> notes;  ///< e.g. suppressed idle modes
+};
+
+/// A check's outcome.
+struct CheckResult {
+  const CheckSpec* spec = nullptr;
+  bool evaluated = false;  ///< false when a model it needs is unavailable (counts as failed)
+  double value = 0, reference = 0, deviation = 0;
+  bool passed = false;
+  std::string message;  ///< reason when not evaluated
+};
+
+/// One row of the attribution study.
+struct AttributionRow {
+  std::string source;  ///< compliance source switched off
+  bool applicable = false;
+  std::string note;       ///< why not applicable / what it means
+  Mat6 K = Mat6::Zero();  ///< K with the source off (beam model; solid for the couplings)
+  /// The model the row re-solves, and its K with every source on.
+  ModelKind model = ModelKind::beam;
+  Mat6 K_on = Mat6::Zero();
+};
+
+/// Everything computed for one case at one pose.
+struct PoseRun {
+  int index = 0;  ///< into Case::poses
+  Placement placement;
+  Wrench load = Wrench::Zero();  ///< applied wrench incl. platform gravity, about the ref. point
+  std::array<ModelResult, 3> models{};             ///< indexed by ModelKind; every kind present
+  std::shared_ptr<const AnalyticResult> analytic;  ///< the analytic model's rows
+  std::shared_ptr<const BeamModel> beam_model;     ///< kept for VTK output
+  std::shared_ptr<const FeResult> beam;
+  std::shared_ptr<const SolidModel> solid_model;  ///< kept for VTK output and model.inp
+  std::shared_ptr<const FeResult> solid;
+  ConvergenceStudy convergence;             ///< solid mesh study (first pose only)
+  std::vector<AttributionRow> attribution;  ///< beam rows every pose; solid row first pose
+  std::vector<CheckResult> checks;          ///< the case's checks that belong to this pose
+
+  /// The result of model `m`.
+  const ModelResult& model(ModelKind m) const { return models[index_of(m)]; }
+  /// The result of model `m`.
+  ModelResult& model(ModelKind m) { return models[index_of(m)]; }
+};
+
+/// Everything computed for one case: one PoseRun per pose of Case::poses, in order.
+struct CaseRun {
+  const Case* c = nullptr;
+  std::vector<PoseRun> poses;
+  double seconds = 0;
+
+  /// The first pose (the one today's single-pose fields of results.json describe).
+  const PoseRun& first() const { return poses.front(); }
+  /// Every check of every pose, in pose order.
+  std::vector<const CheckResult*> all_checks() const;
+};
+
+/// One dof of one model in a comparison.
+struct ComparisonRow {
+  ModelKind model = ModelKind::analytic;
+  int dof = 0;          ///< 0..5 = x y z θx θy θz
+  double a = 0, b = 0;  ///< deflection of this case and of the other [m or rad]
+  double ratio = 0;     ///< |a| / |b|
+  ComparisonSpec::Relation expect = ComparisonSpec::Relation::none;
+  bool judged = false;  ///< false for Relation::none
+  bool agrees = false;  ///< the ratio satisfies the expected relation
+};
+
+/// A comparison of two case runs.
+struct ComparisonResult {
+  const ComparisonSpec* spec = nullptr;
+  std::string case_a, case_b;  ///< case names
+  std::string pose_a, pose_b;  ///< first-pose names
+  Wrench load_a = Wrench::Zero(), load_b = Wrench::Zero();
+  std::vector<ComparisonRow> rows;  ///< per model both runs have, 6 dofs each
+};
+
+/// Value of a quantity for a model at a pose (SI); see crossval/quantity.hpp.
+double evaluate(const Quantity& q, const PoseRun& pose, ModelKind m);
+
+}  // namespace stiffx::crossval

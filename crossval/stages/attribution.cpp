@@ -1,0 +1,112 @@
+#include "crossval/stages/attribution.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "crossval/beam_builder.hpp"
+#include "crossval/solid_builder.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+bool has_joint_springs(const Case& c) {
+  for (const auto& l : c.limbs)
+    for (const auto& j : l.joints)
+      for (int k = 0; k < 6; ++k)
+        if (j.springs[k] > 0) return true;
+  return false;
+}
+
+Mat6 beam_K(const Case& c, const Placement& pl, const BeamOptions& bo) {
+  const BeamModel bm = build_beam_model(c, pl, bo);
+  fem::PlatformStiffnessData d;
+  return solve_beam(bm, d).K;
+}
+
+}  // namespace
+
+void compute_beam_attribution(const Case& c, const RunOptions& opt, PoseRun& pose) {
+  STIFFX_CHECK(pose.beam, Error, "attribution needs the beam model of the pose");
+  BeamOptions bo;
+  bo.elements_per_segment = beam_elements_per_segment(c.mesh, opt.mesh_level);
+  const bool springs = has_joint_springs(c);
+  struct Variant {
+    const char* source;
+    bool shear, springs;
+  };
+  for (const Variant& v :
+       {Variant{"link shear", false, true}, Variant{"joint compliance", true, false}}) {
+    AttributionRow row;
+    row.source = v.source;
+    if (!v.springs && !springs) {
+      row.note = "the case has no finite joint stiffness";
+    } else {
+      opt.report(std::string("attribution: beam model without ") + v.source);
+      BeamOptions b2 = bo;
+      b2.shear = v.shear;
+      b2.joint_springs = v.springs;
+      row.K = beam_K(c, pose.placement, b2);
+      row.K_on = pose.beam->K;
+      row.applicable = true;
+    }
+    pose.attribution.push_back(row);
+  }
+  AttributionRow plat;
+  plat.source = "platform flexibility";
+  if (c.platform_spider_section.empty()) {
+    plat.note =
+        "not modelled: the platform is rigid in every model (the case gives no "
+        "platform.flexibility)";
+  } else {
+    // The case's models keep the rigid platform; this row asks what a beam-spider platform
+    // would change: "all on" = spider, "off" = the rigid platform of the beam model.
+    opt.report("attribution: beam model with a beam-spider platform");
+    BeamOptions b2 = bo;
+    b2.platform_spider = true;
+    plat.K_on = beam_K(c, pose.placement, b2);
+    plat.K = pose.beam->K;
+    plat.applicable = true;
+    plat.note = "beam spider of section '" + c.platform_spider_section + "'";
+  }
+  pose.attribution.push_back(plat);
+}
+
+void compute_coupling_attribution(const Case& c, const RunOptions& opt, PoseRun& pose) {
+  STIFFX_CHECK(pose.solid_model, Error, "coupling attribution needs the solid model of the pose");
+  AttributionRow row;
+  row.source = "joint-face couplings (RBE2 → RBE3)";
+  row.model = ModelKind::solid;
+  try {
+    SolidOptions s3;
+    s3.level = opt.mesh_level;
+    s3.size_factor = pose.solid_model->size_factor * opt.convergence_ratio;
+    bool have_rbe2 = false;
+    for (const auto& lv : pose.convergence.levels)
+      if (std::abs(lv.size_factor - s3.size_factor) < 1e-9 * s3.size_factor) {
+        row.K_on = lv.K;
+        have_rbe2 = true;
+      }
+    if (!have_rbe2) {
+      opt.report("attribution: solid model with RBE2 end faces, coarser mesh");
+      const SolidModel sm2 = build_solid_model(c, pose.placement, s3);
+      fem::PlatformStiffnessData d2;
+      row.K_on = solve_solid(sm2, d2).K;
+    }
+    opt.report("attribution: solid model with RBE3 end faces");
+    s3.coupling = FaceCoupling::distributing;
+    const SolidModel sm3 = build_solid_model(c, pose.placement, s3);
+    fem::PlatformStiffnessData d3;
+    row.K = solve_solid(sm3, d3).K;
+    row.applicable = true;
+    std::ostringstream note;
+    note << "h = " << std::setprecision(3) << s3.size_factor << " d";
+    row.note = note.str();
+  } catch (const Error& e) {
+    row.note = std::string("RBE2/RBE3 solid models failed: ") + e.what();
+  }
+  pose.attribution.push_back(row);
+}
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,47 @@
+#include "crossval/stages/checks.hpp"
+
+#include "core/errors.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+double reference_of(const Case& c, const CheckSpec& ch, const PoseRun& pose) {
+  if (ch.ref_model) {
+    const ModelResult& rm = pose.model(*ch.ref_model);
+    if (!rm.available)
+      throw Error(std::string("reference model '") + to_string(*ch.ref_model) +
+                  "' is not available: " + rm.status);
+    return evaluate(ch.q, pose, *ch.ref_model);
+  }
+  if (ch.ref_paper_index >= 0) {
+    const PaperValue& pv = c.paper.at(static_cast<std::size_t>(ch.ref_paper_index));
+    return ch.ref_paper_column == PaperColumn::fea ? *pv.fea : *pv.analytic;
+  }
+  return *ch.ref_value;
+}
+
+}  // namespace
+
+void evaluate_checks(const Case& c, PoseRun& pose) {
+  for (const auto& ch : c.checks) {
+    if (ch.pose != pose.index) continue;
+    CheckResult r;
+    r.spec = &ch;
+    try {
+      const ModelResult& m = pose.model(ch.model);
+      if (!m.available)
+        throw Error(std::string("model '") + to_string(ch.model) +
+                    "' is not available: " + m.status);
+      r.value = evaluate(ch.q, pose, ch.model);
+      r.reference = reference_of(c, ch, pose);
+      r.deviation = relative_deviation(r.value, r.reference);
+      r.passed = r.deviation <= ch.tolerance;
+      r.evaluated = true;
+    } catch (const Error& e) {
+      r.message = e.what();
+    }
+    pose.checks.push_back(r);
+  }
+}
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,98 @@
+#include "crossval/stages/models.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "crossval/analytic_builder.hpp"
+#include "crossval/beam_builder.hpp"
+#include "crossval/solid_builder.hpp"
+
+namespace stiffx::crossval {
+
+double wall_seconds() {
+  using clock = std::chrono::steady_clock;
+  return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+}
+
+Mat6 inverse_spd(const Mat6& K) {
+  Eigen::LDLT<Mat6> ldlt(K);
+  Mat6 C = ldlt.solve(Mat6::Identity());
+  return 0.5 * (C + C.transpose());
+}
+
+void compute_analytic_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
+  opt.report("analytic model");
+  const double t = wall_seconds();
+  AnalyticOptions ao;
+  ao.shear = c.analytic.shear;
+  auto a = std::make_shared<AnalyticResult>(build_analytic(c, pose.placement, ao));
+  ModelResult& m = pose.model(ModelKind::analytic);
+  m.available = true;
+  m.status = "ok";
+  m.K = a->K;
+  m.C = inverse_spd(m.K);
+  m.seconds = wall_seconds() - t;
+  m.mesh = "screw-theory limb wrench systems (" + std::to_string(a->jacobian.rows.size()) +
+           " Jacobian rows)";
+  m.notes.push_back(ao.shear ? "links: Timoshenko (shear included)"
+                             : "links: Euler-Bernoulli (shear neglected, as in the papers)");
+  pose.analytic = std::move(a);
+}
+
+void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
+  opt.report("beam FE model");
+  const double t = wall_seconds();
+  BeamOptions bo;
+  bo.elements_per_segment = beam_elements_per_segment(c.mesh, opt.mesh_level);
+  auto bm = std::make_shared<BeamModel>(build_beam_model(c, pose.placement, bo));
+  fem::PlatformStiffnessData data;
+  auto r = std::make_shared<FeResult>(solve_beam(*bm, data));
+  ModelResult& m = pose.model(ModelKind::beam);
+  m.available = true;
+  m.status = "ok";
+  m.K = r->K;
+  m.C = r->C;
+  m.n_dofs = r->n_dofs;
+  m.seconds = wall_seconds() - t;
+  m.mesh = std::to_string(bo.elements_per_segment) + " Timoshenko elements per segment, " +
+           std::to_string(bm->model.beams.size()) + " beams, " +
+           std::to_string(bm->model.connectors.size()) + " connectors";
+  for (const auto& s : r->idle_modes) m.notes.push_back("idle mode suppressed: " + s);
+  pose.beam_model = std::move(bm);
+  pose.beam = std::move(r);
+}
+
+void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
+  ModelResult& m = pose.model(ModelKind::solid);
+  try {
+    opt.report(std::string("solid FE model (") + to_string(opt.mesh_level) + " mesh)");
+    const double t = wall_seconds();
+    SolidOptions so;
+    so.level = opt.mesh_level;
+    auto sm = std::make_shared<SolidModel>(build_solid_model(c, pose.placement, so));
+    fem::PlatformStiffnessData data;
+    auto r = std::make_shared<FeResult>(solve_solid(*sm, data));
+    m.available = true;
+    m.status = "ok";
+    m.K = r->K;
+    m.C = r->C;
+    m.n_dofs = r->n_dofs;
+    m.seconds = wall_seconds() - t;
+    std::ostringstream mesh;
+    mesh << sm->n_elements << " tet10 elements, " << sm->n_nodes << " nodes, h = " << sm->h_max
+         << " m (" << sm->size_factor << " d), RBE2 end faces, " << sm->model.connectors.size()
+         << " connectors";
+    m.mesh = mesh.str();
+    for (const auto& s : r->idle_modes) m.notes.push_back("idle mode suppressed: " + s);
+    if (sm->n_straightened_elements > 0)
+      m.notes.push_back(std::to_string(sm->n_straightened_elements) +
+                        " curved tet10 made straight-edged (invalid Jacobian)");
+    pose.solid_model = std::move(sm);
+    pose.solid = std::move(r);
+  } catch (const Error& e) {
+    m.status = std::string("solid model not built: ") + e.what();
+  }
+}
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// Stages "build" and "solve" of a case run, one per model (docs/architecture.md, "Data flow").
+/// Each builds its model from the placed mechanism through its adapter (analytic_builder,
+/// beam_builder, solid_builder), solves it and fills the pose's ModelResult.
+#include "crossval/results.hpp"
+
+namespace stiffx::crossval {
+
+/// The analytic screw-theory model at the pose: fills pose.model(analytic) and pose.analytic.
+/// \throws SingularStiffness for a mechanism, InputError / SolverError from the limb systems.
+void compute_analytic_model(const Case& c, const RunOptions& opt, PoseRun& pose);
+
+/// The beam FE model at the pose: fills pose.model(beam), pose.beam_model and pose.beam.
+/// \throws SingularStiffness naming the joints for a mechanism.
+void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose);
+
+/// The solid FE model at the pose: fills pose.model(solid), pose.solid_model and pose.solid.
+/// A failure to mesh or solve (stiffx::Error) leaves the model unavailable with the reason in
+/// its status; the run goes on.
+void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose);
+
+/// Symmetric inverse of an SPD 6×6 by LDLᵀ.
+Mat6 inverse_spd(const Mat6& K);
+
+/// Wall-clock seconds since an arbitrary epoch (steady clock).
+double wall_seconds();
+
+}  // namespace stiffx::crossval
