@@ -1,12 +1,9 @@
 #!/usr/bin/env bash
-# The README's main job: installs what is missing, builds, reproduces every case into out/.
+# The README's main job: installs what is missing, builds, reproduces every case in cases/ into
+# out/ and prints the summary table. Arguments go to the stiffx CLI (`bash scripts/run.sh run
+# cases/x.yaml --out out` runs one case).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh release
-if [ -x build/release/crossval/stiffx ]; then
-  exec build/release/crossval/stiffx "$@"
-else
-  # Until the cross-validation CLI exists, the main job runs the beam examples.
-  exec build/release/fem/stiffx_beam_examples "$@"
-fi
+exec build/release/crossval/stiffx "$@"
