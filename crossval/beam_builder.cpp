@@ -132,7 +132,10 @@ BeamResult fe_result_from(const fem::PlatformStiffnessData& data) {
   r.n_dofs = data.n_full_dofs;
   r.n_reduced_dofs = data.n_reduced_dofs;
   r.seconds = data.seconds.total;
+  r.twist_path = !data.K_twist.isZero();
   r.twist_path_deviation = data.twist_path_deviation;
+  r.backward_error = data.residual;
+  r.asymmetry_C = data.asymmetry_C;
   r.displacements = data.displacements;
   for (const auto& idle : data.mechanisms.idle) r.idle_modes.push_back(idle.description);
   return r;

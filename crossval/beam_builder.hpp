@@ -46,7 +46,10 @@ struct FeResult {
   int n_reduced_dofs = 0;               ///< after elimination of rigid components
   double seconds = 0;                   ///< wall time of the solve
   std::vector<std::string> idle_modes;  ///< suppressed idle modes, described
-  double twist_path_deviation = 0;      ///< K by unit twists vs K = C⁻¹
+  bool twist_path = false;              ///< the unit-twist path was computed
+  double twist_path_deviation = 0;      ///< max |K_twist − K| / max |K| (twist path only)
+  double backward_error = 0;            ///< max normwise backward error of the 6 load cases
+  double asymmetry_C = 0;               ///< relative asymmetry of C before symmetrization
   MatX displacements;                   ///< n_full × 6, unit-wrench load cases
 };
 

@@ -1,5 +1,8 @@
 #include "crossval/results.hpp"
 
+#include <cmath>
+#include <sstream>
+
 namespace stiffx::crossval {
 
 std::vector<const CheckResult*> CaseRun::all_checks() const {
@@ -7,6 +10,20 @@ std::vector<const CheckResult*> CaseRun::all_checks() const {
   for (const auto& p : poses)
     for (const auto& r : p.checks) out.push_back(&r);
   return out;
+}
+
+bool evaluate_self_checks(SelfChecks& s) {
+  std::ostringstream why;
+  auto over = [&](double v, double bound, const char* what) {
+    if (std::isnan(v) || v <= bound) return;
+    why << (why.tellp() > 0 ? "; " : "") << what << " " << v << " exceeds " << bound;
+  };
+  over(s.twist_path, SelfChecks::kBoundTwistPath, "twist-path vs wrench-path K deviation");
+  over(s.asymmetry, SelfChecks::kBoundAsymmetry, "relative asymmetry");
+  over(s.inverse, SelfChecks::kBoundInverse, "max |K C - I|");
+  over(s.backward_error, SelfChecks::kBoundBackwardError, "backward error of the solve");
+  s.failure = why.str();
+  return s.failure.empty();
 }
 
 double evaluate(const Quantity& q, const PoseRun& pose, ModelKind m) {

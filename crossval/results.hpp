@@ -7,6 +7,7 @@
 /// types declared in crossval/built_models.hpp.
 #include <array>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,6 +54,35 @@ struct RunOptions {
   }
 };
 
+/// Run-time self-checks of one model's 6×6 result (docs/outputs.md, "Self-checks"). Each value
+/// is compared with its bound in SelfChecks::kBound*; a model that fails one is unavailable.
+struct SelfChecks {
+  /// max |K_twist − K| / max |K|: unit-twist path (Schur complement) against K = C⁻¹ of the
+  /// unit-wrench path; NaN where not computed (the analytic model; the solid model, where it
+  /// would cost a second factorization).
+  double twist_path = std::numeric_limits<double>::quiet_NaN();
+  double asymmetry = 0;  ///< max |X − Xᵀ| / max |X| of the raw result (C for FE, K analytic)
+  double inverse = 0;    ///< max |K C − I|
+  /// Normwise backward error ‖K q − f‖∞ / (‖K‖∞‖q‖∞ + ‖f‖∞) of the FE solve; NaN (analytic).
+  double backward_error = std::numeric_limits<double>::quiet_NaN();
+  std::string failure;  ///< empty when every bound holds, else what failed
+
+  /// Both paths solve the same SPD system, so they differ by round-off amplified by cond(K);
+  /// measured ≤ 3e-9 on every case in cases/ (cond ≤ 1e8 in these units). 1e-6 flags a wrong
+  /// elimination or a near-singular model, never round-off.
+  static constexpr double kBoundTwistPath = 1e-6;
+  /// FE: fem/platform_stiffness refuses C above 1e-8 already; the analytic K = Σ k w wᵀ is
+  /// symmetric to rounding (1e-16). The same 1e-8 for both.
+  static constexpr double kBoundAsymmetry = 1e-8;
+  /// K = C⁻¹ (FE) or C = K⁻¹ (analytic) by LDLᵀ of a 6×6: error ~ cond(K)·ε ≤ 1e-8 here.
+  static constexpr double kBoundInverse = 1e-6;
+  /// Backward-stable Cholesky gives ~1e-16·√n; fem refuses above 1e-8 after refinement.
+  static constexpr double kBoundBackwardError = 1e-8;
+};
+
+/// Fills `failure` of `s` from its values and bounds; returns true when every bound holds.
+bool evaluate_self_checks(SelfChecks& s);
+
 /// One model's 6×6 result about the reference point, base frame, SI.
 struct ModelResult {
   ModelKind kind = ModelKind::analytic;
@@ -64,6 +94,7 @@ struct ModelResult {
   double seconds = 0;                    ///< wall time to build and solve
   std::string mesh;                ///< discretisation ("8 Timoshenko elements per segment, ...")
   std::vector<std::string> notes;  ///< e.g. suppressed idle modes
+  SelfChecks self_checks;          ///< run-time checks of K and C
 };
 
 /// A check's outcome.

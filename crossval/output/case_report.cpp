@@ -40,6 +40,14 @@ void model_matrices(Document& d, const PoseRun& pose, int h) {
   }
 }
 
+void self_checks(Document& d, const PoseRun& pose) {
+  d.paragraph(
+      "Self-checks of each model's result (a model that fails a bound is marked unavailable): "
+      "the unit-twist path (Schur complement) against K = C⁻¹ of the unit-wrench path, the "
+      "asymmetry of the raw result, max |K C − I|, and the FE solve's normwise backward error.");
+  d.table(self_checks_table(pose));
+}
+
 void kii_section(Document& d, const PoseRun& pose, int h) {
   d.heading(h, "K_ii against 1/C_ii");
   d.paragraph(
@@ -107,6 +115,7 @@ void first_pose(const Case& c, Document& d, const PoseRun& pose) {
   d.svg(mechanism_svg(pose));
   d.heading(2, "Models");
   d.table(models_table(pose));
+  self_checks(d, pose);
   if (!c.paper.empty()) {
     d.heading(2, "Paper-style table");
     d.paragraph(
@@ -138,6 +147,7 @@ void further_pose(const Case& c, Document& d, const PoseRun& pose) {
   d.svg(mechanism_svg(pose));
   d.heading(3, "Models");
   d.table(models_table(pose));
+  self_checks(d, pose);
   kii_section(d, pose, 3);
   deflection_section(d, pose, 3);
   model_matrices(d, pose, 3);

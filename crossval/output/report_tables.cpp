@@ -363,3 +363,27 @@ std::string convergence_intro(const PoseRun& pose) {
 }
 
 }  // namespace stiffx::crossval
+
+namespace stiffx::crossval {
+
+Table self_checks_table(const PoseRun& pose) {
+  Table t;
+  t.head = {"model", "twist vs wrench path", "asymmetry", "max |KC − I|", "backward error",
+            "result"};
+  auto cell = [](double v, double bound) {
+    return std::isnan(v) ? std::string("not computed") : fmt(v, 2) + " (≤ " + fmt(bound, 1) + ")";
+  };
+  for (ModelKind m : kModelKinds) {
+    const ModelResult& mr = pose.model(m);
+    if (mr.status == "not requested" || mr.K.isZero()) continue;
+    const SelfChecks& s = mr.self_checks;
+    t.rows.push_back({to_string(m), cell(s.twist_path, SelfChecks::kBoundTwistPath),
+                      cell(s.asymmetry, SelfChecks::kBoundAsymmetry),
+                      cell(s.inverse, SelfChecks::kBoundInverse),
+                      cell(s.backward_error, SelfChecks::kBoundBackwardError),
+                      s.failure.empty() ? "pass" : "FAIL: " + s.failure});
+  }
+  return t;
+}
+
+}  // namespace stiffx::crossval

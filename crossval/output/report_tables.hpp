@@ -58,6 +58,9 @@ Table checks_table(const PoseRun& pose);
 /// Every model's status, size, time and discretisation.
 Table models_table(const PoseRun& pose);
 
+/// The run-time self-checks of every model that was built, against their bounds.
+Table self_checks_table(const PoseRun& pose);
+
 /// One sentence stating the pose coordinates and the reference point.
 std::string pose_text(const PoseRun& pose);
 

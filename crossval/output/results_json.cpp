@@ -1,5 +1,7 @@
 #include "crossval/output/results_json.hpp"
 
+#include <cmath>
+
 namespace stiffx::crossval {
 namespace {
 
@@ -9,10 +11,27 @@ std::vector<double> vec(const Vec6& v) {
   return {v.data(), v.data() + 6};
 }
 
+json self_checks_json(const SelfChecks& s) {
+  auto value = [](double v) { return std::isnan(v) ? json(nullptr) : json(v); };
+  return {{"twist_path_deviation", value(s.twist_path)},
+          {"asymmetry", s.asymmetry},
+          {"inverse_error", s.inverse},
+          {"backward_error", value(s.backward_error)},
+          {"bounds",
+           {{"twist_path_deviation", SelfChecks::kBoundTwistPath},
+            {"asymmetry", SelfChecks::kBoundAsymmetry},
+            {"inverse_error", SelfChecks::kBoundInverse},
+            {"backward_error", SelfChecks::kBoundBackwardError}}},
+          {"passed", s.failure.empty()},
+          {"failure", s.failure}};
+}
+
 json model_json(const ModelResult& mr, const Wrench& load) {
   json jm;
   jm["available"] = mr.available;
   jm["status"] = mr.status;
+  if (mr.status != "not requested" && !mr.status.empty())
+    jm["self_checks"] = self_checks_json(mr.self_checks);
   if (!mr.available) return jm;
   jm["K"] = matrix_json(mr.K);
   jm["C"] = matrix_json(mr.C);

@@ -15,6 +15,28 @@ double wall_seconds() {
   return std::chrono::duration<double>(clock::now().time_since_epoch()).count();
 }
 
+namespace {
+
+double relative_asymmetry(const Mat6& X) {
+  return (X - X.transpose()).cwiseAbs().maxCoeff() / X.cwiseAbs().maxCoeff();
+}
+
+double inverse_error(const Mat6& K, const Mat6& C) {
+  return (K * C - Mat6::Identity()).cwiseAbs().maxCoeff();
+}
+
+// The self-check values of an FE result (its bounds are applied by apply_self_checks).
+SelfChecks fe_self_checks(const FeResult& r) {
+  SelfChecks s;
+  if (r.twist_path) s.twist_path = r.twist_path_deviation;
+  s.asymmetry = r.asymmetry_C;
+  s.inverse = inverse_error(r.K, r.C);
+  s.backward_error = r.backward_error;
+  return s;
+}
+
+}  // namespace
+
 Mat6 inverse_spd(const Mat6& K) {
   Eigen::LDLT<Mat6> ldlt(K);
   Mat6 C = ldlt.solve(Mat6::Identity());
@@ -37,6 +59,9 @@ void compute_analytic_model(const Case& c, const RunOptions& opt, PoseRun& pose)
            " Jacobian rows)";
   m.notes.push_back(ao.shear ? "links: Timoshenko (shear included)"
                              : "links: Euler-Bernoulli (shear neglected, as in the papers)");
+  m.self_checks.asymmetry = relative_asymmetry(a->K);
+  m.self_checks.inverse = inverse_error(m.K, m.C);
+  apply_self_checks(m);
   pose.analytic = std::move(a);
 }
 
@@ -59,6 +84,8 @@ void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
            std::to_string(bm->model.beams.size()) + " beams, " +
            std::to_string(bm->model.connectors.size()) + " connectors";
   for (const auto& s : r->idle_modes) m.notes.push_back("idle mode suppressed: " + s);
+  m.self_checks = fe_self_checks(*r);
+  apply_self_checks(m);
   pose.beam_model = std::move(bm);
   pose.beam = std::move(r);
 }
@@ -88,11 +115,19 @@ void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
     if (sm->n_straightened_elements > 0)
       m.notes.push_back(std::to_string(sm->n_straightened_elements) +
                         " curved tet10 made straight-edged (invalid Jacobian)");
+    m.self_checks = fe_self_checks(*r);
+    apply_self_checks(m);
     pose.solid_model = std::move(sm);
     pose.solid = std::move(r);
   } catch (const Error& e) {
     m.status = std::string("solid model not built: ") + e.what();
   }
+}
+
+void apply_self_checks(ModelResult& m) {
+  if (evaluate_self_checks(m.self_checks)) return;
+  m.available = false;
+  m.status = "failed its self-checks: " + m.self_checks.failure;
 }
 
 }  // namespace stiffx::crossval

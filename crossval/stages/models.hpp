@@ -20,6 +20,10 @@ void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose);
 /// its status; the run goes on.
 void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose);
 
+/// Applies the bounds of SelfChecks to m.self_checks; a model that fails one becomes
+/// unavailable with the reason in its status (its K and C stay for the report).
+void apply_self_checks(ModelResult& m);
+
 /// Symmetric inverse of an SPD 6×6 by LDLᵀ.
 Mat6 inverse_spd(const Mat6& K);
 
