@@ -1,6 +1,7 @@
 #include "crossval/solid_export.hpp"
 
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/tet10_reference.hpp"
 
 namespace stiffx::crossval {
 
@@ -78,7 +80,8 @@ void write_solid_msh(const SolidModel& sm, const std::vector<std::string>& limb_
   os << "$EndNodes\n";
   os << "$Elements\n" << elems.size() << " " << m.solids.size() << " 1 " << m.solids.size() << "\n";
   // stiffx keeps VTK order; gmsh's tet10 swaps the last two midside nodes (DESIGN §6).
-  static const int vtk_of_gmsh[10] = {0, 1, 2, 3, 4, 5, 6, 7, 9, 8};
+  constexpr std::array<int, 10> vtk_of_gmsh =
+      tet10_reference::permutation(tet10_reference::Ordering::Vtk, tet10_reference::Ordering::Gmsh);
   for (const auto& [l, es] : elems) {
     os << "3 " << l + 1 << " 11 " << es.size() << "\n";
     for (std::size_t e : es) {

@@ -6,35 +6,37 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/tet10_reference.hpp"
 
 namespace stiffx::meshes {
 namespace {
 
-// Tet10 shape-function derivatives in gmsh node order (midsides 01, 12, 20, 30, 32, 31).
-Eigen::Matrix<double, 10, 3> dshape_gmsh(double x, double y, double z) {
-  const double L[4] = {1 - x - y - z, x, y, z};
-  static const double dL[4][3] = {{-1, -1, -1}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  static const int edge[6][2] = {{0, 1}, {1, 2}, {2, 0}, {3, 0}, {3, 2}, {3, 1}};
-  Eigen::Matrix<double, 10, 3> d;
-  for (int k = 0; k < 3; ++k) {
-    for (int a = 0; a < 4; ++a) d(a, k) = (4 * L[a] - 1) * dL[a][k];
-    for (int e = 0; e < 6; ++e) {
-      const int i = edge[e][0], j = edge[e][1];
-      d(4 + e, k) = 4 * (dL[i][k] * L[j] + L[i] * dL[j][k]);
-    }
-  }
-  return d;
+using tet10_reference::Ordering;
+
+// Tet10 shape-function derivatives in gmsh node order (the mesh's): the reference element's rows
+// permuted, so that X * dN sums over the nodes in the mesh's order.
+Eigen::Matrix<double, 10, 3> dshape_gmsh(const std::array<double, 3>& xi) {
+  static constexpr std::array<int, 10> p =
+      tet10_reference::permutation(Ordering::Vtk, Ordering::Gmsh);
+  const Eigen::Matrix<double, 10, 3> d = tet10_reference::shape_derivatives(xi);
+  Eigen::Matrix<double, 10, 3> g;
+  for (int a = 0; a < 10; ++a) g.row(a) = d.row(p[a]);
+  return g;
 }
 
-const std::vector<std::array<double, 4>>& sample_points() {
-  // (ξ, η, ζ, weight); weight > 0 only for the 4 Gauss points.
-  static const std::vector<std::array<double, 4>> pts = [] {
+struct SamplePoint {
+  std::array<double, 3> xi;  // reference coordinates
+  double weight;             // > 0 only for the 4 Gauss points
+};
+
+const std::vector<SamplePoint>& sample_points() {
+  static const std::vector<SamplePoint> pts = [] {
+    // The 4-point degree-2 rule (as fem's tet_rule_4point; meshes/ does not depend on fem/).
     const double a = (5 + 3 * std::sqrt(5.0)) / 20, b = (5 - std::sqrt(5.0)) / 20;
-    return std::vector<std::array<double, 4>>{
-        {b, b, b, 1.0 / 24}, {a, b, b, 1.0 / 24}, {b, a, b, 1.0 / 24}, {b, b, a, 1.0 / 24},
-        {0, 0, 0, 0},        {1, 0, 0, 0},        {0, 1, 0, 0},        {0, 0, 1, 0},
-        {.5, 0, 0, 0},       {.5, .5, 0, 0},      {0, .5, 0, 0},       {0, 0, .5, 0},
-        {0, .5, .5, 0},      {.5, 0, .5, 0}};
+    std::vector<SamplePoint> v = {
+        {{b, b, b}, 1.0 / 24}, {{a, b, b}, 1.0 / 24}, {{b, a, b}, 1.0 / 24}, {{b, b, a}, 1.0 / 24}};
+    for (const auto& xi : tet10_reference::kVtkNodeCoordinates) v.push_back({xi, 0.0});
+    return v;
   }();
   return pts;
 }
@@ -55,7 +57,7 @@ std::vector<std::array<int, 10>> SolidMesh::tets_vtk_order() const {
     if (order == 1) {
       out[e] = tets[e];
     } else {
-      for (int i = 0; i < 10; ++i) out[e][i] = tets[e][kGmshToVtkTet10[i]];
+      out[e] = tet10_reference::reorder(tets[e], Ordering::Gmsh, Ordering::Vtk);
     }
   }
   return out;
@@ -72,8 +74,8 @@ double scaled_jacobian(const SolidMesh& mesh, std::size_t e) {
   for (int a = 0; a < 10; ++a) X.col(a) = mesh.nodes[t[a]];
   double vol = 0, dmin = std::numeric_limits<double>::infinity();
   for (const auto& p : sample_points()) {
-    const double d = (X * dshape_gmsh(p[0], p[1], p[2])).determinant();
-    vol += p[3] * d;
+    const double d = (X * dshape_gmsh(p.xi)).determinant();
+    vol += p.weight * d;
     dmin = std::min(dmin, d);
   }
   return vol > 0 ? dmin / (6 * vol) : -1.0;
@@ -88,7 +90,6 @@ double min_scaled_jacobian(const SolidMesh& mesh) {
 
 int straighten_invalid_elements(SolidMesh& mesh, double threshold) {
   if (mesh.order != 2) return 0;
-  static const int edge[6][2] = {{0, 1}, {1, 2}, {2, 0}, {3, 0}, {3, 2}, {3, 1}};  // gmsh
   std::vector<char> done(mesh.tets.size(), 0);
   int n = 0;
   for (int pass = 0; pass < 10; ++pass) {
@@ -96,8 +97,10 @@ int straighten_invalid_elements(SolidMesh& mesh, double threshold) {
     for (std::size_t e = 0; e < mesh.tets.size(); ++e) {
       if (scaled_jacobian(mesh, e) > threshold) continue;
       const auto& t = mesh.tets[e];
-      for (int k = 0; k < 6; ++k)
-        mesh.nodes[t[4 + k]] = 0.5 * (mesh.nodes[t[edge[k][0]]] + mesh.nodes[t[edge[k][1]]]);
+      for (int k = 0; k < 6; ++k) {
+        const std::array<int, 2> ij = tet10_reference::midside_edge(Ordering::Gmsh, k);
+        mesh.nodes[t[4 + k]] = 0.5 * (mesh.nodes[t[ij[0]]] + mesh.nodes[t[ij[1]]]);
+      }
       if (!done[e]) ++n;
       done[e] = 1;
       changed = true;
@@ -121,7 +124,7 @@ double mesh_volume(const SolidMesh& mesh) {
     for (int a = 0; a < 10; ++a) X.col(a) = mesh.nodes[t[a]];
     for (int g = 0; g < 4; ++g) {
       const auto& p = sample_points()[g];
-      v += p[3] * (X * dshape_gmsh(p[0], p[1], p[2])).determinant();
+      v += p.weight * (X * dshape_gmsh(p.xi)).determinant();
     }
   }
   return v;

@@ -26,7 +26,8 @@ struct SolidMesh {
   int order = 2;            ///< 1: tet4, 2: tet10
   std::vector<Vec3> nodes;  ///< node coordinates [m]
   /// Connectivity in **gmsh** node order (first 4 entries used for order 1). gmsh tet10 differs
-  /// from VTK / CalculiX C3D10 by the swap of the last two nodes; see tets_vtk_order().
+  /// from VTK / CalculiX C3D10 by the swap of the last two nodes (core/tet10_reference.hpp); see
+  /// tets_vtk_order().
   std::vector<std::array<int, 10>> tets;
   std::vector<FaceGroup> faces;  ///< named joint faces
   double volume = 0;             ///< geometric volume of the CAD solid [m³]
@@ -38,12 +39,9 @@ struct SolidMesh {
   int n_tet_nodes() const { return order == 1 ? 4 : 10; }
   /// Face group by name. Throws InputError listing the available names when absent.
   const FaceGroup& face(const std::string& name) const;
-  /// Connectivity converted to VTK = CalculiX C3D10 order.
+  /// Connectivity converted to VTK = CalculiX C3D10 order (tet10_reference::permutation).
   std::vector<std::array<int, 10>> tets_vtk_order() const;
 };
-
-/// gmsh → VTK (= CalculiX C3D10) tet10 permutation: vtk[i] = gmsh[kGmshToVtkTet10[i]].
-inline constexpr std::array<int, 10> kGmshToVtkTet10 = {0, 1, 2, 3, 4, 5, 6, 7, 9, 8};
 
 /// Quality of a mesh: the smallest scaled Jacobian det J(ξ)/(6 V_e) over the elements, sampled at
 /// the 4 corners, the 6 midside points and the 4 Gauss points of each element (1 for a

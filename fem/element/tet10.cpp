@@ -11,19 +11,6 @@ namespace {
 
 using Dn = Eigen::Matrix<double, 10, 3>;
 
-// Edge (i, j) of midside node 4 + e, VTK order.
-constexpr int kEdge[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
-
-void barycentric(const std::array<double, 3>& xi, double L[4]) {
-  L[0] = 1.0 - xi[0] - xi[1] - xi[2];
-  L[1] = xi[0];
-  L[2] = xi[1];
-  L[3] = xi[2];
-}
-
-// ∂L_a/∂ξ_k
-constexpr double kDL[4][3] = {{-1, -1, -1}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-
 struct Precomputed {
   std::array<Dn, 4> dN;  // at the 4 quadrature points
   std::array<Eigen::Matrix<double, 10, 1>, 4> N;
@@ -56,29 +43,6 @@ inline double physical_gradients(const Tet10Nodes& X, const Dn& dN, Dn& G, long 
 }
 
 }  // namespace
-
-Eigen::Matrix<double, 10, 1> tet10_shape(const std::array<double, 3>& xi) {
-  double L[4];
-  barycentric(xi, L);
-  Eigen::Matrix<double, 10, 1> N;
-  for (int a = 0; a < 4; ++a) N(a) = L[a] * (2.0 * L[a] - 1.0);
-  for (int e = 0; e < 6; ++e) N(4 + e) = 4.0 * L[kEdge[e][0]] * L[kEdge[e][1]];
-  return N;
-}
-
-Eigen::Matrix<double, 10, 3> tet10_shape_derivatives(const std::array<double, 3>& xi) {
-  double L[4];
-  barycentric(xi, L);
-  Dn dN;
-  for (int k = 0; k < 3; ++k) {
-    for (int a = 0; a < 4; ++a) dN(a, k) = (4.0 * L[a] - 1.0) * kDL[a][k];
-    for (int e = 0; e < 6; ++e) {
-      const int i = kEdge[e][0], j = kEdge[e][1];
-      dN(4 + e, k) = 4.0 * (kDL[i][k] * L[j] + L[i] * kDL[j][k]);
-    }
-  }
-  return dN;
-}
 
 void compute_tet10_stiffness(const Tet10Nodes& X, const LameParameters& lame, Tet10Matrix& K,
                              long element_id) {
@@ -138,17 +102,7 @@ double tet10_min_scaled_jacobian(const Tet10Nodes& X) {
     vol += q.weight * d;
     min_det = std::min(min_det, d);
   }
-  static const std::array<std::array<double, 3>, 10> nodes = {{{0, 0, 0},
-                                                               {1, 0, 0},
-                                                               {0, 1, 0},
-                                                               {0, 0, 1},
-                                                               {0.5, 0, 0},
-                                                               {0.5, 0.5, 0},
-                                                               {0, 0.5, 0},
-                                                               {0, 0, 0.5},
-                                                               {0.5, 0, 0.5},
-                                                               {0, 0.5, 0.5}}};
-  for (const auto& xi : nodes)
+  for (const auto& xi : tet10_reference::kVtkNodeCoordinates)
     min_det = std::min(min_det, (X * tet10_shape_derivatives(xi)).determinant());
   if (!(vol > 0.0)) return min_det > 0.0 ? 0.0 : -1.0;
   return min_det / (6.0 * vol);

@@ -2,10 +2,10 @@
 /// \file
 /// Quadratic 10-node tetrahedron (tet10), isotropic linear elasticity.
 ///
-/// Node order is the VTK (cell type 24) = CalculiX C3D10 order: corners 0–3, then the midside
-/// nodes of edges (0,1), (1,2), (2,0), (0,3), (1,3), (2,3). Degrees of freedom are node-major:
-/// [u0x u0y u0z u1x ... u9z] [m]. Reference coordinates (ξ, η, ζ) with barycentric
-/// L0 = 1 − ξ − η − ζ, L1 = ξ, L2 = η, L3 = ζ; corners N = L(2L − 1), midsides N = 4 Li Lj.
+/// Node order, reference coordinates and shape functions are those of the reference element in
+/// core/tet10_reference.hpp: the VTK (cell type 24) = CalculiX C3D10 order, corners 0–3, then the
+/// midside nodes of edges (0,1), (1,2), (2,0), (0,3), (1,3), (2,3). Degrees of freedom are
+/// node-major: [u0x u0y u0z u1x ... u9z] [m].
 ///
 /// Quadrature: the 4-point degree-2 rule (solid_common.hpp). For straight edges the Jacobian is
 /// constant and the stiffness integrand BᵀDB is quadratic, so the rule is exact. For curved
@@ -14,6 +14,7 @@
 /// test), so stiffx matches ccx on identical curved meshes to round-off.
 #include <array>
 
+#include "core/tet10_reference.hpp"
 #include "core/types.hpp"
 #include "fem/element/solid_common.hpp"
 
@@ -26,11 +27,17 @@ using Tet10Matrix = Eigen::Matrix<double, 30, 30>;
 /// 30-vector of nodal forces [N] or displacements [m], node-major.
 using Tet10Vector = Eigen::Matrix<double, 30, 1>;
 
-/// The 10 shape functions at reference point xi = (ξ, η, ζ).
-Eigen::Matrix<double, 10, 1> tet10_shape(const std::array<double, 3>& xi);
+/// The 10 shape functions at reference point xi = (ξ, η, ζ), VTK order: the reference element's
+/// (core/tet10_reference.hpp).
+inline Eigen::Matrix<double, 10, 1> tet10_shape(const std::array<double, 3>& xi) {
+  return tet10_reference::shape(xi);
+}
 
-/// Derivatives ∂N_a/∂ξ_k (10×3) at reference point xi.
-Eigen::Matrix<double, 10, 3> tet10_shape_derivatives(const std::array<double, 3>& xi);
+/// Derivatives ∂N_a/∂ξ_k (10×3, rows in VTK order) at reference point xi: the reference
+/// element's (core/tet10_reference.hpp).
+inline Eigen::Matrix<double, 10, 3> tet10_shape_derivatives(const std::array<double, 3>& xi) {
+  return tet10_reference::shape_derivatives(xi);
+}
 
 /// Element stiffness K = ∫ Bᵀ D B dV with the 4-point rule.
 /// \param X          3×10 nodal coordinates [m], VTK order

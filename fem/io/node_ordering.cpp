@@ -3,6 +3,7 @@
 #include <numeric>
 
 #include "core/errors.hpp"
+#include "core/tet10_reference.hpp"
 
 namespace stiffx::fem {
 namespace {
@@ -13,7 +14,8 @@ std::vector<int> to_canonical(CellShape shape, NodeOrdering o) {
   std::iota(id.begin(), id.end(), 0);
   switch (shape) {
     case CellShape::Tet10:
-      if (o == NodeOrdering::Gmsh) return {0, 1, 2, 3, 4, 5, 6, 7, 9, 8};
+      if (o == NodeOrdering::Gmsh)
+        return {tet10_reference::kGmshToVtk.begin(), tet10_reference::kGmshToVtk.end()};
       return id;
     case CellShape::Line3:
       if (o == NodeOrdering::Calculix) return {0, 2, 1};  // B32: end, mid, end

@@ -5,11 +5,13 @@
 /// Conventions (from each format's documentation):
 ///  - tet4: identical in all three (gmsh 4, VTK 10, C3D4);
 ///  - tet10: gmsh 11 midsides (01, 12, 20, 30, 32, 31); VTK 24 and C3D10 (01, 12, 20, 03, 13, 23):
-///    gmsh → VTK is the swap of the last two nodes;
+///    gmsh → VTK is the swap of the last two nodes (the table lives in core/tet10_reference.hpp);
 ///  - tri6: gmsh 9 = VTK 22 = CalculiX S6/CPS6 (corners, then 01, 12, 20);
 ///  - line3: gmsh 8 = VTK 21 (end, end, mid); CalculiX B32 is (end, mid, end).
 #include <array>
 #include <vector>
+
+#include "core/tet10_reference.hpp"
 
 namespace stiffx::fem {
 
@@ -35,9 +37,11 @@ std::vector<T> reorder_nodes(CellShape shape, NodeOrdering from, NodeOrdering to
   return out;
 }
 
-/// tet10 gmsh → VTK (= CalculiX C3D10) in place on a 10-array.
+/// tet10 gmsh → VTK (= CalculiX C3D10) on a 10-array (the reference element's permutation,
+/// core/tet10_reference.hpp).
 inline std::array<int, 10> tet10_gmsh_to_vtk(const std::array<int, 10>& g) {
-  return {g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7], g[9], g[8]};
+  return tet10_reference::reorder(g, tet10_reference::Ordering::Gmsh,
+                                  tet10_reference::Ordering::Vtk);
 }
 
 }  // namespace stiffx::fem
