@@ -4,9 +4,11 @@
 #include <cmath>
 #include <map>
 #include <tuple>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "crossval/beam_builder.hpp"
+#include "fem/face_coupling.hpp"
 #include "fem/solid_assembly.hpp"
 #if STIFFX_HAVE_MESHES
 #include "meshes/shapes.hpp"
@@ -61,40 +63,8 @@ meshes::SolidMesh mesh_segment(const SectionSpec& s, double L, double h) {
                    "' is 'general' (A, I, J only): the solid model needs a shape to mesh");
 }
 
-// RBE3 weights of a face: the consistent nodal loads of a uniform traction, so that the reference
-// force spreads like a uniform end stress instead of equal nodal point forces. On a 6-node
-// triangle of area A that is A/3 at each midside node and 0 at the corners (order 1: A/3 each
-// corner).
-std::vector<double> face_weights(const meshes::SolidMesh& mesh, const meshes::FaceGroup& face,
-                                 int order) {
-  std::map<int, std::size_t> pos;
-  for (std::size_t i = 0; i < face.nodes.size(); ++i) pos[face.nodes[i]] = i;
-  std::vector<double> w(face.nodes.size(), 0.0);
-  for (const auto& t : face.triangles) {
-    const double A =
-        0.5 *
-        (mesh.nodes[t[1]] - mesh.nodes[t[0]]).cross(mesh.nodes[t[2]] - mesh.nodes[t[0]]).norm();
-    for (int k = order == 2 ? 3 : 0; k < (order == 2 ? 6 : 3); ++k) w[pos.at(t[k])] += A / 3;
-  }
-  return w;
-}
-
-void tie_face(fem::Model& m, const std::vector<int>& nodes, const std::vector<double>& weights,
-              int ref, FaceCoupling kind, const std::string& name) {
-  if (kind == FaceCoupling::rigid) {
-    fem::RigidCoupling rc;
-    rc.name = name;
-    rc.reference_node = ref;
-    rc.nodes = nodes;
-    m.add_rigid_coupling(rc);
-  } else {
-    fem::DistributingCoupling dc;
-    dc.name = name;
-    dc.reference_node = ref;
-    dc.nodes = nodes;
-    dc.weights = weights;
-    m.distributing_couplings.push_back(dc);
-  }
+fem::FaceCoupling fem_coupling(FaceCoupling kind) {
+  return kind == FaceCoupling::rigid ? fem::FaceCoupling::Rigid : fem::FaceCoupling::Distributing;
 }
 
 #endif
@@ -166,16 +136,19 @@ SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOpti
       sm.n_nodes += static_cast<int>(mesh.nodes.size());
       sm.solid_limb.insert(sm.solid_limb.end(), mesh.tets.size(), static_cast<int>(li));
 
-      auto face_nodes = [&](const char* name) {
-        std::vector<int> v;
-        for (int n : mesh.face(name).nodes) v.push_back(first + n);
-        return v;
-      };
+      // Each end face to its end node; RBE3 weights are the consistent loads of a uniform end
+      // stress (fem::consistent_face_weights).
       const std::string base = l.spec->name + ".segment" + std::to_string(s);
-      tie_face(m, face_nodes("end_a"), face_weights(mesh, mesh.face("end_a"), mesh.order),
-               be.node_a, opt.coupling, base + ".end_a");
-      tie_face(m, face_nodes("end_b"), face_weights(mesh, mesh.face("end_b"), mesh.order),
-               be.node_b, opt.coupling, base + ".end_b");
+      for (const auto& [end, node] : {std::pair<const char*, int>{"end_a", be.node_a},
+                                      std::pair<const char*, int>{"end_b", be.node_b}}) {
+        const meshes::FaceGroup& face = mesh.face(end);
+        std::vector<double> weights;
+        if (opt.coupling == FaceCoupling::distributing)
+          weights =
+              fem::consistent_face_weights(mesh.nodes, face.nodes, face.triangles, mesh.order);
+        fem::tie_face(m, first, face.nodes, node, fem_coupling(opt.coupling), base + "." + end,
+                      std::move(weights));
+      }
     }
   }
   STIFFX_CHECK(bi == beams.size(), Error, "solid builder: beam/segment bookkeeping mismatch");

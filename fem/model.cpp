@@ -242,6 +242,39 @@ int Model::add_rigid_coupling(const RigidCoupling& c) {
   rigid_couplings.push_back(c);
   return static_cast<int>(rigid_couplings.size()) - 1;
 }
+int Model::add_distributing_coupling(const DistributingCoupling& c) {
+  const int n_nodes = static_cast<int>(nodes.size());
+  STIFFX_CHECK(c.reference_node >= 0 && c.reference_node < n_nodes, InputError,
+               "distributing coupling '" << c.name << "': reference node " << c.reference_node
+                                         << " does not exist (model has " << n_nodes << " nodes)");
+  STIFFX_CHECK(nodes[c.reference_node].n_dofs == 6, InputError,
+               "distributing coupling '" << c.name << "': reference node " << c.reference_node
+                                         << " has " << nodes[c.reference_node].n_dofs
+                                         << " dofs; it must be a 6-DOF node");
+  for (int n : c.nodes)
+    STIFFX_CHECK(n >= 0 && n < n_nodes, InputError,
+                 "distributing coupling '" << c.name << "': node " << n
+                                           << " does not exist (model has " << n_nodes
+                                           << " nodes)");
+  STIFFX_CHECK(c.weights.empty() || c.weights.size() == c.nodes.size(), InputError,
+               "distributing coupling '" << c.name << "': " << c.weights.size() << " weights for "
+                                         << c.nodes.size() << " nodes (one per node, or none)");
+  if (!c.weights.empty()) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < c.weights.size(); ++i) {
+      STIFFX_CHECK(c.weights[i] >= 0.0 && std::isfinite(c.weights[i]), InputError,
+                   "distributing coupling '" << c.name << "': weight " << i << " of node "
+                                             << c.nodes[i] << " is " << c.weights[i]
+                                             << "; weights must be finite and not negative");
+      sum += c.weights[i];
+    }
+    STIFFX_CHECK(
+        sum > 0.0, InputError,
+        "distributing coupling '" << c.name << "': the weights sum to 0; at least one must be > 0");
+  }
+  distributing_couplings.push_back(c);
+  return static_cast<int>(distributing_couplings.size()) - 1;
+}
 int Model::add_support(const Support& s) {
   supports.push_back(s);
   return static_cast<int>(supports.size()) - 1;

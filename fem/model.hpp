@@ -226,6 +226,12 @@ struct Model {
   int add_connector(const Connector& c);
   /// Adds a rigid coupling; returns its index.
   int add_rigid_coupling(const RigidCoupling& c);
+  /// Adds a distributing (RBE3) coupling; returns its index in distributing_couplings.
+  /// \param c the coupling: every node index must exist, the reference node must be a 6-DOF
+  ///          node, and weights must be empty (equal weights) or one per node, non-negative with
+  ///          a positive sum.
+  /// \throws InputError naming the coupling when a check fails; the model is then unchanged.
+  int add_distributing_coupling(const DistributingCoupling& c);
   /// Adds a support; returns its index.
   int add_support(const Support& s);
   /// Fully clamps `node` (all its dofs); returns the support index.

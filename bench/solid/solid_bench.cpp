@@ -23,6 +23,7 @@
 
 #include "core/errors.hpp"
 #include "fem/dof_map.hpp"
+#include "fem/face_coupling.hpp"
 #include "fem/io/ccx.hpp"
 #include "fem/io/msh.hpp"
 #include "fem/platform_stiffness.hpp"
@@ -91,17 +92,10 @@ RodModel build_model(const fem::MshSolidMesh& m) {
     s.node = first + n;
     r.model.add_support(s);
   }
-  double zmax = 0;
-  fem::RigidCoupling c;
-  c.name = "tip";
-  for (int n : m.face_nodes.at("end_b")) {
-    c.nodes.push_back(first + n);
-    zmax = m.nodes[n].z();
-  }
-  r.length = zmax;
-  r.tip = r.model.add_node(Vec3(0, 0, zmax), 6);
-  c.reference_node = r.tip;
-  r.model.add_rigid_coupling(c);
+  const std::vector<int>& tip_face = m.face_nodes.at("end_b");
+  r.length = tip_face.empty() ? 0.0 : m.nodes[tip_face.back()].z();
+  r.tip = r.model.add_node(Vec3(0, 0, r.length), 6);
+  fem::tie_face(r.model, first, tip_face, r.tip, fem::FaceCoupling::Rigid, "tip");
   return r;
 }
 

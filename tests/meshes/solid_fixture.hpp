@@ -2,6 +2,7 @@
 // Helpers shared by the solid tests: gmsh mesh → fem Model with a clamped end and a coupled tip.
 #include <cmath>
 
+#include "fem/face_coupling.hpp"
 #include "fem/model.hpp"
 #include "fem/platform_stiffness.hpp"
 #include "fem/solid_assembly.hpp"
@@ -39,25 +40,14 @@ inline void clamp_nodes(fem::Model& model, const std::vector<int>& nodes, const 
   }
 }
 
-enum class TipCoupling { Rigid, Distributing };
+using TipCoupling = fem::FaceCoupling;
 
-/// Adds a 6-DOF reference node at `point` coupled to `nodes`; returns its index.
+/// Adds a 6-DOF reference node at `point` coupled to `nodes` (model indices; RBE3 with equal
+/// weights); returns its index.
 inline int couple(fem::Model& model, const std::vector<int>& nodes, const Vec3& point,
                   TipCoupling kind, const std::string& name) {
   const int ref = model.add_node(point, 6);
-  if (kind == TipCoupling::Rigid) {
-    fem::RigidCoupling c;
-    c.name = name;
-    c.reference_node = ref;
-    c.nodes = nodes;
-    model.add_rigid_coupling(c);
-  } else {
-    fem::DistributingCoupling c;
-    c.name = name;
-    c.reference_node = ref;
-    c.nodes = nodes;
-    model.distributing_couplings.push_back(c);
-  }
+  fem::tie_face(model, 0, nodes, ref, kind, name);
   return ref;
 }
 
