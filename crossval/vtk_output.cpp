@@ -10,7 +10,6 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
-#include <vtkCellData.h>
 #include "core/errors.hpp"
 #include "crossval/eigenscrew_view.hpp"
 #include "fem/dof_map.hpp"
@@ -63,70 +62,33 @@ void write_eigenscrews(const CaseRun& run, const std::string& path) {
   if (w->Write() != 1) throw Error("cannot write " + path);
 }
 
-/// The beam model deformed by u (full dofs; empty = undeformed): VTK_LINE per beam element,
-/// VTK_VERTEX per connector (at node a) carrying the joint axes.
+// The beam model deformed by u (full dofs; empty = undeformed), written by fem::write_vtu
+// (VTK_LINE per beam, VTK_VERTEX per connector at node a; `displacement` active, `rotation`)
+// with the case's cell arrays: `limb` (limb index per beam, −1 at connectors) and the placed
+// joints' axes `joint_axis_z` / `joint_axis_x` (unit vectors, glyph-ready; zero at beams).
 void write_beam_vtu(const std::string& path, const BeamModel& bm, const fem::DofMap& dofs,
                     const VecX& u) {
   const auto& m = bm.model;
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkDoubleArray> disp, rot;
-  disp->SetName("displacement");
-  rot->SetName("rotation");
-  disp->SetNumberOfComponents(3);
-  rot->SetNumberOfComponents(3);
-  for (std::size_t n = 0; n < m.nodes.size(); ++n) {
-    pts->InsertNextPoint(m.nodes[n].x.data());
-    double d[3] = {0, 0, 0}, r[3] = {0, 0, 0};
-    if (u.size() == dofs.n_dofs)
-      for (int k = 0; k < 3; ++k) {
-        d[k] = u[dofs.first_dof[n] + k];
-        if (dofs.n_node_dofs[n] == 6) r[k] = u[dofs.first_dof[n] + 3 + k];
-      }
-    disp->InsertNextTuple(d);
-    rot->InsertNextTuple(r);
-  }
-  vtkNew<vtkUnstructuredGrid> grid;
-  grid->SetPoints(pts);
-  grid->Allocate(static_cast<vtkIdType>(m.beams.size() + m.connectors.size()));
-  vtkNew<vtkDoubleArray> kind, az, ax, limb;
-  kind->SetName("cell_kind");
-  limb->SetName("limb");
-  az->SetName("joint_axis_z");
-  ax->SetName("joint_axis_x");
-  az->SetNumberOfComponents(3);
-  ax->SetNumberOfComponents(3);
-  const double zero[3] = {0, 0, 0};
-  for (std::size_t e = 0; e < m.beams.size(); ++e) {
-    vtkIdType ids[2] = {m.beams[e].node_a, m.beams[e].node_b};
-    grid->InsertNextCell(VTK_LINE, 2, ids);
-    kind->InsertNextValue(0);
-    limb->InsertNextValue(e < bm.beam_limb.size() ? bm.beam_limb[e] : -1);
-    az->InsertNextTuple(zero);
-    ax->InsertNextTuple(zero);
+  fem::VtkArray limb, az, ax;
+  limb.name = "limb";
+  limb.location = fem::VtkArray::Location::Beams;
+  limb.fill = -1.0;
+  for (std::size_t e = 0; e < m.beams.size(); ++e)
+    limb.values.push_back(e < bm.beam_limb.size() ? bm.beam_limb[e] : -1);
+  az.name = "joint_axis_z";
+  ax.name = "joint_axis_x";
+  for (fem::VtkArray* a : {&az, &ax}) {
+    a->n_components = 3;
+    a->location = fem::VtkArray::Location::Connectors;
   }
   for (std::size_t c = 0; c < m.connectors.size(); ++c) {
-    vtkIdType id = m.connectors[c].node_a;
-    grid->InsertNextCell(VTK_VERTEX, 1, &id);
-    kind->InsertNextValue(2);
-    limb->InsertNextValue(-1);
     const Mat3& F = bm.connector_joints[c]->frame;
-    const Vec3 z = F.col(2), x = F.col(0);
-    az->InsertNextTuple(z.data());
-    ax->InsertNextTuple(x.data());
+    for (int k = 0; k < 3; ++k) {
+      az.values.push_back(F(k, 2));
+      ax.values.push_back(F(k, 0));
+    }
   }
-  grid->GetPointData()->AddArray(disp);
-  grid->GetPointData()->AddArray(rot);
-  grid->GetPointData()->SetActiveVectors("displacement");
-  grid->GetCellData()->AddArray(kind);
-  grid->GetCellData()->AddArray(limb);
-  grid->GetCellData()->AddArray(az);
-  grid->GetCellData()->AddArray(ax);
-  vtkNew<vtkXMLUnstructuredGridWriter> w;
-  w->SetFileName(path.c_str());
-  w->SetInputData(grid);
-  w->SetDataModeToAppended();
-  w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw Error("cannot write " + path);
+  fem::write_vtu(path, m, dofs, u.size() == dofs.n_dofs ? u : VecX(), {limb, az, ax});
 }
 
 }  // namespace

@@ -183,7 +183,7 @@ void write_vtu(const std::string& path, const Model& model, const DofMap& dofs, 
                  "write_vtu: cell array '" << a.name << "' needs " << nc * count << " values, has "
                                            << a.values.size());
     arr->SetNumberOfTuples(n_cells);
-    arr->Fill(0.0);
+    arr->Fill(a.fill);
     for (int i = 0; i < count; ++i) arr->SetTypedTuple(first + i, a.values.data() + nc * i);
     grid->GetCellData()->AddArray(arr);
   }

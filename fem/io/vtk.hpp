@@ -7,7 +7,8 @@
 /// 24, VTK node order), connectors (VTK_VERTEX at node a). Point data: `displacement` (3, the
 /// active vectors, what Warp By Vector takes) and `rotation` (3; zero at 3-DOF nodes). Cell data:
 /// `cell_kind` (0 beam, 1 solid, 2 connector), `section_forces_a` and `section_forces_b`
-/// (6 each, [N Vy Vz T My Mz], zero for non-beam cells), plus any extra arrays.
+/// (6 each, [N Vy Vz T My Mz], zero for non-beam cells), plus any extra arrays (e.g. crossval's
+/// `limb`, `joint_axis_z`, `joint_axis_x`). This is the one .vtu writer of beam and solid models.
 #include <string>
 #include <vector>
 
@@ -23,8 +24,11 @@ struct VtkArray {
   int n_components = 1;
   Location location = Location::Points;
   /// Row-major values: n_components per point (Points) or per item of the given kind (one per
-  /// beam, solid or connector, in model order); cells of other kinds get zeros.
+  /// beam, solid or connector, in model order); cells of other kinds get `fill`.
   std::vector<double> values;
+  /// Value of every component at the cells of the other kinds (cell arrays only), e.g. −1 for a
+  /// per-beam index that connectors do not have.
+  double fill = 0.0;
 };
 
 /// Writes `path` (.vtu) for the model deformed by u_full (size dofs.n_dofs, full dof order; may
