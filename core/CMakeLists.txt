@@ -1,4 +1,4 @@
-add_library(stiffx_core spatial.cpp)
+add_library(stiffx_core spatial.cpp section.cpp)
 add_library(stiffx::core ALIAS stiffx_core)
 target_link_libraries(stiffx_core PUBLIC Eigen3::Eigen)
 stiffx_target_defaults(stiffx_core)

@@ -1,13 +1,30 @@
 #include "crossval/beam_builder.hpp"
 
-#include "crossval/analytic_builder.hpp"
-
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/section.hpp"
 
 namespace stiffx::crossval {
 namespace {
+
+/// Shear factor κ of a case section: its own `kappa` when given (> 0), else Cowper's for its
+/// shape (core/section.hpp) — the rule of crossval::shear_factor, restated here so that the beam
+/// model does not depend on the analytic adapter.
+double section_shear_factor(const SectionSpec& s, double nu) {
+  if (s.kappa > 0) return s.kappa;
+  switch (s.shape) {
+    case SectionSpec::Shape::circle:
+      return cowper_shear_factor(CowperShape::kCircle, nu);
+    case SectionSpec::Shape::tube:
+      return cowper_shear_factor(CowperShape::kTube, nu, s.d_in / s.d);
+    case SectionSpec::Shape::rectangle:
+      return cowper_shear_factor(CowperShape::kRectangle, nu);
+    case SectionSpec::Shape::general:
+      break;
+  }
+  return cowper_shear_factor(CowperShape::kGeneral, nu);
+}
 
 fem::JointType fem_type(JointType t) {
   switch (t) {
@@ -70,7 +87,7 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
                  "platform spider requested, but the case has no platform.flexibility");
     const auto& sec = c.sections.at(c.platform_spider_section);
     const auto& mat = c.materials.at(c.platform_spider_material);
-    const double kap = opt.shear ? shear_factor(sec, mat.nu) : 0.0;
+    const double kap = opt.shear ? section_shear_factor(sec, mat.nu) : 0.0;
     spider_section = m.add_section(
         fem::Section::general(sec.A, sec.Iy, sec.Iz, sec.J, kap * sec.A, kap * sec.A));
     spider_material = mat_index.at(c.platform_spider_material);
@@ -96,7 +113,7 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
       const PlacedSegment& seg = l.segments[s];
       const auto& sec = c.sections.at(seg.spec->section);
       const auto& mat = c.materials.at(seg.spec->material);
-      const double kap = opt.shear ? shear_factor(sec, mat.nu) : 0.0;
+      const double kap = opt.shear ? section_shear_factor(sec, mat.nu) : 0.0;
       const int si = m.add_section(
           fem::Section::general(sec.A, sec.Iy, sec.Iz, sec.J, kap * sec.A, kap * sec.A));
       const int end = m.add_node(seg.end);

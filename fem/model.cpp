@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/section.hpp"
 #include "core/spatial.hpp"
 
 namespace stiffx::fem {
@@ -48,7 +49,7 @@ Section Section::circle(double d, double nu) {
   s.A = kPi * d * d / 4.0;
   s.Iy = s.Iz = kPi * std::pow(d, 4) / 64.0;
   s.J = kPi * std::pow(d, 4) / 32.0;
-  s.ky = s.kz = 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu);
+  s.ky = s.kz = cowper_shear_factor(CowperShape::kCircle, nu);
   return s;
 }
 
@@ -61,8 +62,7 @@ Section Section::tube(double d_out, double d_in, double nu) {
   s.A = kPi * (d_out * d_out - d_in * d_in) / 4.0;
   s.Iy = s.Iz = kPi * (std::pow(d_out, 4) - std::pow(d_in, 4)) / 64.0;
   s.J = kPi * (std::pow(d_out, 4) - std::pow(d_in, 4)) / 32.0;
-  const double m = d_in / d_out, m2 = m * m, q = (1 + m2) * (1 + m2);
-  s.ky = s.kz = 6.0 * (1.0 + nu) * q / ((7.0 + 6.0 * nu) * q + (20.0 + 12.0 * nu) * m2);
+  s.ky = s.kz = cowper_shear_factor(CowperShape::kTube, nu, d_in / d_out);
   return s;
 }
 
@@ -80,7 +80,7 @@ Section Section::rectangle(double b, double h, double nu) {
   double sum = 0;
   for (int n = 1; n < 100; n += 2) sum += std::tanh(n * kPi * a / (2 * c)) / std::pow(n, 5);
   s.J = a * c * c * c / 3.0 * (1.0 - 192.0 / std::pow(kPi, 5) * (c / a) * sum);
-  s.ky = s.kz = 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu);
+  s.ky = s.kz = cowper_shear_factor(CowperShape::kRectangle, nu);
   return s;
 }
 

@@ -1,1 +1,1 @@
-stiffx_add_test(core_tests SOURCES spatial_test.cpp LIBS stiffx::core)
+stiffx_add_test(core_tests SOURCES spatial_test.cpp section_test.cpp LIBS stiffx::core)
