@@ -1,7 +1,5 @@
 #include "crossval/beam_builder.hpp"
 
-#include "crossval/analytic_builder.hpp"
-
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -69,8 +67,7 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
     STIFFX_CHECK(!c.platform_spider_section.empty(), InputError,
                  "platform spider requested, but the case has no platform.flexibility");
     const auto& sec = c.sections.at(c.platform_spider_section);
-    const auto& mat = c.materials.at(c.platform_spider_material);
-    const double kap = opt.shear ? shear_factor(sec, mat.nu) : 0.0;
+    const double kap = opt.shear ? c.platform_spider_kappa : 0.0;
     spider_section = m.add_section(
         fem::Section::general(sec.A, sec.Iy, sec.Iz, sec.J, kap * sec.A, kap * sec.A));
     spider_material = mat_index.at(c.platform_spider_material);
@@ -95,8 +92,7 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
     for (int s = 0; s < n_seg; ++s) {
       const PlacedSegment& seg = l.segments[s];
       const auto& sec = c.sections.at(seg.spec->section);
-      const auto& mat = c.materials.at(seg.spec->material);
-      const double kap = opt.shear ? shear_factor(sec, mat.nu) : 0.0;
+      const double kap = opt.shear ? seg.spec->kappa : 0.0;
       const int si = m.add_section(
           fem::Section::general(sec.A, sec.Iy, sec.Iz, sec.J, kap * sec.A, kap * sec.A));
       const int end = m.add_node(seg.end);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/section.hpp"
 #include "crossval/quantity.hpp"
 
 namespace stiffx::crossval {
@@ -538,6 +539,21 @@ void cross_check(const Case& c, const Field& root) {
 
 }  // namespace
 
+double shear_factor(const SectionSpec& s, double nu) {
+  if (s.kappa > 0) return s.kappa;
+  switch (s.shape) {
+    case SectionSpec::Shape::circle:
+      return cowper_shear_factor(CowperShape::kCircle, nu);
+    case SectionSpec::Shape::tube:
+      return cowper_shear_factor(CowperShape::kTube, nu, s.d_in / s.d);
+    case SectionSpec::Shape::rectangle:
+      return cowper_shear_factor(CowperShape::kRectangle, nu);
+    case SectionSpec::Shape::general:
+      break;
+  }
+  return cowper_shear_factor(CowperShape::kGeneral, nu);
+}
+
 std::string to_string(JointType t) {
   switch (t) {
     case JointType::fixed:
@@ -694,6 +710,12 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
       c.comparisons.push_back(parse_comparison(cmp.at(i), c.file));
   }
   cross_check(c, root);
+  for (auto& l : c.limbs)
+    for (auto& seg : l.segments)
+      seg.kappa = shear_factor(c.sections.at(seg.section), c.materials.at(seg.material).nu);
+  if (!c.platform_spider_section.empty())
+    c.platform_spider_kappa = shear_factor(c.sections.at(c.platform_spider_section),
+                                           c.materials.at(c.platform_spider_material).nu);
   return c;
 }
 

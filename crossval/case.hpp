@@ -58,6 +58,9 @@ struct SegmentSpec {
   /// Length [m]; negative means "the rest": the leg length minus all fixed segments (exactly one
   /// segment of a variable-length limb is "rest").
   double length = -1;
+  /// Timoshenko shear factor κ of this segment's section and material, resolved at load
+  /// (shear_factor below) and shared by every model.
+  double kappa = 0;
   SourceRef src;
 };
 
@@ -208,6 +211,7 @@ struct Case {
   /// joint point tied to the reference point by Timoshenko beams of this section and material
   /// instead of a rigid offset. Empty when not given (the row then says "not modelled").
   std::string platform_spider_section, platform_spider_material;
+  double platform_spider_kappa = 0;  ///< shear factor of the spider section and material
   bool platform_rigid = true;
   std::vector<LimbSpec> limbs;
   std::vector<PoseSpec> poses;
@@ -226,6 +230,10 @@ Case load_case(const std::string& path);
 
 /// Parses a case from YAML text (`file` is used in error messages only).
 Case load_case_from_string(const std::string& yaml_text, const std::string& file);
+
+/// Shear factor κ of a section for Poisson's ratio nu: the section's own `kappa` when given
+/// (> 0), else Cowper's (1966) for its shape (core/section.hpp); 5/6 for a general section.
+double shear_factor(const SectionSpec& s, double nu);
 
 /// Name of a joint type as written in case files ("R", "P", ...).
 std::string to_string(JointType t);
