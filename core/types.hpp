@@ -2,7 +2,7 @@
 /// \file
 /// Shared vocabulary of stiffx: fixed-size Eigen types and the twist/wrench ordering.
 ///
-/// Conventions (see ../shared/DESIGN.md §3):
+/// Conventions (docs/architecture.md, "Conventions"):
 ///  - a twist is (translation; rotation) = [dx dy dz θx θy θz], metres and radians;
 ///  - a wrench is (force; moment) = [Fx Fy Fz Mx My Mz], newtons and newton-metres;
 ///  - a 6×6 stiffness K maps a small twist at a named point to the wrench, about the same point,

@@ -16,6 +16,7 @@
 
 #include "analytic/elastic_limb.hpp"
 #include "analytic/overall_jacobian.hpp"
+#include "crossval/built_models.hpp"
 #include "crossval/pose.hpp"
 
 namespace stiffx::crossval {
@@ -26,15 +27,6 @@ struct AnalyticOptions {
   bool joint_springs = true;  ///< include finite joint stiffnesses (guideways, bearings)
 };
 
-/// The analytic model at one pose.
-struct AnalyticResult {
-  analytic::OverallJacobian jacobian;  ///< rows about the reference point, base frame
-  Mat6 K = Mat6::Zero();               ///< 6×6 stiffness about the reference point, base frame
-  /// Per limb: number of transmitted wrenches (constraint + actuation) and of constraints.
-  std::vector<int> n_wrenches, n_constraints;
-  /// Limbs' wrench bases W (6×m each), about the reference point, base frame.
-  std::vector<MatX> wrench_bases;
-};
 
 /// The screw model's description of one placed limb: joints (frame, free components, actuator,
 /// springs if `opt.joint_springs`) and segments (compliances per unit length from the case's

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "crossval/built_models.hpp"
 #include "crossval/pose.hpp"
 #include "fem/model.hpp"
 #include "fem/platform_stiffness.hpp"
@@ -23,35 +24,12 @@ struct BeamOptions {
   bool platform_spider = false;
 };
 
-/// The beam FE model and the bookkeeping needed to report on it.
-struct BeamModel {
-  fem::Model model;
-  int reference_node = -1;  ///< the rigid platform's 6-DOF reference node
-  /// Per connector: the placed joint it comes from (for glyphs and messages).
-  std::vector<const PlacedJoint*> connector_joints;
-  /// Per beam element: limb index (for output).
-  std::vector<int> beam_limb;
-};
 
 /// Builds the beam model: a clamped ground node per base joint, joints in series along each
 /// limb as connectors between coincident nodes, N Timoshenko elements per link segment, the
 /// platform as one reference node rigidly coupled to its joint points.
 BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions& opt = {});
 
-/// Result of an FE model (beam or solid) at one pose.
-struct FeResult {
-  Mat6 K = Mat6::Zero();  ///< base frame, about the reference point
-  Mat6 C = Mat6::Zero();
-  int n_dofs = 0;                       ///< full dofs
-  int n_reduced_dofs = 0;               ///< after elimination of rigid components
-  double seconds = 0;                   ///< wall time of the solve
-  std::vector<std::string> idle_modes;  ///< suppressed idle modes, described
-  bool twist_path = false;              ///< the unit-twist path was computed
-  double twist_path_deviation = 0;      ///< max |K_twist − K| / max |K| (twist path only)
-  double backward_error = 0;            ///< max normwise backward error of the 6 load cases
-  double asymmetry_C = 0;               ///< relative asymmetry of C before symmetrization
-  MatX displacements;                   ///< n_full × 6, unit-wrench load cases
-};
 
 /// Result of the beam model at one pose.
 using BeamResult = FeResult;

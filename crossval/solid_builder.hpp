@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "crossval/beam_builder.hpp"
+#include "crossval/built_models.hpp"
 #include "crossval/pose.hpp"
 #include "fem/model.hpp"
 #include "fem/platform_stiffness.hpp"
@@ -31,19 +32,6 @@ struct SolidOptions {
   bool joint_springs = true;                    ///< finite joint stiffnesses (as BeamOptions)
 };
 
-/// The solid FE model and the bookkeeping needed to report on it.
-struct SolidModel {
-  fem::Model model;
-  int reference_node = -1;  ///< the rigid platform's 6-DOF reference node
-  /// Per connector: the placed joint it comes from (for glyphs and messages).
-  std::vector<const PlacedJoint*> connector_joints;
-  std::vector<int> solid_limb;  ///< per solid element: limb index
-  int n_elements = 0;           ///< tet10 elements
-  int n_nodes = 0;              ///< solid (3-DOF) nodes
-  double size_factor = 0;       ///< h / d used [-]
-  double h_min = 0, h_max = 0;  ///< smallest / largest target element size over the segments [m]
-  int n_straightened_elements = 0;  ///< curved tets gmsh left invalid, made straight-edged
-};
 
 /// Builds the solid model (see the file comment). Segments of equal section and length share one
 /// mesh (meshed once in the local frame, then placed).

@@ -5,7 +5,7 @@
 /// ASCII, one volume entity and physical group per limb).
 #include <string>
 
-#include "crossval/solid_builder.hpp"
+#include "crossval/built_models.hpp"
 #include "fem/io/ccx.hpp"
 
 namespace stiffx::crossval {

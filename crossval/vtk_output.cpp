@@ -11,9 +11,8 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include "core/errors.hpp"
-#include "crossval/beam_builder.hpp"
+#include "crossval/built_models.hpp"
 #include "crossval/eigenscrew_view.hpp"
-#include "crossval/solid_builder.hpp"
 #include "fem/dof_map.hpp"
 
 #include "fem/io/von_mises.hpp"

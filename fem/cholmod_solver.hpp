@@ -2,7 +2,7 @@
 /// \file
 /// CHOLMOD supernodal Cholesky wrapper: analyze a pattern once, factorize numerically many times
 /// with the same pattern, solve many right-hand sides in one call (libigl's precompute/solve
-/// shape, DESIGN §4-5).
+/// shape, docs/architecture.md, "FE modelling").
 #include <memory>
 #include <string>
 #include <vector>

@@ -2,7 +2,7 @@
 /// \file
 /// Elimination of rigid components (supports, RBE2, RBE3, rigid connector components) by a
 /// master/slave transformation u_full = T q. No penalty, no Lagrange multipliers: the reduced
-/// stiffness Tᵀ K T stays symmetric positive definite for CHOLMOD (DESIGN §5).
+/// stiffness Tᵀ K T stays symmetric positive definite for CHOLMOD (docs/architecture.md, "FE modelling").
 ///
 /// Every constraint is a linear multi-point constraint "full dof s = Σ_j c_j · full dof j". A
 /// master may itself be a slave of another constraint; masters are resolved recursively when T
@@ -36,7 +36,7 @@ struct LinearConstraint {
   std::vector<MpcTerm> terms;
 };
 
-/// A suppressed idle mode (DESIGN §5): the relative rotation about `axis` of connector
+/// A suppressed idle mode (docs/architecture.md, "FE modelling"): the relative rotation about `axis` of connector
 /// `connector` is made rigid. Produced by the mechanism diagnosis.
 struct IdleModeSuppression {
   int connector = -1;        ///< index into Model::connectors

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Mechanism diagnosis before the solve (DESIGN §5).
+/// Mechanism diagnosis before the solve (docs/architecture.md, "FE modelling").
 ///
 /// A zero-energy motion of the flexible model strains no element, so every connected group of
 /// elements — a *body*, connected through beams, solids, rigid and distributing couplings — moves

@@ -22,7 +22,7 @@ if [ "${#missing[@]}" -gt 0 ]; then
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-# CHOLMOD is 5x faster with OpenBLAS than with the reference BLAS (DESIGN.md §6).
+# CHOLMOD is 5x faster with OpenBLAS than with the reference BLAS (docs/architecture.md, "Measured facts").
 for alt in libblas.so.3-x86_64-linux-gnu liblapack.so.3-x86_64-linux-gnu; do
   cand=$(update-alternatives --list "$alt" 2>/dev/null | grep openblas-pthread | head -1 || true)
   [ -n "$cand" ] && update-alternatives --set "$alt" "$cand" >/dev/null 2>&1 || true

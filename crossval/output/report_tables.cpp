@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "analytic/indices.hpp"
-#include "crossval/analytic_builder.hpp"
+#include "crossval/built_models.hpp"
 #include "crossval/eigenscrew_view.hpp"
 #include "crossval/output/format.hpp"
 
