@@ -29,9 +29,7 @@ set(STIFFX_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Modules in dependency order. fem/ and analytic/ depend on core/ only; they meet in crossval/.
 foreach(module core fem meshes analytic crossval)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()
 
 if(STIFFX_BUILD_TESTS)

@@ -27,23 +27,22 @@ set_target_properties(stiffx::cholmod PROPERTIES
   INTERFACE_LINK_LIBRARIES "${_cholmod_libs}")
 
 # --- gmsh (C++ API, OpenCASCADE inside) --------------------------------------------------------
-find_path(GMSH_INCLUDE_DIR gmsh.h)
-find_library(GMSH_LIBRARY gmsh)
-if(GMSH_INCLUDE_DIR AND GMSH_LIBRARY)
-  add_library(stiffx::gmsh INTERFACE IMPORTED)
-  set_target_properties(stiffx::gmsh PROPERTIES
-    INTERFACE_INCLUDE_DIRECTORIES ${GMSH_INCLUDE_DIR}
-    INTERFACE_LINK_LIBRARIES ${GMSH_LIBRARY})
-  set(STIFFX_HAVE_GMSH ON)
-endif()
+# Every dependency is required: the solid model needs gmsh, every FE output VTK. (An optional
+# build without them was never tested, so it is not offered.)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+add_library(stiffx::gmsh INTERFACE IMPORTED)
+set_target_properties(stiffx::gmsh PROPERTIES
+  INTERFACE_INCLUDE_DIRECTORIES ${GMSH_INCLUDE_DIR}
+  INTERFACE_LINK_LIBRARIES ${GMSH_LIBRARY})
 
 # --- VTK 9.1 -------------------------------------------------------------------------------------
-find_package(VTK 9.1 COMPONENTS CommonCore CommonDataModel IOXML QUIET)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 # --- YAML, JSON, CLI -----------------------------------------------------------------------------
-find_package(yaml-cpp QUIET)
-find_package(nlohmann_json 3.10 QUIET)
-find_package(CLI11 QUIET)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
 
 # --- GoogleTest, Google Benchmark ---------------------------------------------------------------
 if(STIFFX_BUILD_TESTS)

@@ -4,20 +4,9 @@ file(GLOB STIFFX_CROSSVAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
      ${CMAKE_CURRENT_SOURCE_DIR}/stages/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/output/*.cpp)
 add_library(stiffx_crossval ${STIFFX_CROSSVAL_SOURCES})
 add_library(stiffx::crossval ALIAS stiffx_crossval)
-target_link_libraries(stiffx_crossval PUBLIC stiffx::core stiffx::analytic Eigen3::Eigen yaml-cpp
-                      nlohmann_json::nlohmann_json)
-if(TARGET stiffx_fem)
-  target_link_libraries(stiffx_crossval PUBLIC stiffx::fem)
-  target_compile_definitions(stiffx_crossval PUBLIC STIFFX_HAVE_FEM=1)
-endif()
-if(TARGET stiffx_meshes)  # the solid model builder (crossval/solid_builder.cpp) meshes links
-  target_link_libraries(stiffx_crossval PUBLIC stiffx::meshes)
-  target_compile_definitions(stiffx_crossval PUBLIC STIFFX_HAVE_MESHES=1)
-endif()
-if(VTK_FOUND)
-  target_link_libraries(stiffx_crossval PUBLIC ${VTK_LIBRARIES})
-  target_compile_definitions(stiffx_crossval PUBLIC STIFFX_HAVE_VTK=1)
-endif()
+target_link_libraries(stiffx_crossval PUBLIC stiffx::core stiffx::analytic stiffx::fem
+                      stiffx::meshes Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json
+                      ${VTK_LIBRARIES})
 stiffx_target_defaults(stiffx_crossval)
 
 add_executable(stiffx apps/stiffx_main.cpp)

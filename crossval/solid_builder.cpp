@@ -10,13 +10,10 @@
 #include "crossval/beam_builder.hpp"
 #include "fem/face_coupling.hpp"
 #include "fem/solid_assembly.hpp"
-#if STIFFX_HAVE_MESHES
 #include "meshes/shapes.hpp"
-#endif
 
 namespace stiffx::crossval {
 namespace {
-#if STIFFX_HAVE_MESHES
 
 // Characteristic transverse size of a section [m]: the mesh size is a fraction of it.
 double section_size(const SectionSpec& s) {
@@ -60,16 +57,9 @@ fem::FaceCoupling fem_coupling(FaceCoupling kind) {
   return kind == FaceCoupling::rigid ? fem::FaceCoupling::Rigid : fem::FaceCoupling::Distributing;
 }
 
-#endif
 }  // namespace
 
 SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOptions& opt) {
-#if !STIFFX_HAVE_MESHES
-  (void)c;
-  (void)pl;
-  (void)opt;
-  throw Error("solid model: stiffx was built without gmsh (meshes/ module absent)");
-#else
   // The beam model with one element per segment carries the exact joint, ground and platform
   // topology; its beams are then swapped for meshed solids between the same end nodes.
   BeamOptions bo;
@@ -147,7 +137,6 @@ SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOpti
   STIFFX_CHECK(bi == beams.size(), Error, "solid builder: beam/segment bookkeeping mismatch");
   sm.model = std::move(m);
   return sm;
-#endif
 }
 
 SolidResult solve_solid(const SolidModel& sm, fem::PlatformStiffnessData& data, bool twist_path) {

@@ -1,19 +1,13 @@
 # stiffx_fem: every .cpp under fem/ (one element type per file; new files are picked up on build).
 file(GLOB_RECURSE STIFFX_FEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER STIFFX_FEM_SOURCES EXCLUDE REGEX ".*/apps/.*")
-if(STIFFX_FEM_SOURCES)
-  add_library(stiffx_fem ${STIFFX_FEM_SOURCES})
-  add_library(stiffx::fem ALIAS stiffx_fem)
-  target_link_libraries(stiffx_fem PUBLIC stiffx::core Eigen3::Eigen stiffx::cholmod Threads::Threads)
-  if(VTK_FOUND)
-    target_link_libraries(stiffx_fem PUBLIC ${VTK_LIBRARIES})
-    # fem/io/vtk.cpp writes .vtu through VTK's XML writer only when VTK is there.
-    target_compile_definitions(stiffx_fem PUBLIC STIFFX_HAVE_VTK)
-  endif()
-  stiffx_target_defaults(stiffx_fem)
+add_library(stiffx_fem ${STIFFX_FEM_SOURCES})
+add_library(stiffx::fem ALIAS stiffx_fem)
+target_link_libraries(stiffx_fem PUBLIC stiffx::core Eigen3::Eigen stiffx::cholmod Threads::Threads
+                      ${VTK_LIBRARIES})
+stiffx_target_defaults(stiffx_fem)
 
-  # The beam examples (README main job until the stiffx CLI exists): FE vs closed form table.
-  add_executable(stiffx_beam_examples apps/beam_examples.cpp)
-  target_link_libraries(stiffx_beam_examples PRIVATE stiffx::fem)
-  stiffx_target_defaults(stiffx_beam_examples)
-endif()
+# The beam examples: FE against closed forms for textbook structures (a table on stdout).
+add_executable(stiffx_beam_examples apps/beam_examples.cpp)
+target_link_libraries(stiffx_beam_examples PRIVATE stiffx::fem)
+stiffx_target_defaults(stiffx_beam_examples)

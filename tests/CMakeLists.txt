@@ -11,11 +11,9 @@ function(stiffx_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
-# Test folders mirror the source tree; each is added when its module exists.
+# Test folders mirror the source tree.
 foreach(module core fem meshes analytic crossval)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND TARGET stiffx_${module})
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()
 
 # The include graph against docs/architecture.md (needs nothing but the source tree).

@@ -6,7 +6,6 @@
 #include "core/errors.hpp"
 #include "fem/element/timoshenko_beam.hpp"
 
-#ifdef STIFFX_HAVE_VTK
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
@@ -17,7 +16,6 @@
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
-#endif
 
 namespace stiffx::fem {
 
@@ -52,7 +50,6 @@ std::string xml_escape(const std::string& s) {
 }
 }  // namespace
 
-#ifdef STIFFX_HAVE_VTK
 void write_vtu(const std::string& path, const Model& model, const DofMap& dofs, const VecX& u_full,
                const std::vector<VtkArray>& extra) {
   const int n_nodes = static_cast<int>(model.nodes.size());
@@ -197,12 +194,6 @@ void write_vtu(const std::string& path, const Model& model, const DofMap& dofs, 
   writer->SetCompressorTypeToZLib();
   STIFFX_CHECK(writer->Write() == 1, Error, "VTK could not write '" << path << "'");
 }
-#else
-void write_vtu(const std::string& path, const Model&, const DofMap&, const VecX&,
-               const std::vector<VtkArray>&) {
-  throw Error("write_vtu('" + path + "'): stiffx was built without VTK");
-}
-#endif
 
 void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries) {
   std::ostringstream os;

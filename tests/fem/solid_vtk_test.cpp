@@ -11,7 +11,6 @@
 #include "fem/platform_stiffness.hpp"
 #include "fem/solid_assembly.hpp"
 
-#ifdef STIFFX_HAVE_VTK
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
@@ -20,12 +19,10 @@
 #include <vtkPointData.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
-#endif
 
 namespace stiffx::fem {
 namespace {
 
-#ifdef STIFFX_HAVE_VTK
 TEST(SolidVtk, CurvedTet10CellsAndVonMisesSurviveTheRoundTripThroughVtkXmlReader) {
   const MshSolidMesh mesh = extract_solid_mesh(
       read_msh(std::string(STIFFX_SOURCE_DIR) + "/meshes/fixtures/rod_coarse.msh"));
@@ -96,7 +93,6 @@ TEST(SolidVtk, CurvedTet10CellsAndVonMisesSurviveTheRoundTripThroughVtkXmlReader
   }
   std::filesystem::remove_all(dir);
 }
-#endif
 
 }  // namespace
 }  // namespace stiffx::fem

@@ -13,7 +13,6 @@
 #include "fem/apps/example_models.hpp"
 #include "fem/platform_stiffness.hpp"
 
-#ifdef STIFFX_HAVE_VTK
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
@@ -21,7 +20,6 @@
 #include <vtkPointData.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridReader.h>
-#endif
 
 namespace stiffx::fem {
 namespace {
@@ -34,7 +32,6 @@ fs::path temp_dir() {
   return d;
 }
 
-#ifdef STIFFX_HAVE_VTK
 TEST(Vtk, VtuReadBackHasTheModelPointsCellsAndDisplacements) {
   const Material steel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
   auto b = examples::gough_stewart(0.5, 0.3, 0.6, steel, Section::circle(0.03, 0.3), 5e7, 2);
@@ -129,7 +126,6 @@ TEST(Vtk, WrongSizedExtraArrayIsRejected) {
   EXPECT_THROW(write_vtu((temp_dir() / "bad.vtu").string(), m, dofs, VecX(), extra), Error);
   EXPECT_THROW(write_vtu("/nonexistent_dir/x.vtu", m, dofs, VecX()), Error);
 }
-#endif
 
 TEST(Vtk, PvdListsEveryEntryWithTimestepPartAndFile) {
   const fs::path file = temp_dir() / "cases.pvd";
