@@ -24,19 +24,16 @@ void model_matrices(Document& d, const PoseRun& pose, int h) {
     d.table(matrix_table(mr.K));
     d.paragraph("C = K⁻¹:");
     d.table(matrix_table(mr.C));
-    if (m != ModelKind::analytic && an.available) {
-      d.paragraph("Entry-wise deviation of the " + name + " K from the analytic K" +
-                  kDeviationNote + ":");
-      d.table(deviation_table(mr.K, an.K));
-      d.paragraph("Entry-wise deviation of the " + name + " C from the analytic C:");
-      d.table(deviation_table(mr.C, an.C));
-    }
-    if (m == ModelKind::solid && beam.available) {
-      d.paragraph("Entry-wise deviation of the solid K from the beam K:");
-      d.table(deviation_table(mr.K, beam.K));
-      d.paragraph("Entry-wise deviation of the solid C from the beam C:");
-      d.table(deviation_table(mr.C, beam.C));
-    }
+    // Entry-wise deviations of this model's K and C from another model's.
+    auto deviations = [&](const ModelResult& ref, const std::string& ref_name, const char* note) {
+      d.paragraph("Entry-wise deviation of the " + name + " K from the " + ref_name + " K" +
+                  note + ":");
+      d.table(deviation_table(mr.K, ref.K));
+      d.paragraph("Entry-wise deviation of the " + name + " C from the " + ref_name + " C:");
+      d.table(deviation_table(mr.C, ref.C));
+    };
+    if (m != ModelKind::analytic && an.available) deviations(an, "analytic", kDeviationNote);
+    if (m == ModelKind::solid && beam.available) deviations(beam, "beam", "");
   }
 }
 

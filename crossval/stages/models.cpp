@@ -35,6 +35,20 @@ SelfChecks fe_self_checks(const FeResult& r) {
   return s;
 }
 
+// The fields every FE model reports, from its solve started at wall time t0; then its
+// self-checks. `mesh` describes the discretisation.
+void fill_fe_result(ModelResult& m, const FeResult& r, double t0, const std::string& mesh) {
+  m.available = true;
+  m.status = "ok";
+  m.K = r.K;
+  m.C = r.C;
+  m.n_dofs = r.n_dofs;
+  m.seconds = wall_seconds() - t0;
+  m.mesh = mesh;
+  for (const auto& s : r.idle_modes) m.notes.push_back("idle mode suppressed: " + s);
+  m.self_checks = fe_self_checks(r);
+}
+
 }  // namespace
 
 Mat6 inverse_spd(const Mat6& K) {
@@ -74,17 +88,10 @@ void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
   fem::PlatformStiffnessData data;
   auto r = std::make_shared<FeResult>(solve_beam(*bm, data));
   ModelResult& m = pose.model(ModelKind::beam);
-  m.available = true;
-  m.status = "ok";
-  m.K = r->K;
-  m.C = r->C;
-  m.n_dofs = r->n_dofs;
-  m.seconds = wall_seconds() - t;
-  m.mesh = std::to_string(bo.elements_per_segment) + " Timoshenko elements per segment, " +
-           std::to_string(bm->model.beams.size()) + " beams, " +
-           std::to_string(bm->model.connectors.size()) + " connectors";
-  for (const auto& s : r->idle_modes) m.notes.push_back("idle mode suppressed: " + s);
-  m.self_checks = fe_self_checks(*r);
+  fill_fe_result(m, *r, t,
+                 std::to_string(bo.elements_per_segment) + " Timoshenko elements per segment, " +
+                     std::to_string(bm->model.beams.size()) + " beams, " +
+                     std::to_string(bm->model.connectors.size()) + " connectors");
   apply_self_checks(m);
   pose.beam_model = std::move(bm);
   pose.beam = std::move(r);
@@ -100,22 +107,14 @@ void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
     auto sm = std::make_shared<SolidModel>(build_solid_model(c, pose.placement, so));
     fem::PlatformStiffnessData data;
     auto r = std::make_shared<FeResult>(solve_solid(*sm, data));
-    m.available = true;
-    m.status = "ok";
-    m.K = r->K;
-    m.C = r->C;
-    m.n_dofs = r->n_dofs;
-    m.seconds = wall_seconds() - t;
     std::ostringstream mesh;
     mesh << sm->n_elements << " tet10 elements, " << sm->n_nodes << " nodes, h = " << sm->h_max
          << " m (" << sm->size_factor << " d), RBE2 end faces, " << sm->model.connectors.size()
          << " connectors";
-    m.mesh = mesh.str();
-    for (const auto& s : r->idle_modes) m.notes.push_back("idle mode suppressed: " + s);
+    fill_fe_result(m, *r, t, mesh.str());
     if (sm->n_straightened_elements > 0)
       m.notes.push_back(std::to_string(sm->n_straightened_elements) +
                         " curved tet10 made straight-edged (invalid Jacobian)");
-    m.self_checks = fe_self_checks(*r);
     apply_self_checks(m);
     pose.solid_model = std::move(sm);
     pose.solid = std::move(r);
