@@ -126,14 +126,14 @@ checks:
     model: beam
     quantity: "K[2,2]"
     reference: {model: analytic}
-    tolerance: 0.01
-    why: "in-plane y stiffness is carried by the actuation lines (axial compliance, identical in both models); 1% bounds the Timoshenko shear the generic model omits"
+    tolerance: 1.0e-8
+    why: "in-plane y stiffness is carried by the actuation lines (axial compliance, identical in both models; shear does not enter): the models agree to round-off, measured 4.5e-15"
   - name: beam_planar_deflection_equals_analytic
     model: beam
     quantity: "d[1]"
     reference: {model: analytic}
-    tolerance: 0.02
-    why: "the x deflection under the unit wrench mixes actuation and constraint rows; the only modelling difference is link shear (legs L/d > 10), 2% bounds it"
+    tolerance: 1.0e-8
+    why: "the x deflection under the unit wrench is carried by rows in which the legs work axially, so link shear does not enter and the models agree to round-off of the condensed 6x6 (measured 6.9e-14)"
 compare:
   - name: gu2020_type1_vs_type2
     title: "Gu 2020: type I 4-(2PRR) against type II 4-(2RPR)"

@@ -93,35 +93,137 @@ checks:
     model: analytic
     quantity: "pose[2]"
     reference: {paper: Y_o.analytic}
-    tolerance: 0.02
-    why: "the forward kinematics depends only on the unambiguous L, l and leg lengths; 2% is the issue's bound where inputs are unambiguous and covers the 4-digit printing"
+    tolerance: 5.0e-4
+    why: "the forward kinematics depends only on the unambiguous L, l and leg lengths; stiffx solves it to 1e-12. Measured +2.8e-4: Table 1's 0.3192 is the truncation (not the rounding) of 0.31929, one unit of the last printed digit is 3.1e-4, 5e-4 bounds it"
   - name: pose_Z_o_vs_table1_theoretical
     model: analytic
     quantity: "pose[3]"
     reference: {paper: Z_o.analytic}
-    tolerance: 0.02
-    why: "as for Y_o"
-  - name: analytic_K33_vs_eq21
+    tolerance: 1.5e-4
+    why: "as Y_o: measured +6.6e-5 against 1.6540 (one unit of the last printed digit is 6e-5)"
+  - name: analytic_K11_vs_eq21
     model: analytic
-    quantity: "K[3,3]"
-    reference: {paper: K33_eq21.analytic}
-    tolerance: 0.005
-    why: "K33 is the axial stiffness of the three legs projected on z, fixed by E, D and the pose; 0.5% covers the 4-digit printing and EI = 26502 vs pi D^4/64 E = 26515"
+    quantity: "K[1,1]"
+    reference: {paper: K11_eq21.analytic}
+    tolerance: 5.0e-3
+    why: "eq 21 prints 4 significant digits (half a digit up to 5.4e-4 for 0.0923) from EI = 26502 where pi D^4/64 E = 26515 (5e-4); measured +2.5e-3"
   - name: analytic_K22_vs_eq21
     model: analytic
     quantity: "K[2,2]"
     reference: {paper: K22_eq21.analytic}
-    tolerance: 0.01
-    why: "K22 mixes actuation and the RRPR constraint rows; 1% covers the printing (0.2417 has 4 significant digits) and the EI rounding"
+    tolerance: 1.5e-3
+    why: "eq 21 prints 4 significant digits (half a digit up to 5.4e-4 for 0.0923) from EI = 26502 where pi D^4/64 E = 26515 (5e-4); measured +7e-4"
+  - name: analytic_K23_vs_eq21
+    model: analytic
+    quantity: "K[2,3]"
+    reference: {paper: K23_eq21.analytic}
+    tolerance: 1.5e-3
+    why: "eq 21 prints 4 significant digits (half a digit up to 5.4e-4 for 0.0923) from EI = 26502 where pi D^4/64 E = 26515 (5e-4); measured +6e-4"
+  - name: analytic_K33_vs_eq21
+    model: analytic
+    quantity: "K[3,3]"
+    reference: {paper: K33_eq21.analytic}
+    tolerance: 1.0e-3
+    why: "eq 21 prints 4 significant digits (half a digit up to 5.4e-4 for 0.0923) from EI = 26502 where pi D^4/64 E = 26515 (5e-4); measured +4e-4"
+  - name: analytic_K44_vs_eq21
+    model: analytic
+    quantity: "K[4,4]"
+    reference: {paper: K44_eq21.analytic}
+    tolerance: 1.5e-3
+    why: "eq 21 prints 4 significant digits (half a digit up to 5.4e-4 for 0.0923) from EI = 26502 where pi D^4/64 E = 26515 (5e-4); measured +5e-4"
+  - name: analytic_K55_vs_eq21
+    model: analytic
+    quantity: "K[5,5]"
+    reference: {paper: K55_eq21.analytic}
+    tolerance: 1.5e-3
+    why: "eq 21 prints 4 significant digits (half a digit up to 5.4e-4 for 0.0923) from EI = 26502 where pi D^4/64 E = 26515 (5e-4); measured +2e-4"
+  - name: analytic_K66_vs_eq21
+    model: analytic
+    quantity: "K[6,6]"
+    reference: {paper: K66_eq21.analytic}
+    expect_deviation: [0.031, 0.037]
+    why: "KNOWN DEVIATION, measured +3.38%: eq 21 prints K66 = 0.0084e8 with 2 significant digits (half a digit is 0.6%); the remaining +2.8% is not explained by the printed inputs. Band +-0.3 points"
+  - name: analytic_do_vs_table1_theoretical
+    model: analytic
+    quantity: "|dt|"
+    reference: {paper: do.analytic}
+    expect_deviation: [0.4554, 0.4754]
+    why: "KNOWN DEVIATION, measured +46.54% under the Section 5 wrench (T read as (-0.3, -0.31, 0) N*m): the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%. Band +-1 points"
+  - name: beam_do_vs_table1_fe
+    model: beam
+    quantity: "|dt|"
+    reference: {paper: do.fea}
+    expect_deviation: [0.4343, 0.4563]
+    why: "KNOWN DEVIATION, measured +44.53% (analytic; the beam is within 0.05% of it) against the paper's FE column: the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%"
+  - name: solid_do_vs_table1_fe
+    model: solid
+    quantity: "|dt|"
+    reference: {paper: do.fea}
+    expect_deviation: [0.4308, 0.4535]
+    why: "KNOWN DEVIATION, measured +44.08% (quick) and +44.35% (default) against the paper's FE column: the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%. Band +-1 point around both levels"
+  - name: analytic_dX_o_vs_table1_theoretical
+    model: analytic
+    quantity: "d[1]"
+    reference: {paper: dX_o.analytic}
+    expect_deviation: [-0.5132, -0.4932]
+    why: "KNOWN DEVIATION, measured -50.32% under the Section 5 wrench (T read as (-0.3, -0.31, 0) N*m): the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%. Band +-1 points"
+  - name: beam_dX_o_vs_table1_fe
+    model: beam
+    quantity: "d[1]"
+    reference: {paper: dX_o.fea}
+    expect_deviation: [-0.5434, -0.5214]
+    why: "KNOWN DEVIATION, measured -53.24% (analytic; the beam is within 0.05% of it) against the paper's FE column: the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%"
+  - name: solid_dX_o_vs_table1_fe
+    model: solid
+    quantity: "d[1]"
+    reference: {paper: dX_o.fea}
+    expect_deviation: [-0.5404, -0.5175]
+    why: "KNOWN DEVIATION, measured -52.75% (quick) and -53.04% (default) against the paper's FE column: the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%. Band +-1 point around both levels"
+  - name: analytic_dY_o_vs_table1_theoretical
+    model: analytic
+    quantity: "d[2]"
+    reference: {paper: dY_o.analytic}
+    expect_deviation: [0.0416, 0.0516]
+    why: "KNOWN DEVIATION, measured +4.66% under the Section 5 wrench (T read as (-0.3, -0.31, 0) N*m): the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%. Band +-0.5 points"
+  - name: beam_dY_o_vs_table1_fe
+    model: beam
+    quantity: "d[2]"
+    reference: {paper: dY_o.fea}
+    expect_deviation: [0.2818, 0.3038]
+    why: "KNOWN DEVIATION, measured +29.28% (analytic; the beam is within 0.05% of it) against the paper's FE column: the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%"
+  - name: solid_dY_o_vs_table1_fe
+    model: solid
+    quantity: "d[2]"
+    reference: {paper: dY_o.fea}
+    expect_deviation: [0.2838, 0.3038]
+    why: "KNOWN DEVIATION, measured +29.38% (quick) and +29.38% (default) against the paper's FE column: the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%. Band +-1 point around both levels"
+  - name: analytic_dZ_o_vs_table1_theoretical
+    model: analytic
+    quantity: "d[3]"
+    reference: {paper: dZ_o.analytic}
+    expect_deviation: [0.0453, 0.0553]
+    why: "KNOWN DEVIATION, measured +5.03% under the Section 5 wrench (T read as (-0.3, -0.31, 0) N*m): the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%. Band +-0.5 points"
+  - name: beam_dZ_o_vs_table1_fe
+    model: beam
+    quantity: "d[3]"
+    reference: {paper: dZ_o.fea}
+    expect_deviation: [1.1628, 1.1848]
+    why: "KNOWN DEVIATION, measured +117.38% (analytic; the beam is within 0.05% of it) against the paper's FE column: the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%"
+  - name: solid_dZ_o_vs_table1_fe
+    model: solid
+    quantity: "d[3]"
+    reference: {paper: dZ_o.fea}
+    expect_deviation: [1.16, 1.1806]
+    why: "KNOWN DEVIATION, measured +117.00% (quick) and +117.06% (default) against the paper's FE column: the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%. Band +-1 point around both levels"
   - name: beam_equals_analytic_deflection_norm
     model: beam
     quantity: "|dt|"
     reference: {model: analytic}
-    tolerance: 0.02
-    why: "the generic screw model omits only Timoshenko shear of the legs (slenderness ~40, shear share below 1%); 2% bounds it"
+    tolerance: 1.0e-3
+    why: "the generic screw model omits only Timoshenko shear of the legs (slenderness about 40): measured +2.8e-4, 1e-3 bounds it"
   - name: solid_equals_beam_deflection_norm
     model: solid
     quantity: "|dt|"
     reference: {model: beam}
     tolerance: 0.01
-    why: "the same legs as curved tet10 solids: the Timoshenko beam is exact for prismatic legs under end loads, so the gap is the RBE2 end faces (0.3% in the report's coupling row) plus discretisation (GCI below 0.02% at the default level); 1% bounds both"
+    why: "the same legs as curved tet10 solids: the Timoshenko beam is exact for prismatic legs under end loads, so the gap is the RBE2 end faces (0.3% in the report's coupling row) plus discretisation (GCI below 0.02% at the default level); measured -0.34% (quick), 1% bounds both"

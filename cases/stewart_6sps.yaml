@@ -114,35 +114,35 @@ checks:
     model: beam
     quantity: "K[1,1]"
     reference: {model: analytic}
-    tolerance: 1.0e-6
-    why: "S-P-S legs are two-force members; with a rigid platform the screw model (axial series compliance incl. the actuator) is the exact beam solution, 1e-6 allows round-off of the condensed 6x6 only" 
+    tolerance: 1.0e-8
+    why: "S-P-S legs are two-force members; with a rigid platform the screw model (axial series compliance incl. the actuator) is the exact beam solution, so they agree to round-off of the condensed 6x6 (measured at most 2.3e-14 over these checks)"
   - name: beam_K33_equals_analytic
     model: beam
     quantity: "K[3,3]"
     reference: {model: analytic}
-    tolerance: 1.0e-6
-    why: "S-P-S legs are two-force members; with a rigid platform the screw model (axial series compliance incl. the actuator) is the exact beam solution, 1e-6 allows round-off of the condensed 6x6 only" 
+    tolerance: 1.0e-8
+    why: "S-P-S legs are two-force members; with a rigid platform the screw model (axial series compliance incl. the actuator) is the exact beam solution, so they agree to round-off of the condensed 6x6 (measured at most 2.3e-14 over these checks)"
   - name: beam_K66_equals_analytic
     model: beam
     quantity: "K[6,6]"
     reference: {model: analytic}
-    tolerance: 1.0e-6
-    why: "S-P-S legs are two-force members; with a rigid platform the screw model (axial series compliance incl. the actuator) is the exact beam solution, 1e-6 allows round-off of the condensed 6x6 only" 
+    tolerance: 1.0e-8
+    why: "S-P-S legs are two-force members; with a rigid platform the screw model (axial series compliance incl. the actuator) is the exact beam solution, so they agree to round-off of the condensed 6x6 (measured at most 2.3e-14 over these checks)"
   - name: beam_K15_equals_analytic
     model: beam
     quantity: "K[1,5]"
     reference: {model: analytic}
-    tolerance: 1.0e-6
-    why: "S-P-S legs are two-force members; with a rigid platform the screw model (axial series compliance incl. the actuator) is the exact beam solution, 1e-6 allows round-off of the condensed 6x6 only" 
+    tolerance: 1.0e-8
+    why: "S-P-S legs are two-force members; with a rigid platform the screw model (axial series compliance incl. the actuator) is the exact beam solution, so they agree to round-off of the condensed 6x6 (measured at most 2.3e-14 over these checks)"
   - name: beam_invC11_equals_analytic
     model: beam
     quantity: "1/C[1,1]"
     reference: {model: analytic}
-    tolerance: 1.0e-6
-    why: "S-P-S legs are two-force members; with a rigid platform the screw model (axial series compliance incl. the actuator) is the exact beam solution, 1e-6 allows round-off of the condensed 6x6 only" 
+    tolerance: 1.0e-8
+    why: "S-P-S legs are two-force members; with a rigid platform the screw model (axial series compliance incl. the actuator) is the exact beam solution, so they agree to round-off of the condensed 6x6 (measured at most 2.3e-14 over these checks)"
   - name: beam_deflection_z_equals_analytic
     model: beam
     quantity: "d[3]"
     reference: {model: analytic}
-    tolerance: 1.0e-6
-    why: "same exactness argument as for K; the deflection is C times the case wrench" 
+    tolerance: 1.0e-8
+    why: "same exactness argument as for K; the deflection is C times the case wrench (measured 1.1e-14)"

@@ -84,51 +84,114 @@ paper:
   - {name: K44, quantity: "K[4,4]", unit: 1e8, analytic: 0.2252, where: "eq 27"}
   - {name: K55, quantity: "K[5,5]", unit: 1e8, analytic: 0.2248, where: "eq 27"}
 checks:
-  - name: beam_K33_equals_analytic
-    model: beam
-    quantity: "K[3,3]"
-    reference: {model: analytic}
-    tolerance: 1.0e-3
-    why: "K33 is the axial stiffness of the four legs; shear does not enter, so beam and screw model agree to round-off; 1e-3 leaves room only for the generic model's omitted Timoshenko shear in the coupled terms"
+  # --- stiffx's exact screw model against the paper's analytic values (Table II, eq 27) ---
+  - name: analytic_k_x_vs_paper_analytic
+    model: analytic
+    quantity: "K[1,1]"
+    reference: {paper: k_x.analytic}
+    tolerance: 5.0e-4
+    why: "K11 follows from Table I data alone; Table II prints 4 digits (half a digit is 1.5e-4) from Table I inputs that are themselves rounded (A = 7.06e-4 printed); measured +2.5e-4, 5e-4 bounds both roundings"
+  - name: analytic_k_y_vs_paper_analytic
+    model: analytic
+    quantity: "K[2,2]"
+    reference: {paper: k_y.analytic}
+    tolerance: 5.0e-4
+    why: "as k_x; measured +1.2e-4"
   - name: analytic_k_z_vs_paper_analytic
     model: analytic
     quantity: "K[3,3]"
     reference: {paper: k_z.analytic}
-    tolerance: 0.005
-    why: "k_z = 4 EA/l (853/900)^2 depends only on Table I data; 0.5% covers the rounding of A = 7.06e-4 printed to 3 digits"
-  - name: beam_k_z_vs_paper_fea
-    model: beam
-    quantity: "K[3,3]"
-    reference: {paper: k_z.fea}
-    tolerance: 0.02
-    why: "ANSYS solid legs with joint blocks are softer than a beam; the paper's own analytic-vs-FEA gap is 0.5%, 2% allows for its unknown joint modelling"
-  - name: beam_k_x_vs_paper_fea
-    model: beam
-    quantity: "K[1,1]"
-    reference: {paper: k_x.fea}
-    tolerance: 0.06
-    why: "K11 is dominated by the SPR legs' axial stiffness (x component 287/900); the paper's analytic-vs-FEA gap is 4%, 6% allows it plus shear"
-  - name: analytic_K15_vs_paper
+    tolerance: 5.0e-4
+    why: "k_z = 4 EA/l (853/900)^2 from Table I data; 5 printed digits (half a digit 9e-6) plus the rounding of A; measured +1e-5"
+  - name: analytic_K15_vs_eq27
     model: analytic
     quantity: "K[1,5]"
     reference: {paper: K15.analytic}
-    tolerance: 0.01
-    why: "K15 = -z * K11 coupling from the SPR actuation lines; 1% covers rounding of the printed 4 digits and of A"
+    tolerance: 1.0e-3
+    why: "eq 27 prints 4 digits (half a digit 1.8e-4) from rounded Table I inputs; measured -3e-5"
+  - name: analytic_K24_vs_eq27
+    model: analytic
+    quantity: "K[2,4]"
+    reference: {paper: K24.analytic}
+    tolerance: 1.0e-3
+    why: "as K15; measured -6e-5"
+  - name: analytic_K44_vs_eq27
+    model: analytic
+    quantity: "K[4,4]"
+    reference: {paper: K44.analytic}
+    tolerance: 1.0e-3
+    why: "as K15; measured -2.6e-4"
+  - name: analytic_K55_vs_eq27
+    model: analytic
+    quantity: "K[5,5]"
+    reference: {paper: K55.analytic}
+    tolerance: 1.0e-3
+    why: "as K15; measured -6.6e-4, the largest of the eq 27 entries (still within 4 digits of rounded inputs)"
+  - name: analytic_k_w_vs_paper_analytic
+    model: analytic
+    quantity: "K[6,6]"
+    reference: {paper: k_w.analytic}
+    expect_deviation: [-0.425, -0.419]
+    why: "KNOWN DEVIATION, measured -42.19%: the exact model gives K66 = 4.62e4 against the paper's 8e4. The paper's own closed form (analytic/zhang2018, eqs 18-25) gives 4.06e4 however read; the literal eq 23 rows (RPU's U locked about v) would give about 8.34e4 (shared/reference readings). Unexplained; the band (+-0.3 points) pins the measured value, which depends only on Table I data"
+  # --- the models against each other: exact where the physics is the same ---
+  - name: beam_K33_equals_analytic
+    model: beam
+    quantity: "K[3,3]"
+    reference: {model: analytic}
+    tolerance: 1.0e-8
+    why: "K33 is the axial stiffness of the four legs; shear does not enter it, so beam FE and screw model are the same mechanics and agree to solver round-off (measured 4.9e-13)"
   - name: solid_k_z_vs_beam
     model: solid
     quantity: "K[3,3]"
     reference: {model: beam}
-    tolerance: 0.01
-    why: "the same four rods meshed as curved tet10 solids; the Timoshenko beam is exact for a prismatic rod under end loads, so the gap is the rigid (RBE2) end faces, which suppress the Poisson contraction at the rod ends (+0.3% by the report's RBE2-vs-RBE3 row), plus discretisation (GCI about 0.02% at the default level; the quick level is within 0.1% of it); 1% bounds both"
-  - name: solid_k_z_vs_paper_fea
-    model: solid
+    tolerance: 0.005
+    why: "the same four rods meshed as curved tet10 solids; the Timoshenko beam is exact for a prismatic rod under end loads, so the gap is the rigid (RBE2) end faces, which suppress the Poisson contraction at the rod ends (+0.3% by the report's RBE2-vs-RBE3 row), plus discretisation; measured +0.18% (quick) and +0.25% (default), 0.5% bounds both"
+  # --- stiffx's FE models against the paper's FEA column (Table II) ---
+  - name: beam_k_x_vs_paper_fea
+    model: beam
+    quantity: "K[1,1]"
+    reference: {paper: k_x.fea}
+    expect_deviation: [0.039, 0.043]
+    why: "KNOWN DEVIATION, measured +4.10%: the paper's own analytic value is 4.1% above its FEA, and stiffx's beam equals the paper's analytic k_x to 2.5e-4, so it sits above the paper's FEA by the paper's own gap (its ANSYS joint modelling is not given). Beam values do not change with the mesh level (1e-9); the band (+-0.2 points) catches any model change"
+  - name: beam_k_y_vs_paper_fea
+    model: beam
+    quantity: "K[2,2]"
+    reference: {paper: k_y.fea}
+    expect_deviation: [0.065, 0.070]
+    why: "KNOWN DEVIATION, measured +6.75%: as k_x, the paper's own analytic-vs-FEA gap in y is 6.7% (32.97 against 30.89); band +-0.25 points"
+  - name: beam_k_z_vs_paper_fea
+    model: beam
     quantity: "K[3,3]"
     reference: {paper: k_z.fea}
-    tolerance: 0.02
-    why: "as beam_k_z_vs_paper_fea: ANSYS solid legs with joint blocks, unknown joint modelling; the paper's own analytic-vs-FEA gap is 0.5%, 2% allows for it plus the 0.3% end-face stiffening"
+    expect_deviation: [0.0045, 0.0057]
+    why: "KNOWN DEVIATION, measured +0.511%: the paper's own analytic-vs-FEA gap in z (581.36 against 578.41); band +-0.06 points"
+  - name: beam_k_w_vs_paper_fea
+    model: beam
+    quantity: "K[6,6]"
+    reference: {paper: k_w.fea}
+    expect_deviation: [-0.415, -0.409]
+    why: "KNOWN DEVIATION, measured -41.19%: the beam model gives 4.62e4 like the exact screw model, the paper's FEA 7.86e4; see analytic_k_w_vs_paper_analytic for the readings tried (the U locked about v would explain the paper's FEA within 6%). Band +-0.3 points"
   - name: solid_k_x_vs_paper_fea
     model: solid
     quantity: "K[1,1]"
     reference: {paper: k_x.fea}
-    tolerance: 0.06
-    why: "as beam_k_x_vs_paper_fea: the paper's analytic-vs-FEA gap is 4%, 6% allows it plus shear and the 0.3% end-face stiffening"
+    expect_deviation: [0.041, 0.046]
+    why: "KNOWN DEVIATION, measured +4.29% (quick) and +4.36% (default): the paper's own +4.1% gap plus the RBE2 end-face stiffening and discretisation of the solid model (+0.2-0.3%); the band covers both mesh levels"
+  - name: solid_k_y_vs_paper_fea
+    model: solid
+    quantity: "K[2,2]"
+    reference: {paper: k_y.fea}
+    expect_deviation: [0.067, 0.072]
+    why: "KNOWN DEVIATION, measured +6.95% (quick) and +7.02% (default): the paper's +6.7% gap plus the solid's +0.2-0.3%"
+  - name: solid_k_z_vs_paper_fea
+    model: solid
+    quantity: "K[3,3]"
+    reference: {paper: k_z.fea}
+    expect_deviation: [0.006, 0.0085]
+    why: "KNOWN DEVIATION, measured +0.70% (quick) and +0.77% (default): the paper's +0.51% gap plus the solid's +0.2-0.3%"
+  - name: solid_k_w_vs_paper_fea
+    model: solid
+    quantity: "K[6,6]"
+    reference: {paper: k_w.fea}
+    expect_deviation: [-0.415, -0.404]
+    why: "KNOWN DEVIATION, measured -40.76% (quick) and -41.06% (default): as beam_k_w_vs_paper_fea; the solid model changes K66 by under 1% with the mesh"

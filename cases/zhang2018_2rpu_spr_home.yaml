@@ -73,11 +73,11 @@ checks:
     model: beam
     quantity: "K[3,3]"
     reference: {model: analytic}
-    tolerance: 1.0e-3
-    why: "axial stiffness of three legs; beam and screw model differ only by the shear the generic model omits, which does not enter K33"
+    tolerance: 1.0e-8
+    why: "axial stiffness of three legs; shear does not enter K33, so beam FE and screw model are the same mechanics and agree to solver round-off (measured 6.1e-13)"
   - name: beam_K11_equals_analytic
     model: beam
     quantity: "K[1,1]"
     reference: {model: analytic}
-    tolerance: 0.01
-    why: "K11 comes from the SPR actuation line and the RPU constraint forces (bending); the beam adds only Timoshenko shear of slender rods (L/d = 30), well under 1%"
+    tolerance: 1.0e-5
+    why: "K11 comes from the SPR actuation line and the RPU constraint forces (bending); the beam adds only Timoshenko shear of slender rods (L/d = 30): measured 2.9e-6, 1e-5 bounds it"

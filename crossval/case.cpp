@@ -414,7 +414,7 @@ Quantity quantity(const Field& f) {
 
 // A check, resolved against the case's poses and paper values (both parsed before the checks).
 CheckSpec parse_check(const Field& f, const Case& cs) {
-  f.keys({"name", "model", "quantity", "reference", "tolerance", "why", "pose"});
+  f.keys({"name", "model", "quantity", "reference", "tolerance", "expect_deviation", "why", "pose"});
   CheckSpec c;
   c.src = f.src();
   c.name = f["name"].str();
@@ -450,7 +450,21 @@ CheckSpec parse_check(const Field& f, const Case& cs) {
     ++n;
   }
   if (n != 1) r.fail("give exactly one of model, paper, value");
-  c.tolerance = f["tolerance"].positive();
+  if (f.has("tolerance") == f.has("expect_deviation"))
+    f.fail("give exactly one of tolerance (agreement) and expect_deviation (a known deviation)");
+  if (f.has("tolerance")) {
+    c.tolerance = f["tolerance"].positive();
+  } else {
+    const Field b = f["expect_deviation"];
+    if (b.size() != 2) b.fail("expected [low, high], the band of the signed deviation (v - r)/|r|");
+    c.expected_deviation = true;
+    c.deviation_low = b.at(0).num();
+    c.deviation_high = b.at(1).num();
+    if (!(c.deviation_low < c.deviation_high)) b.fail("expected low < high");
+    if (c.deviation_low <= 0 && c.deviation_high >= 0)
+      b.fail("the band contains 0: a known deviation must fail when the deviation vanishes "
+             "(use tolerance for an agreement)");
+  }
   c.why = f["why"].str();
   if (c.why.size() < 8) f["why"].fail("justify the tolerance in a sentence");
   if (f.has("pose")) {
@@ -538,6 +552,13 @@ void cross_check(const Case& c, const Field& root) {
 }
 
 }  // namespace
+
+bool check_passes(const CheckSpec& c, double value, double reference) {
+  if (!c.expected_deviation) return relative_deviation(value, reference) <= c.tolerance;
+  const double d = std::abs(reference) < 1e-300 ? value - reference
+                                                : (value - reference) / std::abs(reference);
+  return d >= c.deviation_low && d <= c.deviation_high;
+}
 
 double shear_factor(const SectionSpec& s, double nu) {
   if (s.kappa > 0) return s.kappa;

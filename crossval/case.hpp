@@ -161,11 +161,22 @@ struct CheckSpec {
   int ref_paper_index = -1;  ///< index into Case::paper
   PaperColumn ref_paper_column = PaperColumn::analytic;
   std::optional<double> ref_value;
-  double tolerance = 0;  ///< relative deviation allowed
-  std::string why;       ///< justification of the tolerance (required)
-  int pose = 0;          ///< index into Case::poses the check is evaluated at (`pose:` by name)
+  double tolerance = 0;  ///< relative deviation allowed (agreement checks)
+  /// A known deviation (`expect_deviation: [lo, hi]`) instead of a tolerance: the signed
+  /// deviation (v − r) / |r| must stay inside [lo, hi]. Such a check passes while a measured
+  /// contradiction (with a paper, say) stays as measured, and fails when it vanishes, changes
+  /// sign or grows; the band must not contain 0.
+  bool expected_deviation = false;
+  double deviation_low = 0, deviation_high = 0;  ///< the band of an expected deviation [-]
+  std::string why;  ///< justification of the tolerance or band, and the deviation's cause
+  int pose = 0;     ///< index into Case::poses the check is evaluated at (`pose:` by name)
   SourceRef src;
 };
+
+/// Whether a check with reference `reference` passes at `value`: |v − r| / |r| ≤ tolerance for an
+/// agreement check, (v − r) / |r| inside [deviation_low, deviation_high] for an expected
+/// deviation (relative deviations are absolute when |r| < 1e-300).
+bool check_passes(const CheckSpec& c, double value, double reference);
 
 /// A comparison of this case with another case run in the same invocation (`compare:` block):
 /// per dof, the ratio of the deflection magnitudes |d_i(this)| / |d_i(other)| under each case's

@@ -103,7 +103,9 @@ struct ModelResult {
 struct CheckResult {
   const CheckSpec* spec = nullptr;
   bool evaluated = false;  ///< false when a model it needs is unavailable (counts as failed)
-  double value = 0, reference = 0, deviation = 0;
+  double value = 0, reference = 0;
+  double deviation = 0;         ///< |v − r| / |r|
+  double signed_deviation = 0;  ///< (v − r) / |r| (the quantity an expected deviation bands)
   bool passed = false;
   std::string message;  ///< reason when not evaluated
 };

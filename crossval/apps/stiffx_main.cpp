@@ -23,6 +23,7 @@
 #include "core/errors.hpp"
 #include "crossval/case.hpp"
 #include "crossval/output/case_outputs.hpp"
+#include "crossval/output/check_text.hpp"
 #include "crossval/output/comparison_report.hpp"
 #include "crossval/output/format.hpp"
 #include "crossval/output/junit.hpp"
@@ -218,13 +219,16 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
     }
     for (const auto& pose : o.run->poses)
       for (const auto& r : pose.checks) {
-        std::cout << (r.passed ? "PASS " : "FAIL ") << o.name << " " << r.spec->name;
+        std::cout << (!r.passed                   ? "FAIL "
+                      : r.spec->expected_deviation ? "KNOWN "
+                                                   : "PASS ")
+                  << o.name << " " << r.spec->name;
         if (pose.index > 0) std::cout << " @ " << pose.placement.pose_name;
         if (r.evaluated)
           std::cout << ": " << to_string(r.spec->model) << " " << r.spec->quantity << " = "
                     << fmt(r.value, 6) << " vs " << fmt(r.reference, 6) << ", deviation "
-                    << fmt(100 * r.deviation, 3) << "% (tolerance "
-                    << fmt(100 * r.spec->tolerance, 3) << "%)";
+                    << check_deviation(r) << " (" << check_criterion(*r.spec) << ")"
+                    << (r.passed ? "" : " — " + check_verdict(r));
         else
           std::cout << ": " << r.message;
         std::cout << "\n";

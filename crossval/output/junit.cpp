@@ -2,18 +2,20 @@
 
 #include <sstream>
 
+#include "crossval/output/check_text.hpp"
 #include "crossval/output/format.hpp"
 
 namespace stiffx::crossval {
 namespace {
 
-std::string failure_message(const CheckResult& r) {
+// The outcome in words: value, reference, deviation and the criterion it was held to.
+std::string outcome_message(const CheckResult& r) {
   if (!r.evaluated) return r.message;
   std::ostringstream msg;
-  msg << to_string(r.spec->model) << " " << r.spec->quantity << " = " << fmt(r.value, 6)
-      << ", reference " << fmt(r.reference, 6) << ": deviation " << pct(r.deviation)
-      << " exceeds tolerance " << pct(r.spec->tolerance) << " (" << r.spec->src.file << ":"
-      << r.spec->src.line << ")";
+  msg << check_verdict(r) << ": " << to_string(r.spec->model) << " " << r.spec->quantity << " = "
+      << fmt(r.value, 6) << ", reference " << fmt(r.reference, 6) << ", deviation "
+      << check_deviation(r) << ", criterion " << check_criterion(*r.spec) << " ("
+      << r.spec->src.file << ":" << r.spec->src.line << ")";
   return msg.str();
 }
 
@@ -56,8 +58,12 @@ std::string junit_xml(const std::vector<CaseOutcome>& outcomes) {
         if (pose.index > 0) name += " @ " + pose.placement.pose_name;
         os << "    <testcase classname=\"" << suite << "\" name=\"" << html_escape(name) << "\">\n";
         if (!r.passed) {
-          const std::string msg = html_escape(failure_message(r));
+          const std::string msg = html_escape(outcome_message(r));
           os << "      <failure message=\"" << msg << "\">" << msg << "</failure>\n";
+        } else if (r.spec->expected_deviation) {
+          // A known deviation that stays as measured passes, and says so.
+          os << "      <system-out>" << html_escape(outcome_message(r) + ". " + r.spec->why)
+             << "</system-out>\n";
         }
         os << "    </testcase>\n";
       }

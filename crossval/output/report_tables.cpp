@@ -7,6 +7,7 @@
 #include "analytic/indices.hpp"
 #include "crossval/built_models.hpp"
 #include "crossval/eigenscrew_view.hpp"
+#include "crossval/output/check_text.hpp"
 #include "crossval/output/format.hpp"
 
 namespace stiffx::crossval {
@@ -266,20 +267,15 @@ Table gci_table(const PoseRun& pose) {
 Table checks_table(const PoseRun& pose) {
   Table t;
   t.head = {"check",     "model",     "quantity", "value", "reference",
-            "deviation", "tolerance", "result",   "why"};
+            "deviation", "criterion", "result",   "why"};
   for (const auto& r : pose.checks) {
     const auto& s = *r.spec;
     const std::string ref = s.ref_model            ? std::string(to_string(*s.ref_model)) + " model"
                             : !s.ref_paper.empty() ? "paper " + s.ref_paper
                                                    : "value";
-    if (!r.evaluated) {
-      t.rows.push_back({s.name, to_string(s.model), s.quantity, "—", ref, "—", pct(s.tolerance),
-                        "FAIL", r.message});
-      continue;
-    }
-    t.rows.push_back({s.name, to_string(s.model), s.quantity, fmt(r.value),
-                      ref + " = " + fmt(r.reference), pct(r.deviation), pct(s.tolerance),
-                      r.passed ? "pass" : "FAIL", s.why});
+    t.rows.push_back({s.name, to_string(s.model), s.quantity, r.evaluated ? fmt(r.value) : "—",
+                      r.evaluated ? ref + " = " + fmt(r.reference) : ref, check_deviation(r),
+                      check_criterion(s), check_verdict(r), r.evaluated ? s.why : r.message});
   }
   return t;
 }

@@ -53,7 +53,13 @@ json check_json(const CheckResult& r, const std::string& pose_name) {
   jc["pose"] = pose_name;
   jc["model"] = to_string(r.spec->model);
   jc["quantity"] = r.spec->quantity;
-  jc["tolerance"] = r.spec->tolerance;
+  if (r.spec->expected_deviation) {
+    jc["kind"] = "expected_deviation";
+    jc["expected_deviation"] = {r.spec->deviation_low, r.spec->deviation_high};
+  } else {
+    jc["kind"] = "agreement";
+    jc["tolerance"] = r.spec->tolerance;
+  }
   jc["why"] = r.spec->why;
   jc["evaluated"] = r.evaluated;
   jc["passed"] = r.passed;
@@ -61,6 +67,7 @@ json check_json(const CheckResult& r, const std::string& pose_name) {
     jc["value"] = r.value;
     jc["reference"] = r.reference;
     jc["deviation"] = r.deviation;
+    jc["signed_deviation"] = r.signed_deviation;
   } else {
     jc["value"] = nullptr;
     jc["message"] = r.message;

@@ -29,7 +29,7 @@ std::string Table::html() const {
   for (const auto& r : rows) {
     os << "<tr>";
     for (std::size_t i = 0; i < r.size(); ++i) {
-      const bool fail = r[i] == "FAIL";
+      const bool fail = r[i].rfind("FAIL", 0) == 0;
       os << (i == 0 ? "<th>" : (fail ? "<td class=\"fail\">" : "<td>")) << html_escape(r[i])
          << (i == 0 ? "</th>" : "</td>");
     }

@@ -7,14 +7,14 @@
 
 namespace stiffx::crossval {
 
-/// A table as plain strings. The first column is a row header; a cell reading "FAIL" is marked.
+/// A table as plain strings. The first column is a row header; a cell starting with "FAIL" is marked.
 struct Table {
   std::vector<std::string> head;               ///< column titles
   std::vector<std::vector<std::string>> rows;  ///< cells, one vector per row
 
   /// GitHub-flavoured Markdown (first column left-aligned, the others right-aligned).
   std::string md() const;
-  /// An HTML <table> with escaped cells; "FAIL" cells get class "fail".
+  /// An HTML <table> with escaped cells; cells starting with "FAIL" get class "fail".
   std::string html() const;
 };
 

@@ -1,5 +1,7 @@
 #include "crossval/stages/checks.hpp"
 
+#include <cmath>
+
 #include "core/errors.hpp"
 
 namespace stiffx::crossval {
@@ -35,7 +37,10 @@ void evaluate_checks(const Case& c, PoseRun& pose) {
       r.value = evaluate(ch.q, pose, ch.model);
       r.reference = reference_of(c, ch, pose);
       r.deviation = relative_deviation(r.value, r.reference);
-      r.passed = r.deviation <= ch.tolerance;
+      r.signed_deviation = std::abs(r.reference) < 1e-300
+                               ? r.value - r.reference
+                               : (r.value - r.reference) / std::abs(r.reference);
+      r.passed = check_passes(ch, r.value, r.reference);
       r.evaluated = true;
     } catch (const Error& e) {
       r.message = e.what();
