@@ -132,7 +132,7 @@ checks:
     quantity: "K[6,6]"
     reference: {paper: k_w.analytic}
     expect_deviation: [-0.425, -0.419]
-    why: "KNOWN DEVIATION, measured -42.19%: the exact model gives K66 = 4.62e4 against the paper's 8e4. The paper's own closed form (analytic/zhang2018, eqs 18-25) gives 4.06e4 however read; the literal eq 23 rows (RPU's U locked about v) would give about 8.34e4 (shared/reference readings). Unexplained; the band (+-0.3 points) pins the measured value, which depends only on Table I data"
+    why: "KNOWN DEVIATION, measured -42.19%: the exact model gives K66 = 4.62e4 against the paper's 8e4. The paper's own closed form (analytic/zhang2018, eqs 18-25) gives 4.06e4 however read; the literal eq 23 rows (RPU's U locked about v) would give about 8.34e4 by an independent re-implementation (docs/known-deviations.md; stiffx has no variants yet to reproduce it). Unexplained; the band (+-0.3 points) pins the measured value, which depends only on Table I data"
   # --- the models against each other: exact where the physics is the same ---
   - name: beam_K33_equals_analytic
     model: beam

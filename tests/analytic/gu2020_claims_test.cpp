@@ -1,6 +1,6 @@
 // The qualitative claims of Gu 2020 (paper_values.yaml → claims) and its RVR values, checked one
 // by one on the reconstructed geometry (see analytic/gu2020.hpp; the readings with independent
-// numbers are /work/shared/reference/readings.md, section "Gu 2020", cited as "readings item n").
+// numbers are docs/known-deviations.md, section "Gu 2020", cited as "readings item n").
 //
 // Convention: every claim ends in an assertion that can fail; there are no skips.
 //  - A claim the model reproduces is asserted as the paper states it (a plain assertion).
@@ -14,7 +14,7 @@
 //    uncertainty estimates: kPin = ±1 % relative unless a test says otherwise. Round-off (≈1e-13
 //    relative even after the 98 % cancellation of the x residual) cannot reach 1 %; any change of
 //    the model or of the reconstruction that matters to a claim does.
-//  - A reading of readings.md that restores a claim when one reconstructed choice is changed is
+//  - A reading of docs/known-deviations.md that restores a claim when one reconstructed choice is changed is
 //    asserted as a reproduced agreement of that reading, with the value measured here.
 #include <gtest/gtest.h>
 
