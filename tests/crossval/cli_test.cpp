@@ -67,15 +67,20 @@ TEST(Cli, CheckPassesWithCaseTolerancesAndFailsWithJUnitWhenOneIsTightenedBelowT
   EXPECT_EQ(stiffx("check '" + kCases + "zhang2018_2rpu2spr_home.yaml' --junit ok.xml", d, &out), 0)
       << out;
   EXPECT_EQ(read(d / "ok.xml").find("<failure"), std::string::npos);
-  // beam K33 deviates 0.51% from Table II's FEA k_z; a 0.1% tolerance must fail.
-  const fs::path c = mutated_case("zhang2018_2rpu2spr_home.yaml", "tolerance: 0.02",
-                                  "tolerance: 0.001", d, "tight.yaml");
+  // stiffx's k_x deviates +2.5e-4 from Table II's analytic value; a 1e-4 tolerance (the first
+  // one in the file) must fail.
+  const fs::path c = mutated_case("zhang2018_2rpu2spr_home.yaml", "tolerance: 5.0e-4",
+                                  "tolerance: 1.0e-4", d, "tight.yaml");
   EXPECT_EQ(stiffx("check tight.yaml --mesh quick --junit tight.xml", d, &out), 1) << out;
   const std::string junit = read(d / "tight.xml");
   EXPECT_NE(junit.find("<failure"), std::string::npos) << junit;
-  EXPECT_NE(junit.find("beam_k_z_vs_paper_fea"), std::string::npos);
+  EXPECT_NE(junit.find("analytic_k_x_vs_paper_analytic"), std::string::npos);
   EXPECT_NE(junit.find("failures=\"1\""), std::string::npos) << junit;
-  EXPECT_NE(out.find("FAIL zhang2018_2rpu2spr_home beam_k_z_vs_paper_fea"), std::string::npos);
+  EXPECT_NE(out.find("FAIL zhang2018_2rpu2spr_home analytic_k_x_vs_paper_analytic"),
+            std::string::npos);
+  // The known deviations pass, and JUnit says what they are.
+  EXPECT_NE(out.find("KNOWN zhang2018_2rpu2spr_home beam_k_w_vs_paper_fea"), std::string::npos);
+  EXPECT_NE(junit.find("<system-out>known deviation (as measured)"), std::string::npos);
   fs::remove_all(d);
 }
 
