@@ -83,6 +83,30 @@ paper:
   - {name: K24, quantity: "K[2,4]", unit: 1e8, analytic: -0.2713, where: "eq 27"}
   - {name: K44, quantity: "K[4,4]", unit: 1e8, analytic: 0.2252, where: "eq 27"}
   - {name: K55, quantity: "K[5,5]", unit: 1e8, analytic: 0.2248, where: "eq 27"}
+variants:
+  - name: rpu_u_locked_about_v
+    description: "The literal constraint rows of eq 23 put two couple rows in each RPU chain (along the leg and along e1 x leg), which together span every couple normal to x: as if each RPU's universal joint were locked about its platform axis v, leaving an R about x (an R-P-R chain). A reading, not a proven one."
+    joints:
+      chain2.U: {type: R, axis: [1, 0, 0]}
+      chain4.U: {type: R, axis: [1, 0, 0]}
+    checks:
+      - name: locked_u_analytic_k_w_vs_paper_analytic
+        model: analytic
+        quantity: "K[6,6]"
+        reference: {paper: k_w.analytic}
+        expect_deviation: [0.040, 0.047]
+        why: "READING, measured +4.36%: with the U locked about v the exact model gives K66 = 8.35e4 against the paper's 8e4 (the base case: -42.2%), and K11 rises by 0.63%. The band pins the measured value: the check fails if the reading stops reproducing the printed value this closely"
+      - name: locked_u_beam_k_w_vs_paper_fea
+        model: beam
+        quantity: "K[6,6]"
+        reference: {paper: k_w.fea}
+        expect_deviation: [0.057, 0.064]
+        why: "READING, measured +6.05%: the beam model of the same variant against the paper's FEA 7.86e4 (the base case: -41.2%)"
+  - name: spr_s_as_u
+    description: "Each SPR's spherical joint read as a universal joint whose axes are both normal to the leg at home (v, and v x leg), so the SPR leg cannot spin about its own axis: the idle spin the S admits is locked. A reading of what the paper's joint blocks might do."
+    joints:
+      chain1.S: {type: U, axis: [0.947778, 0, 0.318889]}
+      chain3.S: {type: U, axis: [0.947778, 0, -0.318889]}
 checks:
   # --- stiffx's exact screw model against the paper's analytic values (Table II, eq 27) ---
   - name: analytic_k_x_vs_paper_analytic
@@ -132,7 +156,7 @@ checks:
     quantity: "K[6,6]"
     reference: {paper: k_w.analytic}
     expect_deviation: [-0.425, -0.419]
-    why: "KNOWN DEVIATION, measured -42.19%: the exact model gives K66 = 4.62e4 against the paper's 8e4. The paper's own closed form (analytic/zhang2018, eqs 18-25) gives 4.06e4 however read; the literal eq 23 rows (RPU's U locked about v) would give about 8.34e4 by an independent re-implementation (docs/known-deviations.md; stiffx has no variants yet to reproduce it). Unexplained; the band (+-0.3 points) pins the measured value, which depends only on Table I data"
+    why: "KNOWN DEVIATION, measured -42.19%: the exact model gives K66 = 4.62e4 against the paper's 8e4. The paper's own closed form (analytic/zhang2018, eqs 18-25) gives 4.06e4 however read; the literal eq 23 rows (RPU's U locked about v) give 8.35e4 (variant rpu_u_locked_about_v, +4.4%), a reading, not a proof. Unexplained; the band (+-0.3 points) pins the measured value, which depends only on Table I data"
   # --- the models against each other: exact where the physics is the same ---
   - name: beam_K33_equals_analytic
     model: beam
@@ -170,7 +194,7 @@ checks:
     quantity: "K[6,6]"
     reference: {paper: k_w.fea}
     expect_deviation: [-0.415, -0.409]
-    why: "KNOWN DEVIATION, measured -41.19%: the beam model gives 4.62e4 like the exact screw model, the paper's FEA 7.86e4; see analytic_k_w_vs_paper_analytic for the readings tried (the U locked about v would explain the paper's FEA within 6%). Band +-0.3 points"
+    why: "KNOWN DEVIATION, measured -41.19%: the beam model gives 4.62e4 like the exact screw model, the paper's FEA 7.86e4; see analytic_k_w_vs_paper_analytic for the readings tried (variant rpu_u_locked_about_v comes within +6.1% of the paper's FEA). Band +-0.3 points"
   - name: solid_k_x_vs_paper_fea
     model: solid
     quantity: "K[1,1]"

@@ -595,6 +595,76 @@ std::string to_string(JointType t) {
   return "?";
 }
 
+namespace {
+
+Case parse_case(const YAML::Node& doc, const std::string& file);
+
+// The joint node of `root`'s limbs named `joint` ("<limb>.<name or type>"), or an undefined node.
+YAML::Node find_joint(const YAML::Node& root, const std::string& joint) {
+  const YAML::Node limbs = root["limbs"];
+  if (!limbs.IsSequence()) return YAML::Node(YAML::NodeType::Undefined);
+  for (std::size_t i = 0; i < limbs.size(); ++i) {
+    const YAML::Node l = limbs[i];
+    if (!l.IsMap() || !l["name"].IsScalar() || !l["joints"].IsSequence()) continue;
+    for (std::size_t k = 0; k < l["joints"].size(); ++k) {
+      YAML::Node j = l["joints"][k];
+      if (!j.IsMap()) continue;
+      const YAML::Node tag = j["name"].IsDefined() ? j["name"] : j["type"];
+      if (tag.IsScalar() && l["name"].as<std::string>() + "." + tag.as<std::string>() == joint)
+        return j;
+    }
+  }
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+// A variant: the base document with the variant's changes applied, parsed like any case (so every
+// changed field is validated as in a case file, with the variant's own lines in messages). The
+// variant keeps the base's first pose and its own checks only.
+VariantSpec parse_variant(const Field& f, const YAML::Node& doc, const std::string& file,
+                          const std::string& base_name) {
+  f.keys({"name", "description", "joints", "loads", "sections", "checks"});
+  VariantSpec v;
+  v.src = f.src();
+  v.name = f["name"].str();
+  for (char ch : v.name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
+      f["name"].fail("expected letters, digits, '_' or '-'");
+  if (f.has("description")) v.description = f["description"].str();
+  YAML::Node copy = YAML::Clone(doc);
+  copy.remove("variants");
+  copy.remove("checks");
+  copy.remove("compare");
+  copy["name"] = base_name + "-" + v.name;
+  if (copy["poses"].IsSequence() && copy["poses"].size() > 1) {
+    YAML::Node first = copy["poses"][0];
+    YAML::Node only(YAML::NodeType::Sequence);
+    only.push_back(first);
+    copy["poses"] = only;
+  }
+  if (f.has("joints")) {
+    const Field js = f["joints"];
+    for (const auto& name : js.map_keys()) {
+      YAML::Node target = find_joint(copy, name);
+      if (!target.IsDefined()) js[name].fail("no joint named '" + name + "' in the case's limbs");
+      const Field changes = js[name];
+      for (const auto& key : changes.map_keys()) target[key] = changes[key].node();
+    }
+  }
+  if (f.has("sections")) {
+    const Field ss = f["sections"];
+    for (const auto& name : ss.map_keys()) {
+      if (!copy["sections"][name].IsDefined()) ss[name].fail("no section named '" + name + "'");
+      copy["sections"][name] = ss[name].node();
+    }
+  }
+  if (f.has("loads")) copy["loads"] = f["loads"].node();
+  if (f.has("checks")) copy["checks"] = f["checks"].node();
+  v.c = std::make_shared<const Case>(parse_case(copy, file));
+  return v;
+}
+
+}  // namespace
+
 Case load_case_from_string(const std::string& yaml_text, const std::string& file) {
   YAML::Node doc;
   try {
@@ -602,13 +672,30 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
   } catch (const YAML::ParserException& e) {
     throw InputError("YAML syntax error: " + e.msg, file, e.mark.line + 1, "");
   }
+  Case c = parse_case(doc, file);
+  const Field root(doc, "", &c.file);
+  if (root.has("variants")) {
+    const Field vs = root["variants"];
+    for (std::size_t i = 0; i < vs.size(); ++i) {
+      c.variants.push_back(parse_variant(vs.at(i), doc, file, c.name));
+      for (std::size_t k = 0; k + 1 < c.variants.size(); ++k)
+        if (c.variants[k].name == c.variants.back().name)
+          vs.at(i)["name"].fail("duplicate variant name '" + c.variants.back().name + "'");
+    }
+  }
+  return c;
+}
+
+namespace {
+
+Case parse_case(const YAML::Node& doc, const std::string& file) {
   Case c;
   c.file = file;
   const Field root(doc, "", &c.file);
   if (!doc.IsMap()) root.fail("a case file is a YAML mapping");
   root.keys({"name", "title", "description", "citation", "notes", "units", "materials", "sections",
              "base", "platform", "limbs", "poses", "loads", "mesh", "analytic", "paper", "checks",
-             "compare"});
+             "compare", "variants"});
   c.name = root["name"].str();
   for (char ch : c.name)
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
@@ -739,6 +826,8 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
                                            c.materials.at(c.platform_spider_material).nu);
   return c;
 }
+
+}  // namespace
 
 Case load_case(const std::string& path) {
   std::ifstream in(path);

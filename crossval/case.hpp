@@ -8,6 +8,7 @@
 /// platform reference point's frame origin, axes u v w).
 #include <array>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -198,6 +199,19 @@ struct ComparisonSpec {
   SourceRef src;
 };
 
+struct Case;
+
+/// A what-if variant of a case (`variants:`): a named change of its joints, sections or loads,
+/// applied by the loader to the case file's own description (never C++ written for one paper).
+/// The variant is a complete case of its own (first pose only, its own checks), run beside the
+/// case so the report can say which printed value a reading reproduces and by how much.
+struct VariantSpec {
+  std::string name;
+  std::string description;      ///< the reading the variant tries
+  std::shared_ptr<const Case> c;  ///< the changed case (name "<case>-<variant>")
+  SourceRef src;
+};
+
 /// The analytic model to compare with.
 struct AnalyticSpec {
   std::string model = "generic";  ///< "generic" = limb compliance on its wrench system
@@ -232,6 +246,7 @@ struct Case {
   std::vector<PaperValue> paper;
   std::vector<CheckSpec> checks;
   std::vector<ComparisonSpec> comparisons;
+  std::vector<VariantSpec> variants;  ///< what-if variants (each without variants of its own)
   std::vector<std::string> notes;  ///< interpretations stated by the case author
 };
 

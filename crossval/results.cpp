@@ -5,10 +5,20 @@
 
 namespace stiffx::crossval {
 
+std::vector<LabelledCheck> CaseRun::labelled_checks() const {
+  std::vector<LabelledCheck> out;
+  for (const auto& p : poses)
+    for (const auto& r : p.checks)
+      out.push_back({&r, p.index == 0 ? "" : " @ " + p.placement.pose_name});
+  for (const auto& v : variants)
+    for (const auto& l : v.run->labelled_checks())
+      out.push_back({l.result, " [" + v.spec->name + "]" + l.where});
+  return out;
+}
+
 std::vector<const CheckResult*> CaseRun::all_checks() const {
   std::vector<const CheckResult*> out;
-  for (const auto& p : poses)
-    for (const auto& r : p.checks) out.push_back(&r);
+  for (const auto& l : labelled_checks()) out.push_back(l.result);
   return out;
 }
 

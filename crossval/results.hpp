@@ -142,16 +142,35 @@ struct PoseRun {
   ModelResult& model(ModelKind m) { return models[index_of(m)]; }
 };
 
-/// Everything computed for one case: one PoseRun per pose of Case::poses, in order.
+struct CaseRun;
+
+/// A what-if variant's run (its first pose, its own checks).
+struct VariantRun {
+  const VariantSpec* spec = nullptr;
+  std::shared_ptr<const CaseRun> run;
+};
+
+/// A check with where it was evaluated: "" (first pose), " @ <pose>" (a further pose) or
+/// " [<variant>]" (a what-if variant). Names in JUnit and on the terminal are name + where.
+struct LabelledCheck {
+  const CheckResult* result = nullptr;
+  std::string where;
+};
+
+/// Everything computed for one case: one PoseRun per pose of Case::poses, in order, and one
+/// VariantRun per what-if variant.
 struct CaseRun {
   const Case* c = nullptr;
   std::vector<PoseRun> poses;
+  std::vector<VariantRun> variants;
   double seconds = 0;
 
   /// The first pose (the one today's single-pose fields of results.json describe).
   const PoseRun& first() const { return poses.front(); }
-  /// Every check of every pose, in pose order.
+  /// Every check of every pose, then of every variant, in order.
   std::vector<const CheckResult*> all_checks() const;
+  /// The same checks with where each was evaluated.
+  std::vector<LabelledCheck> labelled_checks() const;
 };
 
 /// One dof of one model in a comparison.

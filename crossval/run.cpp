@@ -30,6 +30,16 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
     evaluate_checks(c, pose);
     if (!opt.keep_solid_model) pose.solid_model.reset();
   }
+  for (const VariantSpec& v : c.variants) {
+    // A variant is one more pass of the same stages over the changed case, without the studies.
+    RunOptions vo = opt;
+    vo.attribution = false;
+    vo.coupling_attribution = false;
+    vo.convergence_levels = 0;
+    vo.keep_solid_model = false;
+    vo.progress = [&opt, &v](const std::string& s) { opt.report("variant '" + v.name + "': " + s); };
+    run.variants.push_back({&v, std::make_shared<const CaseRun>(run_case(*v.c, vo))});
+  }
   run.seconds = wall_seconds() - t0;
   return run;
 }

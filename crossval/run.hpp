@@ -8,7 +8,8 @@
 namespace stiffx::crossval {
 
 /// Runs one case at every pose of Case::poses. The solid-model studies (mesh convergence, the
-/// RBE2/RBE3 coupling row) run at the first pose only; the beam attribution at every pose.
+/// RBE2/RBE3 coupling row) run at the first pose only; the beam attribution at every pose. Each
+/// what-if variant of the case is run the same way (models only) into CaseRun::variants.
 /// \throws InputError for pose problems, SingularStiffness for a mechanism.
 CaseRun run_case(const Case& c, const RunOptions& opt = {});
 

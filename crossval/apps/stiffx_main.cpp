@@ -217,23 +217,23 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
       ok = false;
       continue;
     }
-    for (const auto& pose : o.run->poses)
-      for (const auto& r : pose.checks) {
-        std::cout << (!r.passed                   ? "FAIL "
-                      : r.spec->expected_deviation ? "KNOWN "
-                                                   : "PASS ")
-                  << o.name << " " << r.spec->name;
-        if (pose.index > 0) std::cout << " @ " << pose.placement.pose_name;
-        if (r.evaluated)
-          std::cout << ": " << to_string(r.spec->model) << " " << r.spec->quantity << " = "
-                    << fmt(r.value, 6) << " vs " << fmt(r.reference, 6) << ", deviation "
-                    << check_deviation(r) << " (" << check_criterion(*r.spec) << ")"
-                    << (r.passed ? "" : " — " + check_verdict(r));
-        else
-          std::cout << ": " << r.message;
-        std::cout << "\n";
-        ok = ok && r.passed;
-      }
+    for (const LabelledCheck& l : o.run->labelled_checks()) {
+      const CheckResult& r = *l.result;
+      std::cout << (!r.passed                    ? "FAIL "
+                    : r.spec->expected_deviation ? "KNOWN "
+                                                 : "PASS ")
+                << o.name << " " << r.spec->name;
+      std::cout << l.where;
+      if (r.evaluated)
+        std::cout << ": " << to_string(r.spec->model) << " " << r.spec->quantity << " = "
+                  << fmt(r.value, 6) << " vs " << fmt(r.reference, 6) << ", deviation "
+                  << check_deviation(r) << " (" << check_criterion(*r.spec) << ")"
+                  << (r.passed ? "" : " — " + check_verdict(r));
+      else
+        std::cout << ": " << r.message;
+      std::cout << "\n";
+      ok = ok && r.passed;
+    }
   }
   if (!junit.empty()) {
     try {

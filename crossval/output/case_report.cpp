@@ -171,6 +171,24 @@ Document case_report(const CaseRun& run) {
   }
   first_pose(c, d, run.first());
   for (std::size_t p = 1; p < run.poses.size(); ++p) further_pose(c, d, run.poses[p]);
+  if (!run.variants.empty()) {
+    d.heading(2, "What-if variants");
+    d.paragraph(
+        "Each variant is the case with a named change of its joints, sections or loads (declared "
+        "in the case file), solved by the same models at the first pose. The table says which "
+        "printed value a reading reproduces and by how much.");
+    std::vector<std::string> items;
+    for (const auto& v : run.variants)
+      items.push_back(v.spec->name + ": " + v.spec->description);
+    d.list(items);
+    if (!c.paper.empty()) d.table(variants_table(run));
+    for (const auto& v : run.variants) {
+      d.heading(3, "Variant '" + v.spec->name + "'");
+      d.table(models_table(v.run->first()));
+      d.table(kii_table(v.run->first()));
+      checks_section(d, v.run->first(), 4);
+    }
+  }
   if (!c.notes.empty()) {
     d.heading(2, "Interpretations stated by the case");
     d.list(c.notes);

@@ -52,21 +52,20 @@ std::string junit_xml(const std::vector<CaseOutcome>& outcomes) {
     for (const CheckResult* r : checks) f += r->passed ? 0 : 1;
     os << "  <testsuite name=\"" << suite << "\" tests=\"" << checks.size() << "\" failures=\"" << f
        << "\" errors=\"0\" time=\"" << o.seconds << "\">\n";
-    for (const auto& pose : o.run->poses)
-      for (const auto& r : pose.checks) {
-        std::string name = r.spec->name;
-        if (pose.index > 0) name += " @ " + pose.placement.pose_name;
-        os << "    <testcase classname=\"" << suite << "\" name=\"" << html_escape(name) << "\">\n";
-        if (!r.passed) {
-          const std::string msg = html_escape(outcome_message(r));
-          os << "      <failure message=\"" << msg << "\">" << msg << "</failure>\n";
-        } else if (r.spec->expected_deviation) {
-          // A known deviation that stays as measured passes, and says so.
-          os << "      <system-out>" << html_escape(outcome_message(r) + ". " + r.spec->why)
-             << "</system-out>\n";
-        }
-        os << "    </testcase>\n";
+    for (const LabelledCheck& l : o.run->labelled_checks()) {
+      const CheckResult& r = *l.result;
+      const std::string name = r.spec->name + l.where;
+      os << "    <testcase classname=\"" << suite << "\" name=\"" << html_escape(name) << "\">\n";
+      if (!r.passed) {
+        const std::string msg = html_escape(outcome_message(r));
+        os << "      <failure message=\"" << msg << "\">" << msg << "</failure>\n";
+      } else if (r.spec->expected_deviation) {
+        // A known deviation that stays as measured passes, and says so.
+        os << "      <system-out>" << html_escape(outcome_message(r) + ". " + r.spec->why)
+           << "</system-out>\n";
       }
+      os << "    </testcase>\n";
+    }
     os << "  </testsuite>\n";
   }
   os << "</testsuites>\n";

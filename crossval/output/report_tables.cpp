@@ -383,3 +383,29 @@ Table self_checks_table(const PoseRun& pose) {
 }
 
 }  // namespace stiffx::crossval
+
+namespace stiffx::crossval {
+
+Table variants_table(const CaseRun& run) {
+  const Case& c = *run.c;
+  Table t;
+  t.head = {"quantity", "model", "unit", "stiffx", "paper analytic", "Δ vs paper analytic",
+            "paper FEA", "Δ vs paper FEA"};
+  for (const auto& pv : c.paper) {
+    const double pa = pv.analytic ? *pv.analytic : NAN, pf = pv.fea ? *pv.fea : NAN;
+    auto rows_of = [&](const CaseRun& r, const std::string& label) {
+      for (ModelKind m : kModelKinds) {
+        const PoseRun& pose = r.first();
+        if (!pose.model(m).available) continue;
+        const double v = evaluate(pv.q, pose, m);
+        t.rows.push_back({pv.name, label + to_string(m), unit_of(pv.q), fmt(v), fmt(pa),
+                          signed_pct(v, pa), fmt(pf), signed_pct(v, pf)});
+      }
+    };
+    rows_of(run, "case: ");
+    for (const auto& v : run.variants) rows_of(*v.run, v.spec->name + ": ");
+  }
+  return t;
+}
+
+}  // namespace stiffx::crossval

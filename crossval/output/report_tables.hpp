@@ -61,6 +61,10 @@ Table models_table(const PoseRun& pose);
 /// The run-time self-checks of every model that was built, against their bounds.
 Table self_checks_table(const PoseRun& pose);
 
+/// The what-if variants against the paper: per paper value (K_ii rows), every model of the case
+/// and of each variant with its deviation from the paper's analytic and FEA values.
+Table variants_table(const CaseRun& run);
+
 /// One sentence stating the pose coordinates and the reference point.
 std::string pose_text(const PoseRun& pose);
 

@@ -173,6 +173,14 @@ json results_json(const CaseRun& run) {
   json poses = json::array();
   for (const auto& p : run.poses) poses.push_back(pose_json(p));
   j["poses"] = poses;
+  json variants = json::array();
+  for (const auto& v : run.variants) {
+    json jv = pose_json(v.run->first());
+    jv["name"] = v.spec->name;
+    jv["description"] = v.spec->description;
+    variants.push_back(jv);
+  }
+  j["variants"] = variants;
   j["seconds"] = run.seconds;
   return j;
 }

@@ -10,8 +10,9 @@ namespace stiffx::crossval {
 /// The results.json document of a run. Top level: the case, then the first pose's fields
 /// (pose, reference_point, load, models.<name>.K/.C (6×6, SI, [x y z θx θy θz], base frame,
 /// about reference_point), attribution, solid_convergence), every check of every pose (each with
-/// its pose), the paper values, and `poses[]` with one object per pose carrying the same
-/// per-pose fields.
+/// its pose), the paper values, `poses[]` with one object per pose carrying the same
+/// per-pose fields, and `variants[]` (name, description and the per-pose fields of each what-if
+/// variant at the first pose).
 nlohmann::json results_json(const CaseRun& run);
 
 /// The per-pose object of results.json `poses[]` (pose, reference_point, load, models, checks,

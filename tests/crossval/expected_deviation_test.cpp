@@ -36,23 +36,30 @@ std::string read(const std::string& p) {
 
 TEST(ExpectedDeviation, EveryKnownDeviationInCasesFailsWhenItVanishesFlipsOrGrows) {
   int n = 0;
-  for (const Case& c : all_cases())
-    for (const CheckSpec& ch : c.checks) {
-      if (!ch.expected_deviation) continue;
-      ++n;
-      const double r = 2.5;  // any reference: the criterion is relative
-      const double mid = 0.5 * (ch.deviation_low + ch.deviation_high);
-      EXPECT_TRUE(check_passes(ch, r * (1 + mid), r)) << c.name << " " << ch.name;
-      EXPECT_FALSE(check_passes(ch, r, r)) << c.name << " " << ch.name << ": vanished";
-      EXPECT_FALSE(check_passes(ch, r * (1 - mid), r)) << c.name << " " << ch.name << ": flipped";
-      const double grown = mid < 0 ? ch.deviation_low * 1.5 : ch.deviation_high * 1.5;
-      EXPECT_FALSE(check_passes(ch, r * (1 + grown), r)) << c.name << " " << ch.name << ": grew";
-      // A negative reference keeps the meaning: (v - r)/|r| is the signed deviation.
-      EXPECT_TRUE(check_passes(ch, -r + r * mid, -r)) << c.name << " " << ch.name;
-    }
-  // Zhang Table II (k_w analytic, 4 FEA rows × 2 models) and Song Table 1 (K66, 4 rows × 3)
-  // carry their contradictions as known deviations.
-  EXPECT_GE(n, 21);
+  std::vector<std::pair<std::string, const CheckSpec*>> checks;
+  const std::vector<Case> cases = all_cases();
+  for (const Case& c : cases) {
+    for (const CheckSpec& ch : c.checks) checks.push_back({c.name, &ch});
+    for (const VariantSpec& v : c.variants)
+      for (const CheckSpec& ch : v.c->checks) checks.push_back({v.c->name, &ch});
+  }
+  for (const auto& [name, chp] : checks) {
+    const CheckSpec& ch = *chp;
+    if (!ch.expected_deviation) continue;
+    ++n;
+    const double r = 2.5;  // any reference: the criterion is relative
+    const double mid = 0.5 * (ch.deviation_low + ch.deviation_high);
+    EXPECT_TRUE(check_passes(ch, r * (1 + mid), r)) << name << " " << ch.name;
+    EXPECT_FALSE(check_passes(ch, r, r)) << name << " " << ch.name << ": vanished";
+    EXPECT_FALSE(check_passes(ch, r * (1 - mid), r)) << name << " " << ch.name << ": flipped";
+    const double grown = mid < 0 ? ch.deviation_low * 1.5 : ch.deviation_high * 1.5;
+    EXPECT_FALSE(check_passes(ch, r * (1 + grown), r)) << name << " " << ch.name << ": grew";
+    // A negative reference keeps the meaning: (v - r)/|r| is the signed deviation.
+    EXPECT_TRUE(check_passes(ch, -r + r * mid, -r)) << name << " " << ch.name;
+  }
+  // Zhang Table II (k_w analytic, 4 FEA rows × 2 models, 2 variant pins) and Song Table 1
+  // (K66, 4 rows × 3 models) carry their contradictions as known deviations.
+  EXPECT_GE(n, 23);
 }
 
 TEST(ExpectedDeviation, ZhangKwCheckFailsAsVanishedWhenThePaperValueIsReplacedByStiffxs) {
