@@ -73,7 +73,7 @@ poses:
   - {name: home, alpha: 0, beta: 0, z: 853}
 mesh:
   beam_elements_per_segment: 8
-analytic: {model: generic}
+analytic: {model: generic, paper_method: zhang2018}
 paper:
   - {name: k_x, quantity: "K[1,1]", unit: N/um, analytic: 32.97, fea: 31.68, where: "Table II"}
   - {name: k_y, quantity: "K[2,2]", unit: N/um, analytic: 32.97, fea: 30.89, where: "Table II"}
@@ -157,6 +157,25 @@ checks:
     reference: {paper: k_w.analytic}
     expect_deviation: [-0.425, -0.419]
     why: "KNOWN DEVIATION, measured -42.19%: the exact model gives K66 = 4.62e4 against the paper's 8e4. The paper's own closed form (analytic/zhang2018, eqs 18-25) gives 4.06e4 however read; the literal eq 23 rows (RPU's U locked about v) give 8.35e4 (variant rpu_u_locked_about_v, +4.4%), a reading, not a proof. Unexplained; the band (+-0.3 points) pins the measured value, which depends only on Table I data"
+  # --- the paper's own method (eqs 18-25) as stiffx implements it, against its printed values ---
+  - name: paper_method_k_x_vs_paper_analytic
+    model: paper_method
+    quantity: "K[1,1]"
+    reference: {paper: k_x.analytic}
+    tolerance: 5.0e-4
+    why: "the paper's closed form with Table I's inputs taken from the case (A = pi 15^2 mm^2, not the printed 7.06e-4); 4 printed digits plus input rounding, as for the exact model"
+  - name: paper_method_k_z_vs_paper_analytic
+    model: paper_method
+    quantity: "K[3,3]"
+    reference: {paper: k_z.analytic}
+    tolerance: 5.0e-4
+    why: "as k_x: k_z = 4 EA/l (z/l)^2 in the paper's method too"
+  - name: paper_method_k_w_vs_paper_analytic
+    model: paper_method
+    quantity: "K[6,6]"
+    reference: {paper: k_w.analytic}
+    expect_deviation: [-0.494, -0.488]
+    why: "KNOWN DEVIATION, measured -49.1%: the paper's own eqs 18-25 (RPU couple with torsion and bending in series) give K66 = 4.07e4, not the printed 8e4; the exact model gives 4.62e4 and the locked-U variant 8.35e4. The paper's equations do not reproduce its own Table II k_w. Band +-0.3 points"
   # --- the models against each other: exact where the physics is the same ---
   - name: beam_K33_equals_analytic
     model: beam

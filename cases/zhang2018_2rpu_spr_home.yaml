@@ -67,7 +67,7 @@ poses:
   - {name: home, alpha: 0, beta: 0, z: 853}
 mesh:
   beam_elements_per_segment: 8
-analytic: {model: generic}
+analytic: {model: generic, paper_method: zhang2018}
 checks:
   - name: beam_K33_equals_analytic
     model: beam

@@ -400,7 +400,7 @@ PoseSpec parse_pose(const Field& f, const Units& u) {
 
 ModelKind model_kind(const Field& f) {
   const auto m = parse_model_kind(f.str());
-  if (!m) f.fail("unknown model '" + f.str() + "' (expected analytic, beam or solid)");
+  if (!m) f.fail("unknown model '" + f.str() + "' (expected analytic, beam, solid or paper_method)");
   return *m;
 }
 
@@ -781,7 +781,14 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   }
   if (root.has("analytic")) {
     const Field a = root["analytic"];
-    a.keys({"model", "params"});
+    a.keys({"model", "params", "paper_method"});
+    if (a.has("paper_method")) {
+      const std::string pm = a["paper_method"].str();
+      if (pm == "zhang2018")
+        c.analytic.paper_method = PaperMethod::zhang2018;
+      else if (pm != "none")
+        a["paper_method"].fail("unknown paper method '" + pm + "' (expected zhang2018 or none)");
+    }
     c.analytic.model = a["model"].str();
     if (c.analytic.model != "generic")
       a["model"].fail("unknown analytic model '" + c.analytic.model + "' (expected generic)");

@@ -212,11 +212,18 @@ struct VariantSpec {
   SourceRef src;
 };
 
+/// A paper's own hand-derived stiffness model, as analytic/ implements it.
+enum class PaperMethod {
+  none,
+  zhang2018,  ///< Zhang & Fang 2018 eqs 18–25 (analytic/zhang2018.hpp), the 2RPU-2SPR/2RPU-SPR
+};
+
 /// The analytic model to compare with.
 struct AnalyticSpec {
   std::string model = "generic";  ///< "generic" = limb compliance on its wrench system
   std::map<std::string, double> params;
   bool shear = false;  ///< params.shear != 0: Timoshenko shear energy of the links included
+  PaperMethod paper_method = PaperMethod::none;  ///< the paper's own model, reported beside it
 };
 
 /// The whole case.

@@ -10,6 +10,8 @@ const char* to_string(ModelKind m) {
       return "beam";
     case ModelKind::solid:
       return "solid";
+    case ModelKind::paper_method:
+      return "paper_method";
   }
   return "?";
 }

@@ -14,13 +14,16 @@ enum class ModelKind {
   analytic,  ///< screw-theory limb wrench systems, K = Jᵀ k J (analytic/)
   beam,      ///< Timoshenko beams + joint connectors (fem/)
   solid,     ///< gmsh tet10 links + couplings + connectors (fem/, meshes/)
+  /// The paper's own hand-derived model as stiffx implements it (analytic/, e.g. Zhang 2018
+  /// eqs 18–25), where the case names one (`analytic.paper_method`).
+  paper_method,
 };
 
 /// Every model kind, in report order.
-inline constexpr std::array<ModelKind, 3> kModelKinds = {ModelKind::analytic, ModelKind::beam,
-                                                         ModelKind::solid};
+inline constexpr std::array<ModelKind, 4> kModelKinds = {ModelKind::analytic, ModelKind::beam,
+                                                         ModelKind::solid, ModelKind::paper_method};
 
-/// "analytic", "beam" or "solid".
+/// "analytic", "beam", "solid" or "paper_method".
 const char* to_string(ModelKind m);
 
 /// The kind named `s`, or nothing for an unknown name.

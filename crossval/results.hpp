@@ -26,7 +26,7 @@ struct FeResult;
 
 /// What to run.
 struct RunOptions {
-  std::array<bool, 3> models{true, true, true};  ///< per ModelKind: build it
+  std::array<bool, 4> models{true, true, true, true};  ///< per ModelKind: build it
   MeshLevel mesh_level = MeshLevel::standard;    ///< discretisation of both FE models
   bool attribution = true;  ///< re-solve the beam model with each compliance source off
   /// Solve the solid model with distributing (RBE3) and rigid (RBE2) end faces on one mesh for
@@ -126,7 +126,7 @@ struct PoseRun {
   int index = 0;  ///< into Case::poses
   Placement placement;
   Wrench load = Wrench::Zero();  ///< applied wrench incl. platform gravity, about the ref. point
-  std::array<ModelResult, 3> models{};             ///< indexed by ModelKind; every kind present
+  std::array<ModelResult, 4> models{};             ///< indexed by ModelKind; every kind present
   std::shared_ptr<const AnalyticResult> analytic;  ///< the analytic model's rows
   std::shared_ptr<const BeamModel> beam_model;     ///< kept for VTK output
   std::shared_ptr<const FeResult> beam;

@@ -16,6 +16,7 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
     PoseRun& pose = run.poses.emplace_back(place_pose(c, p, opt));
     const bool studies = p == 0;  // the expensive solid studies run at the first pose only
     if (opt.wants(ModelKind::analytic)) compute_analytic_model(c, opt, pose);
+    if (opt.wants(ModelKind::paper_method)) compute_paper_method_model(c, opt, pose);
     if (opt.wants(ModelKind::beam)) {
       compute_beam_model(c, opt, pose);
       if (opt.attribution) compute_beam_attribution(c, opt, pose);
@@ -37,6 +38,7 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
     vo.coupling_attribution = false;
     vo.convergence_levels = 0;
     vo.keep_solid_model = false;
+    vo.models[index_of(ModelKind::paper_method)] = false;  // the paper's equations know no variant
     vo.progress = [&opt, &v](const std::string& s) { opt.report("variant '" + v.name + "': " + s); };
     run.variants.push_back({&v, std::make_shared<const CaseRun>(run_case(*v.c, vo))});
   }

@@ -107,9 +107,9 @@ std::string signed_percent(double v, const std::optional<double>& r) {
 }
 
 void print_status_table(const std::vector<Outcome>& outs) {
-  std::cout << std::left << std::setw(34) << "case" << std::setw(7) << "poses" << std::setw(10)
-            << "analytic" << std::setw(10) << "beam" << std::setw(10) << "solid" << std::setw(9)
-            << "checks" << std::setw(9) << "seconds"
+  std::cout << std::left << std::setw(34) << "case" << std::setw(7) << "poses";
+  for (ModelKind m : kModelKinds) std::cout << std::setw(14) << to_string(m);
+  std::cout << std::setw(9) << "checks" << std::setw(9) << "seconds"
             << "report\n";
   for (const auto& o : outs) {
     std::cout << std::left << std::setw(34) << o.name;
@@ -121,7 +121,7 @@ void print_status_table(const std::vector<Outcome>& outs) {
     for (ModelKind m : kModelKinds) {
       int ok = 0;
       for (const auto& p : o.run->poses) ok += p.model(m).available ? 1 : 0;
-      std::cout << std::setw(10)
+      std::cout << std::setw(14)
                 << (ok == 0                          ? "-"
                     : ok == int(o.run->poses.size()) ? "ok"
                                                      : "some");
@@ -142,20 +142,22 @@ void print_paper_tables(const std::vector<Outcome>& outs) {
     const PoseRun& pose = o.run->first();
     std::cout << "\n" << o.name << " (" << pose.placement.pose_name << ")\n";
     std::cout << "  " << std::left << std::setw(10) << "quantity" << std::right << std::setw(12)
-              << "paper anal." << std::setw(12) << "paper FEA" << std::setw(12) << "stx anal."
-              << std::setw(9) << "Δ p.an." << std::setw(12) << "stx beam" << std::setw(9)
-              << "Δ p.FEA" << std::setw(12) << "stx solid" << std::setw(9) << "Δ p.FEA"
-              << std::setw(9) << "Δ beam"
+              << "paper anal." << std::setw(12) << "paper FEA" << std::setw(12) << "stx p.meth."
+              << std::setw(9) << "Δ p.an." << std::setw(12) << "stx anal." << std::setw(9)
+              << "Δ p.an." << std::setw(12) << "stx beam" << std::setw(9) << "Δ p.FEA"
+              << std::setw(12) << "stx solid" << std::setw(9) << "Δ p.FEA" << std::setw(9)
+              << "Δ beam"
               << "  unit\n";
     for (const auto& pv : o.c->paper) {
       auto val = [&](ModelKind m) {
         return pose.model(m).available ? evaluate(pv.q, pose, m) : NAN;
       };
       const double a = val(ModelKind::analytic), b = val(ModelKind::beam),
-                   so = val(ModelKind::solid);
+                   so = val(ModelKind::solid), pm = val(ModelKind::paper_method);
       std::cout << "  " << std::left << std::setw(10) << pv.name << std::right << std::setw(12)
                 << (pv.analytic ? fmt(*pv.analytic) : "-") << std::setw(12)
-                << (pv.fea ? fmt(*pv.fea) : "-") << std::setw(12) << fmt(a) << std::setw(9)
+                << (pv.fea ? fmt(*pv.fea) : "-") << std::setw(12) << fmt(pm) << std::setw(9)
+                << signed_percent(pm, pv.analytic) << std::setw(12) << fmt(a) << std::setw(9)
                 << signed_percent(a, pv.analytic) << std::setw(12) << fmt(b) << std::setw(9)
                 << signed_percent(b, pv.fea) << std::setw(12) << fmt(so) << std::setw(9)
                 << signed_percent(so, pv.fea) << std::setw(9)
@@ -251,8 +253,8 @@ int cmd_export(const std::string& file, const std::string& format, MeshLevel mes
   try {
     const Case c = load_case(file);
     RunOptions opt;
-    opt.models = format == "vtu" ? std::array<bool, 3>{false, true, true}
-                                 : std::array<bool, 3>{false, false, true};
+    opt.models = format == "vtu" ? std::array<bool, 4>{false, true, true, false}
+                                 : std::array<bool, 4>{false, false, true, false};
     opt.mesh_level = mesh;
     opt.attribution = false;
     opt.progress = [&](const std::string& st) { std::cerr << c.name << ": " << st << "\n"; };
@@ -302,13 +304,13 @@ int cmd_run(const std::vector<std::string>& files, const RunOptions& opt, const 
 
 // Parses a comma-separated model list into RunOptions::models.
 std::optional<std::string> parse_models(const std::string& list, RunOptions& opt) {
-  opt.models = {false, false, false};
+  opt.models = {false, false, false, false};
   std::stringstream ss(list);
   std::string item;
   while (std::getline(ss, item, ',')) {
     if (item.empty()) continue;
     const auto m = parse_model_kind(item);
-    if (!m) return "unknown model '" + item + "' (expected analytic, beam, solid)";
+    if (!m) return "unknown model '" + item + "' (expected analytic, beam, solid, paper_method)";
     opt.models[index_of(*m)] = true;
   }
   return std::nullopt;
@@ -322,12 +324,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   const std::vector<std::string> levels{"quick", "default", "fine"};
   std::vector<std::string> run_cases, check_cases;
-  std::string out_dir = "out", models = "analytic,beam,solid", mesh = "default";
+  std::string out_dir = "out", models = "analytic,beam,solid,paper_method", mesh = "default";
   std::string check_mesh = "quick", junit, check_out;
   auto* run = app.add_subcommand("run", "build and solve cases, write reports");
   run->add_option("cases", run_cases, "case files (.yaml)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out_dir, "output directory (one folder per case)");
-  run->add_option("--models", models, "comma-separated subset of analytic,beam,solid");
+  run->add_option("--models", models, "comma-separated subset of analytic,beam,solid,paper_method");
   run->add_option("--mesh", mesh, "mesh level")->check(CLI::IsMember(levels));
   int convergence_levels = 3;
   run->add_option("--convergence", convergence_levels,

@@ -116,8 +116,13 @@ void first_pose(const Case& c, Document& d, const PoseRun& pose) {
   if (!c.paper.empty()) {
     d.heading(2, "Paper-style table");
     d.paragraph(
-        "Deviations: stiffx analytic against the paper's analytic column; stiffx FE models "
-        "against the paper's FEA column.");
+        "Three questions, one table: does stiffx reproduce the paper's method (its own "
+        "equations, as stiffx implements them, against the printed analytic values)? How far "
+        "is the paper's method from FEA (against the paper's FEA column, and against stiffx's FE "
+        "models in the K and C sections below)? How far is the paper's FEA from stiffx's FE "
+        "(stiffx beam and solid against the FEA column)? 'stiffx analytic (exact)' is stiffx's "
+        "own exact screw model of the same case, which equals the beam FE less shear by "
+        "construction.");
     d.table(paper_table(c, pose));
     if (has_paper_diagonal(c)) {
       d.paragraph(

@@ -54,7 +54,10 @@ Table paper_table(const Case& c, const PoseRun& pose, bool as_inv_c) {
             "unit",
             "paper analytic",
             "paper FEA",
-            "stiffx analytic",
+            "stiffx: paper's method",
+            "Δ vs paper analytic",
+            "Δ vs paper FEA",
+            "stiffx analytic (exact)",
             "Δ vs paper analytic",
             "stiffx beam",
             "Δ vs paper FEA",
@@ -76,8 +79,10 @@ Table paper_table(const Case& c, const PoseRun& pose, bool as_inv_c) {
       return mr.available ? evaluate(q, pose, m) : NAN;
     };
     const double a = val(ModelKind::analytic), b = val(ModelKind::beam), s = val(ModelKind::solid);
+    const double pm = val(ModelKind::paper_method);
     const double pa = pv.analytic ? *pv.analytic : NAN, pf = pv.fea ? *pv.fea : NAN;
-    t.rows.push_back({pv.name, name, unit_of(q), fmt(pa), fmt(pf), fmt(a), signed_pct(a, pa),
+    t.rows.push_back({pv.name, name, unit_of(q), fmt(pa), fmt(pf), fmt(pm), signed_pct(pm, pa),
+                      signed_pct(pm, pf), fmt(a), signed_pct(a, pa),
                       fmt(b), signed_pct(b, pf), fmt(s), signed_pct(s, pf), signed_pct(s, pa),
                       signed_pct(s, b), pv.where + (pv.note.empty() ? "" : " — " + pv.note)});
   }

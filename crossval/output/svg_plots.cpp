@@ -99,7 +99,8 @@ std::string kii_svg(const PoseRun& pose) {
   if (hi <= lo) hi = lo + 1;
   const double W = 640, H = 280, L = 60, B = 40, T = 20;
   const double gw = (W - L - 10) / 6, bw = gw * 0.8 / series.size();
-  const char* colors[] = {"#1f77b4", "#aec7e8", "#d62728", "#ff9896", "#2ca02c", "#98df8a"};
+  const char* colors[] = {"#1f77b4", "#aec7e8", "#d62728", "#ff9896",
+                          "#2ca02c", "#98df8a", "#9467bd", "#c5b0d5"};
   std::ostringstream os;
   os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H + 30
      << "\" role=\"img\" aria-label=\"K_ii vs 1/C_ii\">\n";
@@ -116,7 +117,7 @@ std::string kii_svg(const PoseRun& pose) {
       if (!(v > 0)) continue;
       const double x = L + i * gw + 0.1 * gw + k * bw, y = Y(std::log10(v));
       os << "<rect x=\"" << x << "\" y=\"" << y << "\" width=\"" << bw * 0.9 << "\" height=\""
-         << (H - B) - y << "\" fill=\"" << colors[k % 6] << "\"><title>" << series[k].first << " "
+         << (H - B) - y << "\" fill=\"" << colors[k % 8] << "\"><title>" << series[k].first << " "
          << kDofNames[i] << ": " << fmt(v) << "</title></rect>\n";
     }
     os << "<text x=\"" << L + (i + 0.5) * gw << "\" y=\"" << H - B + 15
@@ -125,7 +126,7 @@ std::string kii_svg(const PoseRun& pose) {
   }
   for (std::size_t k = 0; k < series.size(); ++k)
     os << "<rect x=\"" << L + k * 95 << "\" y=\"" << H - 12
-       << "\" width=\"10\" height=\"10\" fill=\"" << colors[k % 6] << "\"/><text x=\""
+       << "\" width=\"10\" height=\"10\" fill=\"" << colors[k % 8] << "\"/><text x=\""
        << L + k * 95 + 13 << "\" y=\"" << H - 3 << "\" font-size=\"10\" font-family=\"sans-serif\">"
        << series[k].first << "</text>\n";
   os << "<text x=\"" << L << "\" y=\"" << H + 22

@@ -6,6 +6,7 @@
 #include "core/errors.hpp"
 #include "crossval/analytic_builder.hpp"
 #include "crossval/beam_builder.hpp"
+#include "crossval/paper_method_builder.hpp"
 #include "crossval/solid_builder.hpp"
 
 namespace stiffx::crossval {
@@ -77,6 +78,26 @@ void compute_analytic_model(const Case& c, const RunOptions& opt, PoseRun& pose)
   m.self_checks.inverse = inverse_error(m.K, m.C);
   apply_self_checks(m);
   pose.analytic = std::move(a);
+}
+
+void compute_paper_method_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
+  ModelResult& m = pose.model(ModelKind::paper_method);
+  if (c.analytic.paper_method == PaperMethod::none) {
+    m.status = "the case names no paper method";
+    return;
+  }
+  opt.report("paper method");
+  const double t = wall_seconds();
+  const PaperMethodResult r = build_paper_method(c, pose.placement);
+  m.available = true;
+  m.status = "ok";
+  m.K = r.K;
+  m.C = inverse_spd(m.K);
+  m.seconds = wall_seconds() - t;
+  m.mesh = r.description;
+  m.self_checks.asymmetry = relative_asymmetry(m.K);
+  m.self_checks.inverse = inverse_error(m.K, m.C);
+  apply_self_checks(m);
 }
 
 void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose) {

@@ -20,6 +20,10 @@ void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose);
 /// its status; the run goes on.
 void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose);
 
+/// The paper's own method at the pose, where the case names one: fills
+/// pose.model(paper_method); otherwise leaves it unavailable ("the case names no paper method").
+void compute_paper_method_model(const Case& c, const RunOptions& opt, PoseRun& pose);
+
 /// Applies the bounds of SelfChecks to m.self_checks; a model that fails one becomes
 /// unavailable with the reason in its status (its K and C stay for the report).
 void apply_self_checks(ModelResult& m);
