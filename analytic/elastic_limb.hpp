@@ -8,8 +8,8 @@
 /// [tx ty tz rx ry rz] (translations along, rotations about the frame axes through the joint
 /// point) are each free (passive), actuated, a finite spring or rigid. A segment is a prismatic
 /// beam described by its compliances per unit length in its section frame. This is the same
-/// vocabulary as the FE connectors and beams (docs/architecture.md, "FE modelling"), so an adapter can build both models
-/// from one placement.
+/// vocabulary as the FE connectors and beams (docs/architecture.md, "FE modelling"), so an adapter
+/// can build both models from one placement.
 #include <array>
 #include <string>
 #include <vector>

@@ -10,8 +10,8 @@
 /// stiffx's canonical node order is VTK's (VTK_QUADRATIC_TETRA, cell type 24), which is also
 /// CalculiX C3D10's: corners 0–3, then the midside nodes of edges (0,1), (1,2), (2,0), (0,3),
 /// (1,3), (2,3). gmsh (element type 11) orders the last three midsides (3,0), (3,2), (3,1): it
-/// swaps the last two nodes (docs/architecture.md, "Measured facts"). Shape functions: corners N_a = L_a (2 L_a − 1), midsides
-/// N = 4 L_i L_j.
+/// swaps the last two nodes (docs/architecture.md, "Measured facts"). Shape functions: corners N_a
+/// = L_a (2 L_a − 1), midsides N = 4 L_i L_j.
 #include <array>
 
 #include "core/types.hpp"

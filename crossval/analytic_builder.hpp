@@ -27,7 +27,6 @@ struct AnalyticOptions {
   bool joint_springs = true;  ///< include finite joint stiffnesses (guideways, bearings)
 };
 
-
 /// The screw model's description of one placed limb: joints (frame, free components, actuator,
 /// springs if `opt.joint_springs`) and segments (compliances per unit length from the case's
 /// section and material, shear only if `opt.shear`), all at the pose in the base frame.

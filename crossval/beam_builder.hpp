@@ -24,12 +24,10 @@ struct BeamOptions {
   bool platform_spider = false;
 };
 
-
 /// Builds the beam model: a clamped ground node per base joint, joints in series along each
 /// limb as connectors between coincident nodes, N Timoshenko elements per link segment, the
 /// platform as one reference node rigidly coupled to its joint points.
 BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions& opt = {});
-
 
 /// Result of the beam model at one pose.
 using BeamResult = FeResult;

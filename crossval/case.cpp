@@ -130,6 +130,20 @@ class Field {
   const std::string* file_;
 };
 
+/// The string at `f` as a name that becomes (part of) a file or folder name: non-empty, only
+/// letters, digits, '_', '-' and the characters in `extra`. `what` says what it names.
+std::string file_name(const Field& f, const std::string& what, const std::string& extra = "") {
+  const std::string s = f.str();
+  bool ok = !s.empty();
+  for (char ch : s)
+    ok = ok && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' ||
+                extra.find(ch) != std::string::npos);
+  if (!ok)
+    f.fail("expected a non-empty name of letters, digits, '_', '-'" +
+           (extra.empty() ? std::string() : " or '" + extra + "'") + " (it names " + what + ")");
+  return s;
+}
+
 Units parse_units(const Field& f) {
   Units u;
   f.keys({"length", "force", "angle", "modulus", "mass"});
@@ -375,13 +389,7 @@ PoseSpec parse_pose(const Field& f, const Units& u) {
   f.keys({"name", "x", "y", "z", "alpha", "beta", "gamma", "leg_lengths", "guess"});
   PoseSpec p;
   p.src = f.src();
-  if (f.has("name")) {
-    p.name = f["name"].str();
-    for (char ch : p.name)
-      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
-        f["name"].fail("expected letters, digits, '_', '-' or '.' (it names output files)");
-    if (p.name.empty()) f["name"].fail("expected a non-empty name");
-  }
+  if (f.has("name")) p.name = file_name(f["name"], "report sections and output files", ".");
   for (const char* k : {"x", "y", "z"})
     if (f.has(k)) p.given[k] = f[k].num() * u.length;
   for (const char* k : {"alpha", "beta", "gamma"})
@@ -400,7 +408,8 @@ PoseSpec parse_pose(const Field& f, const Units& u) {
 
 ModelKind model_kind(const Field& f) {
   const auto m = parse_model_kind(f.str());
-  if (!m) f.fail("unknown model '" + f.str() + "' (expected analytic, beam, solid or paper_method)");
+  if (!m)
+    f.fail("unknown model '" + f.str() + "' (expected analytic, beam, solid or paper_method)");
   return *m;
 }
 
@@ -414,7 +423,8 @@ Quantity quantity(const Field& f) {
 
 // A check, resolved against the case's poses and paper values (both parsed before the checks).
 CheckSpec parse_check(const Field& f, const Case& cs) {
-  f.keys({"name", "model", "quantity", "reference", "tolerance", "expect_deviation", "why", "pose"});
+  f.keys(
+      {"name", "model", "quantity", "reference", "tolerance", "expect_deviation", "why", "pose"});
   CheckSpec c;
   c.src = f.src();
   c.name = f["name"].str();
@@ -462,8 +472,9 @@ CheckSpec parse_check(const Field& f, const Case& cs) {
     c.deviation_high = b.at(1).num();
     if (!(c.deviation_low < c.deviation_high)) b.fail("expected low < high");
     if (c.deviation_low <= 0 && c.deviation_high >= 0)
-      b.fail("the band contains 0: a known deviation must fail when the deviation vanishes "
-             "(use tolerance for an agreement)");
+      b.fail(
+          "the band contains 0: a known deviation must fail when the deviation vanishes "
+          "(use tolerance for an agreement)");
   }
   c.why = f["why"].str();
   if (c.why.size() < 8) f["why"].fail("justify the tolerance in a sentence");
@@ -481,10 +492,7 @@ ComparisonSpec parse_comparison(const Field& f, const std::string& case_file) {
   f.keys({"name", "title", "with", "claim", "expect", "close_band"});
   ComparisonSpec c;
   c.src = f.src();
-  c.name = f["name"].str();
-  for (char ch : c.name)
-    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
-      f["name"].fail("expected letters, digits, '_' or '-' (it names the output file)");
+  c.name = file_name(f["name"], "the output file");
   c.title = f.has("title") ? f["title"].str() : c.name;
   const std::string with = f["with"].str();
   const std::string dir = case_file.find('/') == std::string::npos
@@ -555,8 +563,8 @@ void cross_check(const Case& c, const Field& root) {
 
 bool check_passes(const CheckSpec& c, double value, double reference) {
   if (!c.expected_deviation) return relative_deviation(value, reference) <= c.tolerance;
-  const double d = std::abs(reference) < 1e-300 ? value - reference
-                                                : (value - reference) / std::abs(reference);
+  const double d =
+      std::abs(reference) < 1e-300 ? value - reference : (value - reference) / std::abs(reference);
   return d >= c.deviation_low && d <= c.deviation_high;
 }
 
@@ -625,10 +633,7 @@ VariantSpec parse_variant(const Field& f, const YAML::Node& doc, const std::stri
   f.keys({"name", "description", "joints", "loads", "sections", "checks"});
   VariantSpec v;
   v.src = f.src();
-  v.name = f["name"].str();
-  for (char ch : v.name)
-    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
-      f["name"].fail("expected letters, digits, '_' or '-'");
+  v.name = file_name(f["name"], "the variant's case");
   if (f.has("description")) v.description = f["description"].str();
   YAML::Node copy = YAML::Clone(doc);
   copy.remove("variants");
@@ -696,10 +701,7 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   root.keys({"name", "title", "description", "citation", "notes", "units", "materials", "sections",
              "base", "platform", "limbs", "poses", "loads", "mesh", "analytic", "paper", "checks",
              "compare", "variants"});
-  c.name = root["name"].str();
-  for (char ch : c.name)
-    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-'))
-      root["name"].fail("expected letters, digits, '_' or '-' (it names the output folder)");
+  c.name = file_name(root["name"], "the output folder");
   if (root.has("title")) c.title = root["title"].str();
   if (root.has("description")) c.description = root["description"].str();
   if (root.has("citation")) c.citation = root["citation"].str();

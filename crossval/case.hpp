@@ -207,7 +207,7 @@ struct Case;
 /// case so the report can say which printed value a reading reproduces and by how much.
 struct VariantSpec {
   std::string name;
-  std::string description;      ///< the reading the variant tries
+  std::string description;        ///< the reading the variant tries
   std::shared_ptr<const Case> c;  ///< the changed case (name "<case>-<variant>")
   SourceRef src;
 };
@@ -254,7 +254,7 @@ struct Case {
   std::vector<CheckSpec> checks;
   std::vector<ComparisonSpec> comparisons;
   std::vector<VariantSpec> variants;  ///< what-if variants (each without variants of its own)
-  std::vector<std::string> notes;  ///< interpretations stated by the case author
+  std::vector<std::string> notes;     ///< interpretations stated by the case author
 };
 
 /// Loads and validates a case file; converts to SI.

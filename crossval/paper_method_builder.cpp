@@ -19,10 +19,8 @@ PaperMethodResult zhang2018(const Case& c, const Placement& pl) {
   p.redundant = c.limbs.size() == 4;
   const LimbSpec& l0 = c.limbs.front();
   STIFFX_CHECK(l0.segments.size() == 1, InputError,
-               "paper method zhang2018: its legs are one uniform rod, limb '" << l0.name
-                                                                              << "' has "
-                                                                              << l0.segments.size()
-                                                                              << " segments");
+               "paper method zhang2018: its legs are one uniform rod, limb '"
+                   << l0.name << "' has " << l0.segments.size() << " segments");
   const SectionSpec& sec = c.sections.at(l0.segments[0].section);
   const MaterialSpec& mat = c.materials.at(l0.segments[0].material);
   p.E = mat.E;

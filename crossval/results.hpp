@@ -27,7 +27,7 @@ struct FeResult;
 /// What to run.
 struct RunOptions {
   std::array<bool, 4> models{true, true, true, true};  ///< per ModelKind: build it
-  MeshLevel mesh_level = MeshLevel::standard;    ///< discretisation of both FE models
+  MeshLevel mesh_level = MeshLevel::standard;          ///< discretisation of both FE models
   bool attribution = true;  ///< re-solve the beam model with each compliance source off
   /// Solve the solid model with distributing (RBE3) and rigid (RBE2) end faces on one mesh for
   /// the coupling row of the attribution. The mesh is the run's level coarsened by

@@ -39,7 +39,9 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
     vo.convergence_levels = 0;
     vo.keep_solid_model = false;
     vo.models[index_of(ModelKind::paper_method)] = false;  // the paper's equations know no variant
-    vo.progress = [&opt, &v](const std::string& s) { opt.report("variant '" + v.name + "': " + s); };
+    vo.progress = [&opt, &v](const std::string& s) {
+      opt.report("variant '" + v.name + "': " + s);
+    };
     run.variants.push_back({&v, std::make_shared<const CaseRun>(run_case(*v.c, vo))});
   }
   run.seconds = wall_seconds() - t0;

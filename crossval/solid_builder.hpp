@@ -32,7 +32,6 @@ struct SolidOptions {
   bool joint_springs = true;                    ///< finite joint stiffnesses (as BeamOptions)
 };
 
-
 /// Builds the solid model (see the file comment). Segments of equal section and length share one
 /// mesh (meshed once in the local frame, then placed).
 /// \throws InputError for a "general" section (no shape to mesh) or a gmsh failure.

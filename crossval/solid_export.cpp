@@ -79,7 +79,8 @@ void write_solid_msh(const SolidModel& sm, const std::vector<std::string>& limb_
   }
   os << "$EndNodes\n";
   os << "$Elements\n" << elems.size() << " " << m.solids.size() << " 1 " << m.solids.size() << "\n";
-  // stiffx keeps VTK order; gmsh's tet10 swaps the last two midside nodes (docs/architecture.md, "Measured facts").
+  // stiffx keeps VTK order; gmsh's tet10 swaps the last two midside nodes (docs/architecture.md,
+  // "Measured facts").
   constexpr std::array<int, 10> vtk_of_gmsh =
       tet10_reference::permutation(tet10_reference::Ordering::Vtk, tet10_reference::Ordering::Gmsh);
   for (const auto& [l, es] : elems) {

@@ -1,9 +1,9 @@
 #pragma once
 /// \file
 /// Generic assembly: any element provider → triplets → compressed sparse matrix. The loop knows
-/// no element type and never calls a solver (LehrFEM++ style, docs/architecture.md, "Conventions"). This full-matrix path
-/// is the reference (tests, reactions); solves assemble the reduced matrix directly through the
-/// same providers (fem/reduced_assembly.hpp).
+/// no element type and never calls a solver (LehrFEM++ style, docs/architecture.md, "Conventions").
+/// This full-matrix path is the reference (tests, reactions); solves assemble the reduced matrix
+/// directly through the same providers (fem/reduced_assembly.hpp).
 #include <Eigen/Sparse>
 #include <vector>
 

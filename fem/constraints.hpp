@@ -2,7 +2,8 @@
 /// \file
 /// Elimination of rigid components (supports, RBE2, RBE3, rigid connector components) by a
 /// master/slave transformation u_full = T q. No penalty, no Lagrange multipliers: the reduced
-/// stiffness Tᵀ K T stays symmetric positive definite for CHOLMOD (docs/architecture.md, "FE modelling").
+/// stiffness Tᵀ K T stays symmetric positive definite for CHOLMOD (docs/architecture.md, "FE
+/// modelling").
 ///
 /// Every constraint is a linear multi-point constraint "full dof s = Σ_j c_j · full dof j". A
 /// master may itself be a slave of another constraint; masters are resolved recursively when T
@@ -36,8 +37,8 @@ struct LinearConstraint {
   std::vector<MpcTerm> terms;
 };
 
-/// A suppressed idle mode (docs/architecture.md, "FE modelling"): the relative rotation about `axis` of connector
-/// `connector` is made rigid. Produced by the mechanism diagnosis.
+/// A suppressed idle mode (docs/architecture.md, "FE modelling"): the relative rotation about
+/// `axis` of connector `connector` is made rigid. Produced by the mechanism diagnosis.
 struct IdleModeSuppression {
   int connector = -1;        ///< index into Model::connectors
   int body = -1;             ///< body (diagnosis numbering) whose spin it suppresses

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The FE model: plain data, built once and then treated as const (Model/Data split, docs/architecture.md, "Conventions").
+/// The FE model: plain data, built once and then treated as const (Model/Data split,
+/// docs/architecture.md, "Conventions").
 ///
 /// Units are SI throughout: metres, newtons, pascals, kg/m³, radians.
 /// Node dofs are [ux uy uz θx θy θz] (6-DOF beam / reference nodes) or [ux uy uz] (3-DOF solid

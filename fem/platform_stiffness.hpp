@@ -1,9 +1,10 @@
 #pragma once
 /// \file
-/// 6×6 stiffness of a platform (reference) node of an FE model (docs/architecture.md, "FE modelling"): six unit wrenches at
-/// the node, solved in one call, give the compliance C (base frame, about the node); K = C⁻¹.
-/// The alternative path — six unit twists of the node with every other dof free (the Schur
-/// complement of the reduced K) — gives K directly. Both are computed and must agree.
+/// 6×6 stiffness of a platform (reference) node of an FE model (docs/architecture.md, "FE
+/// modelling"): six unit wrenches at the node, solved in one call, give the compliance C (base
+/// frame, about the node); K = C⁻¹. The alternative path — six unit twists of the node with every
+/// other dof free (the Schur complement of the reduced K) — gives K directly. Both are computed and
+/// must agree.
 #include <string>
 #include <vector>
 

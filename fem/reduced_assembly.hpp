@@ -7,11 +7,11 @@
 /// Teᵀ Ke Te, with Te its rows of T (clamped dofs drop out, RBE2 face dofs move onto the
 /// reference node).
 ///
-/// Two stages (docs/architecture.md, "FE modelling", factor once / solve many): the pattern (ReducedPattern) depends on the
-/// topology and the elimination only and is built once; the values are re-assembled per pose.
-/// Values are assembled in parallel over element colours: elements of one colour share no
-/// reduced dof, so threads write disjoint entries without locks, and the sum order is fixed
-/// (results are bitwise reproducible whatever the thread count).
+/// Two stages (docs/architecture.md, "FE modelling", factor once / solve many): the pattern
+/// (ReducedPattern) depends on the topology and the elimination only and is built once; the values
+/// are re-assembled per pose. Values are assembled in parallel over element colours: elements of
+/// one colour share no reduced dof, so threads write disjoint entries without locks, and the sum
+/// order is fixed (results are bitwise reproducible whatever the thread count).
 #include <cstdint>
 #include <vector>
 

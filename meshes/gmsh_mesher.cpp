@@ -85,8 +85,8 @@ SolidMesh mesh_and_extract(const std::vector<NamedFaces>& faces, const MeshOptio
   gmsh::option::setNumber("Mesh.MeshSizeMin", o.size_min);
   gmsh::option::setNumber("Mesh.Algorithm3D", o.algorithm_3d);
   gmsh::option::setNumber("General.NumThreads", o.n_threads);
-  // Curved midside nodes on the CAD surfaces (docs/architecture.md, "Measured facts": straight ones over-predict a coarse
-  // round rod's deflection by up to 16%).
+  // Curved midside nodes on the CAD surfaces (docs/architecture.md, "Measured facts": straight ones
+  // over-predict a coarse round rod's deflection by up to 16%).
   gmsh::option::setNumber("Mesh.SecondOrderLinear", 0);
   gmsh::option::setNumber("Mesh.SaveAll", 0);
   if (!o.local.empty()) {

@@ -26,8 +26,8 @@ void model_matrices(Document& d, const PoseRun& pose, int h) {
     d.table(matrix_table(mr.C));
     // Entry-wise deviations of this model's K and C from another model's.
     auto deviations = [&](const ModelResult& ref, const std::string& ref_name, const char* note) {
-      d.paragraph("Entry-wise deviation of the " + name + " K from the " + ref_name + " K" +
-                  note + ":");
+      d.paragraph("Entry-wise deviation of the " + name + " K from the " + ref_name + " K" + note +
+                  ":");
       d.table(deviation_table(mr.K, ref.K));
       d.paragraph("Entry-wise deviation of the " + name + " C from the " + ref_name + " C:");
       d.table(deviation_table(mr.C, ref.C));
@@ -183,8 +183,7 @@ Document case_report(const CaseRun& run) {
         "in the case file), solved by the same models at the first pose. The table says which "
         "printed value a reading reproduces and by how much.");
     std::vector<std::string> items;
-    for (const auto& v : run.variants)
-      items.push_back(v.spec->name + ": " + v.spec->description);
+    for (const auto& v : run.variants) items.push_back(v.spec->name + ": " + v.spec->description);
     d.list(items);
     if (!c.paper.empty()) d.table(variants_table(run));
     for (const auto& v : run.variants) {

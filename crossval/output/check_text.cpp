@@ -10,7 +10,9 @@ namespace {
 
 // A relative deviation or tolerance: a percentage, or a plain number below 1e-4 (1e-8 would
 // read "0.00%").
-std::string relative(double v) { return std::abs(v) >= 1e-4 ? pct(v) : fmt(v, 2); }
+std::string relative(double v) {
+  return std::abs(v) >= 1e-4 ? pct(v) : fmt(v, 2);
+}
 
 }  // namespace
 

@@ -82,9 +82,9 @@ Table paper_table(const Case& c, const PoseRun& pose, bool as_inv_c) {
     const double pm = val(ModelKind::paper_method);
     const double pa = pv.analytic ? *pv.analytic : NAN, pf = pv.fea ? *pv.fea : NAN;
     t.rows.push_back({pv.name, name, unit_of(q), fmt(pa), fmt(pf), fmt(pm), signed_pct(pm, pa),
-                      signed_pct(pm, pf), fmt(a), signed_pct(a, pa),
-                      fmt(b), signed_pct(b, pf), fmt(s), signed_pct(s, pf), signed_pct(s, pa),
-                      signed_pct(s, b), pv.where + (pv.note.empty() ? "" : " — " + pv.note)});
+                      signed_pct(pm, pf), fmt(a), signed_pct(a, pa), fmt(b), signed_pct(b, pf),
+                      fmt(s), signed_pct(s, pf), signed_pct(s, pa), signed_pct(s, b),
+                      pv.where + (pv.note.empty() ? "" : " — " + pv.note)});
   }
   return t;
 }
@@ -369,8 +369,8 @@ namespace stiffx::crossval {
 
 Table self_checks_table(const PoseRun& pose) {
   Table t;
-  t.head = {"model", "twist vs wrench path", "asymmetry", "max |KC − I|", "backward error",
-            "result"};
+  t.head = {"model",        "twist vs wrench path", "asymmetry",
+            "max |KC − I|", "backward error",       "result"};
   auto cell = [](double v, double bound) {
     return std::isnan(v) ? std::string("not computed") : fmt(v, 2) + " (≤ " + fmt(bound, 1) + ")";
   };
@@ -394,7 +394,7 @@ namespace stiffx::crossval {
 Table variants_table(const CaseRun& run) {
   const Case& c = *run.c;
   Table t;
-  t.head = {"quantity", "model", "unit", "stiffx", "paper analytic", "Δ vs paper analytic",
+  t.head = {"quantity",  "model",         "unit", "stiffx", "paper analytic", "Δ vs paper analytic",
             "paper FEA", "Δ vs paper FEA"};
   for (const auto& pv : c.paper) {
     const double pa = pv.analytic ? *pv.analytic : NAN, pf = pv.fea ? *pv.fea : NAN;

@@ -7,7 +7,8 @@
 
 namespace stiffx::crossval {
 
-/// A table as plain strings. The first column is a row header; a cell starting with "FAIL" is marked.
+/// A table as plain strings. The first column is a row header; a cell starting with "FAIL" is
+/// marked.
 struct Table {
   std::vector<std::string> head;               ///< column titles
   std::vector<std::vector<std::string>> rows;  ///< cells, one vector per row

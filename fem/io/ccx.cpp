@@ -67,7 +67,8 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
                                                                      << " beam elements");
   STIFFX_CHECK(!model.solids.empty(), InputError, "CalculiX export: the model has no solids");
   validate_model(model);
-  // ccx solves unsupported models without a word (docs/architecture.md, "Measured facts"): check first.
+  // ccx solves unsupported models without a word (docs/architecture.md, "Measured facts"): check
+  // first.
   const MechanismReport mech = diagnose_mechanisms(model);
   const DofMap dofs = build_dof_map(model);
 

@@ -14,7 +14,8 @@
 //    uncertainty estimates: kPin = ±1 % relative unless a test says otherwise. Round-off (≈1e-13
 //    relative even after the 98 % cancellation of the x residual) cannot reach 1 %; any change of
 //    the model or of the reconstruction that matters to a claim does.
-//  - A reading of docs/known-deviations.md that restores a claim when one reconstructed choice is changed is
+//  - A reading of docs/known-deviations.md that restores a claim when one reconstructed choice is
+//  changed is
 //    asserted as a reproduced agreement of that reading, with the value measured here.
 #include <gtest/gtest.h>
 

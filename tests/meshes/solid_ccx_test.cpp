@@ -121,7 +121,8 @@ TEST(SolidCcx, TwoLinkStructureJoinedThroughCoupledReferenceNodesMatchesCalculix
 }
 
 TEST(SolidCcx, UnsupportedModelIsRejectedBeforeCcxRuns) {
-  // ccx would solve it silently (docs/architecture.md, "Measured facts"); the exporter's mechanism check refuses.
+  // ccx would solve it silently (docs/architecture.md, "Measured facts"); the exporter's mechanism
+  // check refuses.
   meshes::MeshOptions o;
   o.size = 0.02;
   fem::Model model;
