@@ -72,7 +72,7 @@ loads:
   wrench: [-20, -30, -60, -0.3, -0.31, 0]
 mesh:
   beam_elements_per_segment: 8
-analytic: {model: generic}
+analytic: {model: generic, paper_method: song2020}
 paper:
   - {name: X_o, quantity: "pose[1]", unit: m, analytic: 0, fea: -0.049, where: "Table 1, position of o (FE: node 19319)"}
   - {name: Y_o, quantity: "pose[2]", unit: m, analytic: 0.3192, fea: 0.317, where: "Table 1, position of o"}
@@ -215,6 +215,42 @@ checks:
     reference: {paper: dZ_o.fea}
     expect_deviation: [1.16, 1.1806]
     why: "KNOWN DEVIATION, measured +117.00% (quick) and +117.06% (default) against the paper's FE column: the paper's own eqs 8-21 do not reproduce its Table 1 (the printed eq 21 is indefinite, its smallest eigenvalues lie below the print resolution, and half a printed digit of K66 moves dX_o from -3.8 to +1.9 mm); stiffx's three models agree with each other within 0.5%. Band +-1 point around both levels"
+  - name: paper_method_K33_vs_eq21
+    model: paper_method
+    quantity: "K[3,3]"
+    reference: {paper: K33_eq21.analytic}
+    tolerance: 1.0e-3
+    why: "stiffx's implementation of the paper's eqs 8-21 with the case's inputs (EI = 26515 from d = 40 mm where the paper prints 26502, 5e-4) against the printed eq 21 (4 digits); measured +4.4e-4"
+  - name: paper_method_K22_vs_eq21
+    model: paper_method
+    quantity: "K[2,2]"
+    reference: {paper: K22_eq21.analytic}
+    tolerance: 1.5e-3
+    why: "as K33; measured +7.3e-4"
+  - name: paper_method_K66_vs_eq21
+    model: paper_method
+    quantity: "K[6,6]"
+    reference: {paper: K66_eq21.analytic}
+    expect_deviation: [0.031, 0.037]
+    why: "KNOWN DEVIATION, measured +3.39%: the paper's own equations give K66 = 8.69e5 against the printed 0.0084e8 (2 significant digits, half a digit 0.6%); the exact model gives the same +3.38%. Band +-0.3 points"
+  - name: paper_method_dX_o_vs_table1_theoretical
+    model: paper_method
+    quantity: "d[1]"
+    reference: {paper: dX_o.analytic}
+    expect_deviation: [-0.649, -0.629]
+    why: "KNOWN DEVIATION, measured -63.9%: the paper's own eqs 8-21 as stiffx implements them, inverted under the Section 5 wrench, give dX_o = -1.40 mm against Table 1's -0.855 mm (the exact model: -1.29 mm). The paper's equations do not reproduce its own Table 1; the printed eq 21 is indefinite (docs/known-deviations.md). Band +-1 point"
+  - name: paper_method_dY_o_vs_table1_theoretical
+    model: paper_method
+    quantity: "d[2]"
+    reference: {paper: dY_o.analytic}
+    expect_deviation: [0.049, 0.059]
+    why: "KNOWN DEVIATION, measured +5.4%: as dX_o, the paper's equations against its Table 1 (the exact model: +4.7%). Band +-0.5 points"
+  - name: paper_method_dZ_o_vs_table1_theoretical
+    model: paper_method
+    quantity: "d[3]"
+    reference: {paper: dZ_o.analytic}
+    expect_deviation: [0.053, 0.063]
+    why: "KNOWN DEVIATION, measured +5.9%: as dX_o (the exact model: +5.0%). Band +-0.5 points"
   - name: beam_equals_analytic_deflection_norm
     model: beam
     quantity: "|dt|"

@@ -788,8 +788,11 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
       const std::string pm = a["paper_method"].str();
       if (pm == "zhang2018")
         c.analytic.paper_method = PaperMethod::zhang2018;
+      else if (pm == "song2020")
+        c.analytic.paper_method = PaperMethod::song2020;
       else if (pm != "none")
-        a["paper_method"].fail("unknown paper method '" + pm + "' (expected zhang2018 or none)");
+        a["paper_method"].fail("unknown paper method '" + pm +
+                               "' (expected zhang2018, song2020 or none)");
     }
     c.analytic.model = a["model"].str();
     if (c.analytic.model != "generic")

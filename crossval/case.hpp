@@ -216,6 +216,7 @@ struct VariantSpec {
 enum class PaperMethod {
   none,
   zhang2018,  ///< Zhang & Fang 2018 eqs 18–25 (analytic/zhang2018.hpp), the 2RPU-2SPR/2RPU-SPR
+  song2020,   ///< Song et al. 2020 eqs 8–21 (analytic/song2020.hpp), the 2SPS+RRPR
 };
 
 /// The analytic model to compare with.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "analytic/song2020.hpp"
 #include "analytic/zhang2018.hpp"
 #include "core/errors.hpp"
 
@@ -42,12 +43,60 @@ PaperMethodResult zhang2018(const Case& c, const Placement& pl) {
   return r;
 }
 
+// Song et al. 2020 eqs 8–21 with §5's quantities taken from the case: the triangle sides L and l
+// from the base and platform points, E, ν, A, I and J of the legs from their material and
+// section, and the pose from the placed leg lengths by the paper's own forward kinematics (its
+// motor angle α is the angle of the R₂ axis, the link-side axis of r2's base U, about Z). The
+// paper's pose must be stiffx's: the platform centres must coincide, or the case is not the
+// paper's mechanism.
+PaperMethodResult song2020(const Case& c, const Placement& pl) {
+  STIFFX_CHECK(c.limbs.size() == 3 && pl.limbs.size() == 3, InputError,
+               "paper method song2020: the 2SPS+RRPR has 3 limbs (r1, r2, r3), the case has "
+                   << c.limbs.size());
+  analytic::Song2020Params p;
+  const auto& B = c.base_points;
+  const auto& b = c.platform_points;
+  const LimbSpec &l1 = c.limbs[0], &l3 = c.limbs[2];
+  p.L = (B.at(l1.base_point) - B.at(l3.base_point)).norm();
+  p.l = (b.at(l1.platform_point) - b.at(l3.platform_point)).norm();
+  const SegmentSpec& seg = l1.segments.front();
+  const SectionSpec& sec = c.sections.at(seg.section);
+  const MaterialSpec& mat = c.materials.at(seg.material);
+  p.E = mat.E;
+  p.nu = mat.nu;
+  p.A1 = p.A2 = sec.A;
+  p.I1 = p.I2 = sec.Iz;
+  p.J1 = p.J2 = sec.J;
+  const PlacedLimb& r2 = pl.limbs[1];
+  STIFFX_CHECK(
+      !r2.joints.empty() && r2.joints.front().spec->type == JointType::U, InputError,
+      "paper method song2020: limb '" << r2.spec->name << "' must start with the base U (R1 R2)");
+  const Vec3 R2 = r2.joints.front().frame.col(0);
+  const double alpha = std::atan2(R2.y(), R2.x());
+  const analytic::Song2020ForwardResult fw =
+      analytic::solve_song2020_forward(p, pl.limbs[0].length, r2.length, pl.limbs[2].length, alpha);
+  const double miss = (fw.geometry.o - pl.reference_point).norm();
+  STIFFX_CHECK(miss < 1e-9 * std::max(1.0, pl.reference_point.norm()), InputError,
+               "paper method song2020: the paper's forward kinematics puts o at "
+                   << fw.geometry.o.transpose() << " m, stiffx's pose solve at "
+                   << pl.reference_point.transpose()
+                   << " m: the case is not the paper's mechanism at this pose");
+  PaperMethodResult r;
+  r.K = analytic::compute_song2020_stiffness(p, fw.geometry);
+  r.description =
+      "Song et al. 2020 eqs 8-21 (K = J^T K_r J with the paper's chain stiffnesses k_a, k_1, "
+      "k_2, k_c2), its section 5 inputs from the case, the pose by its forward kinematics";
+  return r;
+}
+
 }  // namespace
 
 PaperMethodResult build_paper_method(const Case& c, const Placement& pl) {
   switch (c.analytic.paper_method) {
     case PaperMethod::zhang2018:
       return zhang2018(c, pl);
+    case PaperMethod::song2020:
+      return song2020(c, pl);
     case PaperMethod::none:
       break;
   }
