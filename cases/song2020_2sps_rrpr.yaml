@@ -88,6 +88,11 @@ paper:
   - {name: K44_eq21, quantity: "K[4,4]", unit: 1e8, analytic: 0.2721, where: "eq 21 (read as x1e8 SI)"}
   - {name: K55_eq21, quantity: "K[5,5]", unit: 1e8, analytic: 0.2338, where: "eq 21 (read as x1e8 SI)"}
   - {name: K66_eq21, quantity: "K[6,6]", unit: 1e8, analytic: 0.0084, where: "eq 21 (read as x1e8 SI)"}
+variants:
+  - name: torque_read_as_minus_0p3_0p3_1
+    description: "The garbled Section 5 torque read as T = -[0.3 0.3 1] N*m, printed the way F = -[20 30 60] N is (the case reads T = (-0.3, -0.31, 0): the two printed components as T_x, T_y with T_z lost)."
+    loads:
+      wrench: [-20, -30, -60, -0.3, -0.3, -1]
 checks:
   - name: pose_Y_o_vs_table1_theoretical
     model: analytic

@@ -663,6 +663,7 @@ VariantSpec parse_variant(const Field& f, const YAML::Node& doc, const std::stri
     }
   }
   if (f.has("loads")) copy["loads"] = f["loads"].node();
+  v.changes_mechanism = f.has("joints") || f.has("sections");
   if (f.has("checks")) copy["checks"] = f["checks"].node();
   v.c = std::make_shared<const Case>(parse_case(copy, file));
   return v;
@@ -693,6 +694,100 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
 
 namespace {
 
+// platform: points, reference point, type, optional beam-spider flexibility (sections and
+// materials must be parsed already).
+void parse_platform(const Field& plat, const Units& u, Case& c) {
+  plat.keys({"points", "reference_point", "type", "flexibility"});
+  for (const auto& k : plat["points"].map_keys())
+    c.platform_points[k] = plat["points"][k].vec3() * u.length;
+  if (plat.has("reference_point")) c.reference_point = plat["reference_point"].vec3() * u.length;
+  if (plat.has("type")) {
+    const std::string t = plat["type"].str();
+    if (t != "rigid") plat["type"].fail("only 'rigid' platforms are supported by this version");
+  }
+  if (plat.has("flexibility")) {
+    const Field fl = plat["flexibility"];
+    fl.keys({"model", "section", "material"});
+    if (fl["model"].str() != "beam_spider")
+      fl["model"].fail("unknown platform flexibility model '" + fl["model"].str() +
+                       "' (expected beam_spider)");
+    c.platform_spider_section = fl["section"].str();
+    if (!c.sections.count(c.platform_spider_section))
+      fl["section"].fail("no section named '" + c.platform_spider_section + "'");
+    c.platform_spider_material = fl["material"].str();
+    if (!c.materials.count(c.platform_spider_material))
+      fl["material"].fail("no material named '" + c.platform_spider_material + "'");
+  }
+}
+
+LoadSpec parse_loads(const Field& l, const Units& u) {
+  LoadSpec load;
+  l.keys({"wrench", "gravity", "platform_mass", "platform_com"});
+  load.given = true;
+  if (l.has("wrench")) {
+    load.wrench = l["wrench"].vec6();
+    load.wrench.head<3>() *= u.force;
+    load.wrench.tail<3>() *= u.force * u.length;
+  }
+  if (l.has("gravity")) load.gravity = l["gravity"].vec3();  // always m/s²
+  if (l.has("platform_mass")) load.platform_mass = l["platform_mass"].positive() * u.mass;
+  if (l.has("platform_com")) load.platform_com = l["platform_com"].vec3() * u.length;
+  return load;
+}
+
+MeshSpec parse_mesh(const Field& m) {
+  MeshSpec mesh;
+  m.keys({"beam_elements_per_segment", "solid_size"});
+  if (m.has("beam_elements_per_segment")) {
+    mesh.beam_elements_per_segment = m["beam_elements_per_segment"].integer();
+    if (mesh.beam_elements_per_segment < 1) m["beam_elements_per_segment"].fail("expected >= 1");
+  }
+  if (m.has("solid_size")) {
+    const Field s = m["solid_size"];
+    s.keys({"quick", "default", "fine"});
+    for (const auto& k : s.map_keys()) mesh.solid_size[*parse_mesh_level(k)] = s[k].positive();
+  }
+  return mesh;
+}
+
+AnalyticSpec parse_analytic(const Field& a) {
+  AnalyticSpec an;
+  a.keys({"model", "params", "paper_method"});
+  if (a.has("paper_method")) {
+    const std::string pm = a["paper_method"].str();
+    if (pm == "zhang2018")
+      an.paper_method = PaperMethod::zhang2018;
+    else if (pm == "song2020")
+      an.paper_method = PaperMethod::song2020;
+    else if (pm != "none")
+      a["paper_method"].fail("unknown paper method '" + pm +
+                             "' (expected zhang2018, song2020 or none)");
+  }
+  an.model = a["model"].str();
+  if (an.model != "generic")
+    a["model"].fail("unknown analytic model '" + an.model + "' (expected generic)");
+  if (a.has("params")) {
+    a["params"].keys({"shear"});
+    for (const auto& k : a["params"].map_keys()) an.params[k] = a["params"][k].num();
+  }
+  an.shear = an.params.count("shear") && an.params.at("shear") != 0;
+  return an;
+}
+
+PaperValue parse_paper_value(const Field& v) {
+  v.keys({"name", "quantity", "unit", "analytic", "fea", "where", "note"});
+  PaperValue pv;
+  pv.name = v["name"].str();
+  pv.quantity = v["quantity"].str();
+  pv.q = quantity(v["quantity"]);
+  const double f = v.has("unit") ? paper_unit(v["unit"]) : 1.0;
+  if (v.has("analytic")) pv.analytic = v["analytic"].num() * f;
+  if (v.has("fea")) pv.fea = v["fea"].num() * f;
+  pv.where = v["where"].str();
+  if (v.has("note")) pv.note = v["note"].str();
+  return pv;
+}
+
 Case parse_case(const YAML::Node& doc, const std::string& file) {
   Case c;
   c.file = file;
@@ -720,28 +815,7 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   base.keys({"points"});
   for (const auto& k : base["points"].map_keys())
     c.base_points[k] = base["points"][k].vec3() * u.length;
-  const Field plat = root["platform"];
-  plat.keys({"points", "reference_point", "type", "flexibility"});
-  for (const auto& k : plat["points"].map_keys())
-    c.platform_points[k] = plat["points"][k].vec3() * u.length;
-  if (plat.has("reference_point")) c.reference_point = plat["reference_point"].vec3() * u.length;
-  if (plat.has("type")) {
-    const std::string t = plat["type"].str();
-    if (t != "rigid") plat["type"].fail("only 'rigid' platforms are supported by this version");
-  }
-  if (plat.has("flexibility")) {
-    const Field fl = plat["flexibility"];
-    fl.keys({"model", "section", "material"});
-    if (fl["model"].str() != "beam_spider")
-      fl["model"].fail("unknown platform flexibility model '" + fl["model"].str() +
-                       "' (expected beam_spider)");
-    c.platform_spider_section = fl["section"].str();
-    if (!c.sections.count(c.platform_spider_section))
-      fl["section"].fail("no section named '" + c.platform_spider_section + "'");
-    c.platform_spider_material = fl["material"].str();
-    if (!c.materials.count(c.platform_spider_material))
-      fl["material"].fail("no material named '" + c.platform_spider_material + "'");
-  }
+  parse_platform(root["platform"], u, c);
 
   const Field limbs = root["limbs"];
   for (std::size_t i = 0; i < limbs.size(); ++i) c.limbs.push_back(parse_limb(limbs.at(i), u));
@@ -754,71 +828,12 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   }
   if (c.poses.empty()) poses.fail("a case needs at least one pose");
 
-  if (root.has("loads")) {
-    const Field l = root["loads"];
-    l.keys({"wrench", "gravity", "platform_mass", "platform_com"});
-    c.load.given = true;
-    if (l.has("wrench")) {
-      c.load.wrench = l["wrench"].vec6();
-      c.load.wrench.head<3>() *= u.force;
-      c.load.wrench.tail<3>() *= u.force * u.length;
-    }
-    if (l.has("gravity")) c.load.gravity = l["gravity"].vec3();  // always m/s²
-    if (l.has("platform_mass")) c.load.platform_mass = l["platform_mass"].positive() * u.mass;
-    if (l.has("platform_com")) c.load.platform_com = l["platform_com"].vec3() * u.length;
-  }
-  if (root.has("mesh")) {
-    const Field m = root["mesh"];
-    m.keys({"beam_elements_per_segment", "solid_size"});
-    if (m.has("beam_elements_per_segment")) {
-      c.mesh.beam_elements_per_segment = m["beam_elements_per_segment"].integer();
-      if (c.mesh.beam_elements_per_segment < 1)
-        m["beam_elements_per_segment"].fail("expected >= 1");
-    }
-    if (m.has("solid_size")) {
-      const Field s = m["solid_size"];
-      s.keys({"quick", "default", "fine"});
-      for (const auto& k : s.map_keys()) c.mesh.solid_size[*parse_mesh_level(k)] = s[k].positive();
-    }
-  }
-  if (root.has("analytic")) {
-    const Field a = root["analytic"];
-    a.keys({"model", "params", "paper_method"});
-    if (a.has("paper_method")) {
-      const std::string pm = a["paper_method"].str();
-      if (pm == "zhang2018")
-        c.analytic.paper_method = PaperMethod::zhang2018;
-      else if (pm == "song2020")
-        c.analytic.paper_method = PaperMethod::song2020;
-      else if (pm != "none")
-        a["paper_method"].fail("unknown paper method '" + pm +
-                               "' (expected zhang2018, song2020 or none)");
-    }
-    c.analytic.model = a["model"].str();
-    if (c.analytic.model != "generic")
-      a["model"].fail("unknown analytic model '" + c.analytic.model + "' (expected generic)");
-    if (a.has("params")) {
-      a["params"].keys({"shear"});
-      for (const auto& k : a["params"].map_keys()) c.analytic.params[k] = a["params"][k].num();
-    }
-    c.analytic.shear = c.analytic.params.count("shear") && c.analytic.params.at("shear") != 0;
-  }
+  if (root.has("loads")) c.load = parse_loads(root["loads"], u);
+  if (root.has("mesh")) c.mesh = parse_mesh(root["mesh"]);
+  if (root.has("analytic")) c.analytic = parse_analytic(root["analytic"]);
   if (root.has("paper")) {
     const Field p = root["paper"];
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const Field v = p.at(i);
-      v.keys({"name", "quantity", "unit", "analytic", "fea", "where", "note"});
-      PaperValue pv;
-      pv.name = v["name"].str();
-      pv.quantity = v["quantity"].str();
-      pv.q = quantity(v["quantity"]);
-      const double f = v.has("unit") ? paper_unit(v["unit"]) : 1.0;
-      if (v.has("analytic")) pv.analytic = v["analytic"].num() * f;
-      if (v.has("fea")) pv.fea = v["fea"].num() * f;
-      pv.where = v["where"].str();
-      if (v.has("note")) pv.note = v["note"].str();
-      c.paper.push_back(pv);
-    }
+    for (std::size_t i = 0; i < p.size(); ++i) c.paper.push_back(parse_paper_value(p.at(i)));
   }
   if (root.has("checks")) {
     const Field ch = root["checks"];

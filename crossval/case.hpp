@@ -209,6 +209,9 @@ struct VariantSpec {
   std::string name;
   std::string description;        ///< the reading the variant tries
   std::shared_ptr<const Case> c;  ///< the changed case (name "<case>-<variant>")
+  /// The variant changes joints or sections (not only loads): a paper's own equations, written
+  /// for the paper's mechanism, do not apply to it.
+  bool changes_mechanism = false;
   SourceRef src;
 };
 

@@ -38,7 +38,8 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
     vo.coupling_attribution = false;
     vo.convergence_levels = 0;
     vo.keep_solid_model = false;
-    vo.models[index_of(ModelKind::paper_method)] = false;  // the paper's equations know no variant
+    // A paper's own equations are written for its mechanism: they apply to a load variant only.
+    if (v.changes_mechanism) vo.models[index_of(ModelKind::paper_method)] = false;
     vo.progress = [&opt, &v](const std::string& s) {
       opt.report("variant '" + v.name + "': " + s);
     };
