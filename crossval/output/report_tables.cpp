@@ -370,7 +370,7 @@ namespace stiffx::crossval {
 Table self_checks_table(const PoseRun& pose) {
   Table t;
   t.head = {"model",        "twist vs wrench path", "asymmetry",
-            "max |KC − I|", "backward error",       "result"};
+            "max ‖KC − I‖", "backward error",       "result"};
   auto cell = [](double v, double bound) {
     return std::isnan(v) ? std::string("not computed") : fmt(v, 2) + " (≤ " + fmt(bound, 1) + ")";
   };

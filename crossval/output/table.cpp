@@ -6,16 +6,30 @@
 
 namespace stiffx::crossval {
 
+namespace {
+
+// A cell's text in a Markdown table: a literal '|' (as in the quantity |dt|) is escaped.
+std::string md_cell(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '|') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+}  // namespace
+
 std::string Table::md() const {
   std::ostringstream os;
   os << "|";
-  for (const auto& h : head) os << ' ' << h << " |";
+  for (const auto& h : head) os << ' ' << md_cell(h) << " |";
   os << "\n|";
   for (std::size_t i = 0; i < head.size(); ++i) os << (i == 0 ? "---|" : "---:|");
   os << "\n";
   for (const auto& r : rows) {
     os << "|";
-    for (const auto& c : r) os << ' ' << c << " |";
+    for (const auto& c : r) os << ' ' << md_cell(c) << " |";
     os << "\n";
   }
   return os.str();

@@ -113,8 +113,9 @@ TEST(Writers, ResultsJsonKeepsTheFirstPoseAtTopLevelAndCarriesEveryPose) {
 TEST(Writers, TableRendersMarkdownAndEscapedHtmlWithFailuresMarked) {
   Table t;
   t.head = {"check", "value"};
-  t.rows = {{"a<b & c>", "FAIL"}, {"ok", "1"}};
-  EXPECT_EQ(t.md(), "| check | value |\n|---|---:|\n| a<b & c> | FAIL |\n| ok | 1 |\n");
+  t.rows = {{"a<b & c>", "FAIL"}, {"|dt|", "1"}};
+  // A literal '|' in a cell (the quantity |dt|) is escaped, so the row keeps its two columns.
+  EXPECT_EQ(t.md(), "| check | value |\n|---|---:|\n| a<b & c> | FAIL |\n| \\|dt\\| | 1 |\n");
   const std::string h = t.html();
   EXPECT_NE(h.find("<th>a&lt;b &amp; c&gt;</th>"), std::string::npos) << h;
   EXPECT_NE(h.find("<td class=\"fail\">FAIL</td>"), std::string::npos) << h;
