@@ -88,11 +88,49 @@ paper:
   - {name: K44_eq21, quantity: "K[4,4]", unit: 1e8, analytic: 0.2721, where: "eq 21 (read as x1e8 SI)"}
   - {name: K55_eq21, quantity: "K[5,5]", unit: 1e8, analytic: 0.2338, where: "eq 21 (read as x1e8 SI)"}
   - {name: K66_eq21, quantity: "K[6,6]", unit: 1e8, analytic: 0.0084, where: "eq 21 (read as x1e8 SI)"}
+paper_matrix:
+  name: eq21
+  where: "eq 21"
+  note: "printed without units; read as x1e8 SI (N/m, N/rad, N*m/rad), about o, base frame, at the Table 1 pose; every entry printed to 4 decimals, so one unit of the last digit is 1e-4 x 1e8 = 1e4 SI"
+  scale: 1.0e8
+  resolution: 1.0e-4
+  K:
+    - [0.0923, 0.0130, 0.0266, 0.0038, 0.1466, -0.0279]
+    - [0.0130, 0.2417, 0.7799, -0.1465, 0.0052, -0.0042]
+    - [0.0266, 0.7799, 4.2941, 0.0905, -0.0097, -0.0090]
+    - [0.0038, -0.1465, 0.0905, 0.2721, 0.0150, -0.0010]
+    - [0.1466, 0.0052, -0.0097, 0.0150, 0.2338, -0.0446]
+    - [-0.0279, -0.0042, -0.0090, -0.0010, -0.0446, 0.0084]
 variants:
   - name: torque_read_as_minus_0p3_0p3_1
     description: "The garbled Section 5 torque read as T = -[0.3 0.3 1] N*m, printed the way F = -[20 30 60] N is (the case reads T = (-0.3, -0.31, 0): the two printed components as T_x, T_y with T_z lost)."
     loads:
       wrench: [-20, -30, -60, -0.3, -0.3, -1]
+    checks:
+      - name: printed_eq21_do_vs_table1_theoretical
+        model: paper_matrix
+        quantity: "|dt|"
+        reference: {paper: do.analytic}
+        tolerance: 5.0e-3
+        why: "READING, measured +0.24%: the printed eq 21 inverted under this torque reading against Table 1's theoretical column. eq 21's own print rounding (+-0.5e4 SI per entry) spreads dX_o over -2.17 ... -0.47 mm (5-95% of 4000 draws; report, 'printed stiffness matrix'), so no agreement closer than the measured one can be asked of it; 0.5% bounds it. Under the case's reading (T_z = 0) the same inversion is 5.7% off"
+      - name: printed_eq21_dX_o_vs_table1_theoretical
+        model: paper_matrix
+        quantity: "d[1]"
+        reference: {paper: dX_o.analytic}
+        tolerance: 1.0e-2
+        why: "READING, measured -0.50%: the printed eq 21 inverted under this torque reading against Table 1's theoretical column. eq 21's own print rounding (+-0.5e4 SI per entry) spreads dX_o over -2.17 ... -0.47 mm (5-95% of 4000 draws; report, 'printed stiffness matrix'), so no agreement closer than the measured one can be asked of it; 1% bounds it. stiffx's own models under the same load give -53.6% (exact) and -67.4% (paper's method): the printed matrix, not the mechanics, reproduces Table 1"
+      - name: printed_eq21_dY_o_vs_table1_theoretical
+        model: paper_matrix
+        quantity: "d[2]"
+        reference: {paper: dY_o.analytic}
+        tolerance: 4.0e-2
+        why: "READING, measured +3.09%: the printed eq 21 inverted under this torque reading against Table 1's theoretical column. eq 21's own print rounding (+-0.5e4 SI per entry) spreads dX_o over -2.17 ... -0.47 mm (5-95% of 4000 draws; report, 'printed stiffness matrix'), so no agreement closer than the measured one can be asked of it; 4% bounds it"
+      - name: printed_eq21_dZ_o_vs_table1_theoretical
+        model: paper_matrix
+        quantity: "d[3]"
+        reference: {paper: dZ_o.analytic}
+        tolerance: 4.0e-2
+        why: "READING, measured -2.78%: the printed eq 21 inverted under this torque reading against Table 1's theoretical column. eq 21's own print rounding (+-0.5e4 SI per entry) spreads dX_o over -2.17 ... -0.47 mm (5-95% of 4000 draws; report, 'printed stiffness matrix'), so no agreement closer than the measured one can be asked of it; 4% bounds it"
 checks:
   - name: pose_Y_o_vs_table1_theoretical
     model: analytic
@@ -256,6 +294,30 @@ checks:
     reference: {paper: dZ_o.analytic}
     expect_deviation: [0.053, 0.063]
     why: "KNOWN DEVIATION, measured +5.9%: as dX_o (the exact model: +5.0%). Band +-0.5 points"
+  - name: printed_eq21_do_vs_table1_theoretical
+    model: paper_matrix
+    quantity: "|dt|"
+    reference: {paper: do.analytic}
+    expect_deviation: [-0.062, -0.052]
+    why: "KNOWN DEVIATION, measured -5.68%: the printed eq 21 inverted under the case's torque reading T = (-0.3, -0.31, 0) N*m: a computation on printed numbers only, so the band (+-0.5 points) pins it; it moves only if the transcription of eq 21 or the load reading changes. Under T = -[0.3 0.3 1] (variant torque_read_as_minus_0p3_0p3_1) the same inversion reproduces Table 1 within 0.5% (dX_o)"
+  - name: printed_eq21_dX_o_vs_table1_theoretical
+    model: paper_matrix
+    quantity: "d[1]"
+    reference: {paper: dX_o.analytic}
+    expect_deviation: [0.054, 0.064]
+    why: "KNOWN DEVIATION, measured +5.91%: the printed eq 21 inverted under the case's torque reading T = (-0.3, -0.31, 0) N*m: a computation on printed numbers only, so the band (+-0.5 points) pins it; it moves only if the transcription of eq 21 or the load reading changes. Under T = -[0.3 0.3 1] (variant torque_read_as_minus_0p3_0p3_1) the same inversion reproduces Table 1 within 0.5% (dX_o)"
+  - name: printed_eq21_dY_o_vs_table1_theoretical
+    model: paper_matrix
+    quantity: "d[2]"
+    reference: {paper: dY_o.analytic}
+    expect_deviation: [0.032, 0.042]
+    why: "KNOWN DEVIATION, measured +3.68%: the printed eq 21 inverted under the case's torque reading T = (-0.3, -0.31, 0) N*m: a computation on printed numbers only, so the band (+-0.5 points) pins it; it moves only if the transcription of eq 21 or the load reading changes. Under T = -[0.3 0.3 1] (variant torque_read_as_minus_0p3_0p3_1) the same inversion reproduces Table 1 within 0.5% (dX_o)"
+  - name: printed_eq21_dZ_o_vs_table1_theoretical
+    model: paper_matrix
+    quantity: "d[3]"
+    reference: {paper: dZ_o.analytic}
+    expect_deviation: [-0.046, -0.036]
+    why: "KNOWN DEVIATION, measured -4.12%: the printed eq 21 inverted under the case's torque reading T = (-0.3, -0.31, 0) N*m: a computation on printed numbers only, so the band (+-0.5 points) pins it; it moves only if the transcription of eq 21 or the load reading changes. Under T = -[0.3 0.3 1] (variant torque_read_as_minus_0p3_0p3_1) the same inversion reproduces Table 1 within 0.5% (dX_o)"
   - name: beam_equals_analytic_deflection_norm
     model: beam
     quantity: "|dt|"

@@ -409,7 +409,8 @@ PoseSpec parse_pose(const Field& f, const Units& u) {
 ModelKind model_kind(const Field& f) {
   const auto m = parse_model_kind(f.str());
   if (!m)
-    f.fail("unknown model '" + f.str() + "' (expected analytic, beam, solid or paper_method)");
+    f.fail("unknown model '" + f.str() +
+           "' (expected analytic, beam, solid, paper_method or paper_matrix)");
   return *m;
 }
 
@@ -788,14 +789,44 @@ PaperValue parse_paper_value(const Field& v) {
   return pv;
 }
 
+PaperMatrixSpec parse_paper_matrix(const Field& f, const Case& c) {
+  f.keys({"name", "where", "note", "scale", "resolution", "pose", "samples", "K"});
+  PaperMatrixSpec m;
+  m.src = f.src();
+  m.name = file_name(f["name"], "the printed matrix");
+  m.where = f["where"].str();
+  if (f.has("note")) m.note = f["note"].str();
+  const double scale = f.has("scale") ? f["scale"].positive() : 1.0;
+  m.resolution = f["resolution"].positive() * scale;
+  const Field rows = f["K"];
+  if (rows.size() != 6) rows.fail("expected 6 rows of 6 numbers (the printed matrix)");
+  for (int i = 0; i < 6; ++i)
+    m.K.row(i) = rows.at(static_cast<std::size_t>(i)).vec6().transpose() * scale;
+  if (f.has("pose")) {
+    const std::string p = f["pose"].str();
+    m.pose = -1;
+    for (std::size_t i = 0; i < c.poses.size(); ++i)
+      if (c.poses[i].name == p) m.pose = static_cast<int>(i);
+    if (m.pose < 0) f["pose"].fail("no pose named '" + p + "'");
+  }
+  if (f.has("samples")) {
+    // 10⁶ draws of a 6×6 solve take about a second; more buys no precision the print has.
+    m.samples = f["samples"].integer();
+    if (m.samples < 100 || m.samples > 1000000)
+      f["samples"].fail("expected an integer in [100, 1000000], found " +
+                        std::to_string(m.samples));
+  }
+  return m;
+}
+
 Case parse_case(const YAML::Node& doc, const std::string& file) {
   Case c;
   c.file = file;
   const Field root(doc, "", &c.file);
   if (!doc.IsMap()) root.fail("a case file is a YAML mapping");
-  root.keys({"name", "title", "description", "citation", "notes", "units", "materials", "sections",
-             "base", "platform", "limbs", "poses", "loads", "mesh", "analytic", "paper", "checks",
-             "compare", "variants"});
+  root.keys({"name",     "title", "description", "citation", "notes",    "units",       "materials",
+             "sections", "base",  "platform",    "limbs",    "poses",    "loads",       "mesh",
+             "analytic", "paper", "checks",      "compare",  "variants", "paper_matrix"});
   c.name = file_name(root["name"], "the output folder");
   if (root.has("title")) c.title = root["title"].str();
   if (root.has("description")) c.description = root["description"].str();
@@ -835,6 +866,7 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
     const Field p = root["paper"];
     for (std::size_t i = 0; i < p.size(); ++i) c.paper.push_back(parse_paper_value(p.at(i)));
   }
+  if (root.has("paper_matrix")) c.paper_matrix = parse_paper_matrix(root["paper_matrix"], c);
   if (root.has("checks")) {
     const Field ch = root["checks"];
     for (std::size_t i = 0; i < ch.size(); ++i) c.checks.push_back(parse_check(ch.at(i), c));

@@ -230,6 +230,22 @@ struct AnalyticSpec {
   PaperMethod paper_method = PaperMethod::none;  ///< the paper's own model, reported beside it
 };
 
+/// A 6×6 stiffness matrix the paper prints (`paper_matrix`), in SI, with the resolution of its
+/// print: stiffx inverts it under the case's load (model `paper_matrix`) and samples the
+/// deflections over ±½ of the last printed digit of every entry (docs/case-format.md).
+struct PaperMatrixSpec {
+  std::string name;       ///< e.g. "eq21"
+  std::string where;      ///< equation or table cited
+  std::string note;       ///< interpretation (units, scale) as stated by the case author
+  Mat6 K = Mat6::Zero();  ///< as printed × scale, base frame, about the reference point (SI)
+  /// One unit of the last printed digit, × scale (SI): every entry was rounded to it, so the
+  /// true value lies within ±½ resolution.
+  double resolution = 0;
+  int pose = 0;        ///< index into Case::poses the matrix is printed for
+  int samples = 4000;  ///< draws of the print-rounding band
+  SourceRef src;
+};
+
 /// The whole case.
 struct Case {
   std::string file;  ///< path it was loaded from
@@ -255,6 +271,7 @@ struct Case {
   MeshSpec mesh;
   AnalyticSpec analytic;
   std::vector<PaperValue> paper;
+  std::optional<PaperMatrixSpec> paper_matrix;  ///< the paper's printed K, where it prints one
   std::vector<CheckSpec> checks;
   std::vector<ComparisonSpec> comparisons;
   std::vector<VariantSpec> variants;  ///< what-if variants (each without variants of its own)

@@ -12,6 +12,8 @@ const char* to_string(ModelKind m) {
       return "solid";
     case ModelKind::paper_method:
       return "paper_method";
+    case ModelKind::paper_matrix:
+      return "paper_matrix";
   }
   return "?";
 }

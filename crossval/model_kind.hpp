@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// The three models stiffx builds from one case (docs/architecture.md, "Data flow"). A type, not
-/// a string: every table, loop and check names its model by this enum.
+/// The models stiffx builds (or, for a printed matrix, takes) for one case (docs/architecture.md,
+/// "Data flow"). A type, not a string: every table, loop and check names its model by this enum.
 #include <array>
 #include <optional>
 #include <ostream>
@@ -17,13 +17,20 @@ enum class ModelKind {
   /// The paper's own hand-derived model as stiffx implements it (analytic/, e.g. Zhang 2018
   /// eqs 18–25), where the case names one (`analytic.paper_method`).
   paper_method,
+  /// The stiffness matrix the paper prints (`paper_matrix`), taken as given: no stiffx
+  /// mechanics, so its deflections show what the printed matrix says under the case's load.
+  paper_matrix,
 };
 
 /// Every model kind, in report order.
-inline constexpr std::array<ModelKind, 4> kModelKinds = {ModelKind::analytic, ModelKind::beam,
-                                                         ModelKind::solid, ModelKind::paper_method};
+inline constexpr std::array<ModelKind, 5> kModelKinds = {ModelKind::analytic, ModelKind::beam,
+                                                         ModelKind::solid, ModelKind::paper_method,
+                                                         ModelKind::paper_matrix};
 
-/// "analytic", "beam", "solid" or "paper_method".
+/// Number of model kinds (the size of arrays indexed by model).
+inline constexpr std::size_t kModelKindCount = kModelKinds.size();
+
+/// "analytic", "beam", "solid", "paper_method" or "paper_matrix".
 const char* to_string(ModelKind m);
 
 /// The kind named `s`, or nothing for an unknown name.
@@ -34,7 +41,7 @@ inline std::ostream& operator<<(std::ostream& os, ModelKind m) {
   return os << to_string(m);
 }
 
-/// Index of a kind in kModelKinds (0, 1, 2), for arrays indexed by model.
+/// Index of a kind in kModelKinds (0 … kModelKindCount − 1), for arrays indexed by model.
 constexpr std::size_t index_of(ModelKind m) {
   return static_cast<std::size_t>(m);
 }

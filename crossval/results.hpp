@@ -26,8 +26,8 @@ struct FeResult;
 
 /// What to run.
 struct RunOptions {
-  std::array<bool, 4> models{true, true, true, true};  ///< per ModelKind: build it
-  MeshLevel mesh_level = MeshLevel::standard;          ///< discretisation of both FE models
+  std::array<bool, kModelKindCount> models{true, true, true, true, true};  ///< per ModelKind
+  MeshLevel mesh_level = MeshLevel::standard;  ///< discretisation of both FE models
   bool attribution = true;  ///< re-solve the beam model with each compliance source off
   /// Solve the solid model with distributing (RBE3) and rigid (RBE2) end faces on one mesh for
   /// the coupling row of the attribution. The mesh is the run's level coarsened by
@@ -110,6 +110,23 @@ struct CheckResult {
   std::string message;  ///< reason when not evaluated
 };
 
+/// What the paper's printed stiffness matrix says (Case::paper_matrix), at the pose it is
+/// printed for: its spectrum, and the deflections under the pose's load with the spread that
+/// the rounding of its print allows (docs/outputs.md, "Printed matrix").
+struct PaperMatrixAnalysis {
+  bool present = false;                ///< false: the case prints no matrix, or not for this pose
+  Vec6 eigenvalues = Vec6::Zero();     ///< of the printed K, ascending (SI, mixed units)
+  Vec6 leading_minors = Vec6::Zero();  ///< det of the leading k×k blocks, k = 1 … 6
+  bool positive_definite = false;      ///< every leading minor > 0
+  Twist deflection = Twist::Zero();    ///< K⁻¹ · load [m, rad]
+  /// The print-rounding band: every entry K_ij (= K_ji) drawn uniformly within ±½ of its print
+  /// resolution, `samples` times; per component of the deflection (then |dt|, |dr|), the
+  /// 5 %, 50 % and 95 % points of the draws (nearest rank).
+  int samples = 0;
+  std::array<std::array<double, 8>, 3> band{};  ///< [p05, p50, p95][dx … dθz, |dt|, |dr|]
+  double share_indefinite = 0;                  ///< of the draws, those not positive definite
+};
+
 /// One row of the attribution study.
 struct AttributionRow {
   std::string source;  ///< compliance source switched off
@@ -126,14 +143,15 @@ struct PoseRun {
   int index = 0;  ///< into Case::poses
   Placement placement;
   Wrench load = Wrench::Zero();  ///< applied wrench incl. platform gravity, about the ref. point
-  std::array<ModelResult, 4> models{};             ///< indexed by ModelKind; every kind present
-  std::shared_ptr<const AnalyticResult> analytic;  ///< the analytic model's rows
-  std::shared_ptr<const BeamModel> beam_model;     ///< kept for VTK output
+  std::array<ModelResult, kModelKindCount> models{};  ///< indexed by ModelKind; every kind
+  std::shared_ptr<const AnalyticResult> analytic;     ///< the analytic model's rows
+  std::shared_ptr<const BeamModel> beam_model;        ///< kept for VTK output
   std::shared_ptr<const FeResult> beam;
   std::shared_ptr<const SolidModel> solid_model;  ///< kept for VTK output and model.inp
   std::shared_ptr<const FeResult> solid;
   ConvergenceStudy convergence;             ///< solid mesh study (first pose only)
   std::vector<AttributionRow> attribution;  ///< beam rows every pose; solid row first pose
+  PaperMatrixAnalysis paper_matrix;         ///< the printed matrix, at its pose
   std::vector<CheckResult> checks;          ///< the case's checks that belong to this pose
 
   /// The result of model `m`.

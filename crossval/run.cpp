@@ -17,6 +17,7 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
     const bool studies = p == 0;  // the expensive solid studies run at the first pose only
     if (opt.wants(ModelKind::analytic)) compute_analytic_model(c, opt, pose);
     if (opt.wants(ModelKind::paper_method)) compute_paper_method_model(c, opt, pose);
+    if (opt.wants(ModelKind::paper_matrix)) compute_paper_matrix_model(c, opt, pose);
     if (opt.wants(ModelKind::beam)) {
       compute_beam_model(c, opt, pose);
       if (opt.attribution) compute_beam_attribution(c, opt, pose);
@@ -39,7 +40,11 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
     vo.convergence_levels = 0;
     vo.keep_solid_model = false;
     // A paper's own equations are written for its mechanism: they apply to a load variant only.
-    if (v.changes_mechanism) vo.models[index_of(ModelKind::paper_method)] = false;
+    // So does a matrix it prints.
+    if (v.changes_mechanism) {
+      vo.models[index_of(ModelKind::paper_method)] = false;
+      vo.models[index_of(ModelKind::paper_matrix)] = false;
+    }
     vo.progress = [&opt, &v](const std::string& s) {
       opt.report("variant '" + v.name + "': " + s);
     };

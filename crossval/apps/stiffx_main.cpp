@@ -253,8 +253,9 @@ int cmd_export(const std::string& file, const std::string& format, MeshLevel mes
   try {
     const Case c = load_case(file);
     RunOptions opt;
-    opt.models = format == "vtu" ? std::array<bool, 4>{false, true, true, false}
-                                 : std::array<bool, 4>{false, false, true, false};
+    opt.models = {};
+    opt.models[index_of(ModelKind::solid)] = true;
+    if (format == "vtu") opt.models[index_of(ModelKind::beam)] = true;
     opt.mesh_level = mesh;
     opt.attribution = false;
     opt.progress = [&](const std::string& st) { std::cerr << c.name << ": " << st << "\n"; };
@@ -304,13 +305,15 @@ int cmd_run(const std::vector<std::string>& files, const RunOptions& opt, const 
 
 // Parses a comma-separated model list into RunOptions::models.
 std::optional<std::string> parse_models(const std::string& list, RunOptions& opt) {
-  opt.models = {false, false, false, false};
+  opt.models = {};
   std::stringstream ss(list);
   std::string item;
   while (std::getline(ss, item, ',')) {
     if (item.empty()) continue;
     const auto m = parse_model_kind(item);
-    if (!m) return "unknown model '" + item + "' (expected analytic, beam, solid, paper_method)";
+    if (!m)
+      return "unknown model '" + item +
+             "' (expected analytic, beam, solid, paper_method, paper_matrix)";
     opt.models[index_of(*m)] = true;
   }
   return std::nullopt;
@@ -324,12 +327,14 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   const std::vector<std::string> levels{"quick", "default", "fine"};
   std::vector<std::string> run_cases, check_cases;
-  std::string out_dir = "out", models = "analytic,beam,solid,paper_method", mesh = "default";
+  std::string out_dir = "out", models = "analytic,beam,solid,paper_method,paper_matrix",
+              mesh = "default";
   std::string check_mesh = "quick", junit, check_out;
   auto* run = app.add_subcommand("run", "build and solve cases, write reports");
   run->add_option("cases", run_cases, "case files (.yaml)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", out_dir, "output directory (one folder per case)");
-  run->add_option("--models", models, "comma-separated subset of analytic,beam,solid,paper_method");
+  run->add_option("--models", models,
+                  "comma-separated subset of analytic,beam,solid,paper_method,paper_matrix");
   run->add_option("--mesh", mesh, "mesh level")->check(CLI::IsMember(levels));
   int convergence_levels = 3;
   run->add_option("--convergence", convergence_levels,

@@ -1,5 +1,6 @@
 #include "crossval/output/case_report.hpp"
 
+#include "crossval/output/format.hpp"
 #include "crossval/output/report_tables.hpp"
 #include "crossval/output/svg_plots.hpp"
 
@@ -97,6 +98,31 @@ void attribution_section(const Case& c, Document& d, const PoseRun& pose, int h)
   d.table(attribution_table(c, pose));
 }
 
+// The matrix the paper prints, taken as given: is it a stiffness at all (definite), what does
+// it say under the load, and how much of that survives the rounding of its print?
+void paper_matrix_section(const Case& c, Document& d, const PoseRun& pose, int h,
+                          const std::string& load_name) {
+  if (!pose.paper_matrix.present || !c.paper_matrix) return;
+  const PaperMatrixSpec& spec = *c.paper_matrix;
+  const PaperMatrixAnalysis& a = pose.paper_matrix;
+  d.heading(h, "The paper's printed stiffness matrix (" + spec.where + ")" + load_name);
+  std::string text =
+      "Model 'paper_matrix' is the matrix as printed" +
+      (spec.note.empty() ? std::string() : " (" + spec.note + ")") +
+      ", base frame, about the reference point; stiffx adds no mechanics to it. It is " +
+      (a.positive_definite ? std::string("positive definite.")
+                           : std::string("not positive definite: a stiffness matrix must be.")) +
+      " Each entry was rounded to " + fmt(spec.resolution) +
+      " (SI): the band draws every entry K_ij = K_ji uniformly within ±½ of that, " +
+      std::to_string(a.samples) +
+      " times (fixed seed), and gives the 5 % and 95 % points of each deflection; " +
+      fmt(100 * a.share_indefinite, 3) + " % of the draws are not positive definite.";
+  d.paragraph(text);
+  d.table(paper_matrix_spectrum_table(pose));
+  d.paragraph(load_text(pose));
+  d.table(paper_matrix_sources_table(c, pose));
+}
+
 void checks_section(Document& d, const PoseRun& pose, int h) {
   d.heading(h, "Checks");
   if (pose.checks.empty())
@@ -131,6 +157,7 @@ void first_pose(const Case& c, Document& d, const PoseRun& pose) {
       d.table(paper_table(c, pose, true));
     }
   }
+  paper_matrix_section(c, d, pose, 2, "");
   kii_section(d, pose, 2);
   deflection_section(d, pose, 2);
   model_matrices(d, pose, 2);
@@ -190,6 +217,7 @@ Document case_report(const CaseRun& run) {
       d.heading(3, "Variant '" + v.spec->name + "'");
       d.table(models_table(v.run->first()));
       d.table(kii_table(v.run->first()));
+      paper_matrix_section(*v.run->c, d, v.run->first(), 4, " under the variant's load");
       checks_section(d, v.run->first(), 4);
     }
   }

@@ -414,3 +414,72 @@ Table variants_table(const CaseRun& run) {
 }
 
 }  // namespace stiffx::crossval
+
+namespace stiffx::crossval {
+namespace {
+
+// The index into PaperMatrixAnalysis::band of a deflection quantity, or -1 for any other.
+int band_index(const Quantity& q) {
+  switch (q.kind) {
+    case Quantity::Kind::d:
+      return q.i;
+    case Quantity::Kind::d_trans_norm:
+      return 6;
+    case Quantity::Kind::d_rot_norm:
+      return 7;
+    default:
+      return -1;
+  }
+}
+
+}  // namespace
+
+Table paper_matrix_spectrum_table(const PoseRun& pose) {
+  const PaperMatrixAnalysis& a = pose.paper_matrix;
+  Table t;
+  t.head = {"k", "eigenvalue λ_k (SI, ascending)", "leading minor det K[1..k,1..k]"};
+  for (int k = 0; k < 6; ++k)
+    t.rows.push_back({std::to_string(k + 1), fmt(a.eigenvalues[k]), fmt(a.leading_minors[k])});
+  return t;
+}
+
+Table paper_matrix_sources_table(const Case& c, const PoseRun& pose) {
+  const PaperMatrixAnalysis& a = pose.paper_matrix;
+  Table t;
+  t.head = {"quantity",
+            "unit",
+            "paper analytic",
+            "paper FEA",
+            "printed K inverted",
+            "Δ vs paper analytic",
+            "print band 5 %",
+            "print band 95 %",
+            "paper analytic inside the band",
+            "stiffx: paper's method",
+            "Δ vs paper analytic",
+            "stiffx analytic (exact)",
+            "Δ vs paper analytic",
+            "stiffx beam",
+            "Δ vs paper FEA",
+            "stiffx solid",
+            "Δ vs paper FEA"};
+  for (const auto& pv : c.paper) {
+    const int b = band_index(pv.q);
+    if (b < 0) continue;
+    auto val = [&](ModelKind m) { return pose.model(m).available ? evaluate(pv.q, pose, m) : NAN; };
+    const double pa = pv.analytic ? *pv.analytic : NAN, pf = pv.fea ? *pv.fea : NAN;
+    const double pk = val(ModelKind::paper_matrix), pm = val(ModelKind::paper_method);
+    const double ex = val(ModelKind::analytic), be = val(ModelKind::beam),
+                 so = val(ModelKind::solid);
+    const auto bi = static_cast<std::size_t>(b);
+    const double lo = a.band[0][bi], hi = a.band[2][bi];
+    const std::string inside = std::isnan(pa) ? "-" : (pa >= lo && pa <= hi) ? "yes" : "no";
+    t.rows.push_back({pv.name, unit_of(pv.q), fmt(pa), fmt(pf), fmt(pk), signed_pct(pk, pa),
+                      fmt(lo), fmt(hi), inside, fmt(pm), signed_pct(pm, pa), fmt(ex),
+                      signed_pct(ex, pa), fmt(be), signed_pct(be, pf), fmt(so),
+                      signed_pct(so, pf)});
+  }
+  return t;
+}
+
+}  // namespace stiffx::crossval

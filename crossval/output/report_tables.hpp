@@ -65,6 +65,13 @@ Table self_checks_table(const PoseRun& pose);
 /// and of each variant with its deviation from the paper's analytic and FEA values.
 Table variants_table(const CaseRun& run);
 
+/// The printed matrix's eigenvalues and leading minors (PoseRun::paper_matrix).
+Table paper_matrix_spectrum_table(const PoseRun& pose);
+
+/// The paper's deflection rows from every source at the pose: the printed matrix inverted with
+/// its print-rounding band (5 %–95 %), the paper's method, the exact model, beam and solid FE.
+Table paper_matrix_sources_table(const Case& c, const PoseRun& pose);
+
 /// One sentence stating the pose coordinates and the reference point.
 std::string pose_text(const PoseRun& pose);
 

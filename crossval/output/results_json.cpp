@@ -142,6 +142,22 @@ json pose_json(const PoseRun& pose) {
     attr.push_back(ja);
   }
   j["attribution"] = attr;
+  if (pose.paper_matrix.present) {
+    const PaperMatrixAnalysis& a = pose.paper_matrix;
+    auto arr = [](const std::array<double, 8>& v) { return json(v); };
+    j["paper_matrix"] = {
+        {"eigenvalues", vec(a.eigenvalues)},
+        {"leading_minors", vec(a.leading_minors)},
+        {"positive_definite", a.positive_definite},
+        {"deflection", vec(a.deflection)},
+        {"band",
+         {{"components", {"dx", "dy", "dz", "dthx", "dthy", "dthz", "|dt|", "|dr|"}},
+          {"samples", a.samples},
+          {"p05", arr(a.band[0])},
+          {"p50", arr(a.band[1])},
+          {"p95", arr(a.band[2])},
+          {"share_indefinite", a.share_indefinite}}}};
+  }
   return j;
 }
 

@@ -1,11 +1,13 @@
 #include "crossval/stages/models.hpp"
 
+#include <Eigen/LU>
 #include <chrono>
 #include <sstream>
 
 #include "core/errors.hpp"
 #include "crossval/analytic_builder.hpp"
 #include "crossval/beam_builder.hpp"
+#include "crossval/paper_matrix.hpp"
 #include "crossval/paper_method_builder.hpp"
 #include "crossval/solid_builder.hpp"
 
@@ -48,6 +50,13 @@ void fill_fe_result(ModelResult& m, const FeResult& r, double t0, const std::str
   m.mesh = mesh;
   for (const auto& s : r.idle_modes) m.notes.push_back("idle mode suppressed: " + s);
   m.self_checks = fe_self_checks(r);
+}
+
+std::string fmt_resolution(double v) {
+  std::ostringstream os;
+  os.precision(3);
+  os << v;
+  return os.str();
 }
 
 }  // namespace
@@ -95,6 +104,37 @@ void compute_paper_method_model(const Case& c, const RunOptions& opt, PoseRun& p
   m.C = inverse_spd(m.K);
   m.seconds = wall_seconds() - t;
   m.mesh = r.description;
+  m.self_checks.asymmetry = relative_asymmetry(m.K);
+  m.self_checks.inverse = inverse_error(m.K, m.C);
+  apply_self_checks(m);
+}
+
+void compute_paper_matrix_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
+  ModelResult& m = pose.model(ModelKind::paper_matrix);
+  if (!c.paper_matrix) {
+    m.status = "the case prints no stiffness matrix";
+    return;
+  }
+  const PaperMatrixSpec& spec = *c.paper_matrix;
+  if (spec.pose != pose.index) {
+    m.status =
+        "printed for pose '" + c.poses.at(static_cast<std::size_t>(spec.pose)).name + "' only";
+    return;
+  }
+  opt.report("the paper's printed matrix");
+  const double t = wall_seconds();
+  pose.paper_matrix = analyse_paper_matrix(spec, pose.load);
+  m.available = true;
+  m.status = "ok";
+  m.K = spec.K;
+  // Not inverse_spd: the printed matrix need not be positive definite (Song's eq 21 is not).
+  m.C = Eigen::FullPivLU<Mat6>(spec.K).inverse();
+  m.seconds = wall_seconds() - t;
+  m.mesh = "as printed in " + spec.where + " (resolution " + fmt_resolution(spec.resolution) +
+           " SI, " + std::to_string(spec.samples) + " draws of the print-rounding band)";
+  if (!pose.paper_matrix.positive_definite)
+    m.notes.push_back("the printed matrix is not positive definite (smallest eigenvalue " +
+                      fmt_resolution(pose.paper_matrix.eigenvalues[0]) + ")");
   m.self_checks.asymmetry = relative_asymmetry(m.K);
   m.self_checks.inverse = inverse_error(m.K, m.C);
   apply_self_checks(m);

@@ -24,6 +24,12 @@ void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose);
 /// pose.model(paper_method); otherwise leaves it unavailable ("the case names no paper method").
 void compute_paper_method_model(const Case& c, const RunOptions& opt, PoseRun& pose);
 
+/// The paper's printed stiffness matrix at the pose it is printed for (Case::paper_matrix):
+/// fills pose.model(paper_matrix) with it and its inverse, and pose.paper_matrix with its
+/// spectrum and print-rounding band; otherwise leaves the model unavailable with the reason.
+/// \throws SolverError for a singular printed matrix.
+void compute_paper_matrix_model(const Case& c, const RunOptions& opt, PoseRun& pose);
+
 /// Applies the bounds of SelfChecks to m.self_checks; a model that fails one becomes
 /// unavailable with the reason in its status (its K and C stay for the report).
 void apply_self_checks(ModelResult& m);
