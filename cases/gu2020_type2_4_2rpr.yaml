@@ -121,7 +121,7 @@ loads:
   wrench: [1, 1, 1, 1, 1, 1]
 mesh:
   beam_elements_per_segment: 8
-analytic: {model: generic}
+analytic: {model: generic, paper_method: gu2020}
 checks:
   - name: beam_k_y_equals_analytic
     model: beam

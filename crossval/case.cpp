@@ -760,9 +760,11 @@ AnalyticSpec parse_analytic(const Field& a) {
       an.paper_method = PaperMethod::zhang2018;
     else if (pm == "song2020")
       an.paper_method = PaperMethod::song2020;
+    else if (pm == "gu2020")
+      an.paper_method = PaperMethod::gu2020;
     else if (pm != "none")
       a["paper_method"].fail("unknown paper method '" + pm +
-                             "' (expected zhang2018, song2020 or none)");
+                             "' (expected zhang2018, song2020, gu2020 or none)");
   }
   an.model = a["model"].str();
   if (an.model != "generic")

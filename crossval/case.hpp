@@ -220,6 +220,7 @@ enum class PaperMethod {
   none,
   zhang2018,  ///< Zhang & Fang 2018 eqs 18–25 (analytic/zhang2018.hpp), the 2RPU-2SPR/2RPU-SPR
   song2020,   ///< Song et al. 2020 eqs 8–21 (analytic/song2020.hpp), the 2SPS+RRPR
+  gu2020,     ///< Gu et al. 2020 eqs 14–38 (analytic/gu2020.hpp), the 4-(2PRR) / 4-(2RPR)
 };
 
 /// The analytic model to compare with.

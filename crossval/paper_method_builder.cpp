@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "analytic/gu2020.hpp"
 #include "analytic/song2020.hpp"
 #include "analytic/zhang2018.hpp"
 #include "core/errors.hpp"
@@ -89,6 +90,55 @@ PaperMethodResult song2020(const Case& c, const Placement& pl) {
   return r;
 }
 
+// Gu et al. 2020 eqs 14–38 (K = Jᵀ k J over 32 rows, eq 38) on analytic/gu2020's
+// reconstruction of the layout, with the legs' E, G and (type I) radius from the case. The
+// paper gives the layout only in figures, so its method cannot take the geometry from the case;
+// instead the case must be that reconstruction: every placed leg's base-side and platform
+// hinges must coincide with the paper model's at the pose, or the method is refused. The
+// hydraulic stiffness is the paper's own (App. A, stroke-dependent), not the case's constant.
+PaperMethodResult gu2020(const Case& c, const Placement& pl) {
+  namespace gu = analytic::gu2020;
+  STIFFX_CHECK(c.limbs.size() == 8 && pl.limbs.size() == 8, InputError,
+               "paper method gu2020: the 4-(2PRR) and 4-(2RPR) have 8 driving chains, the case has "
+                   << c.limbs.size());
+  const bool type_I = c.limbs.front().has_rail;
+  gu::Gu2020Params p;
+  const SegmentSpec& seg = c.limbs.front().segments.front();
+  const MaterialSpec& mat = c.materials.at(seg.material);
+  p.E = mat.E;
+  p.G = mat.G;
+  if (type_I) {
+    const SectionSpec& sec = c.sections.at(seg.section);
+    STIFFX_CHECK(sec.shape == SectionSpec::Shape::circle, InputError,
+                 "paper method gu2020: type I legs are solid rounds, section '"
+                     << seg.section << "' is not a circle");
+    p.leg_radius = 0.5 * sec.d;
+  }
+  const gu::Gu2020Model model = gu::make_model(
+      type_I ? gu::MechanismType::type_I_4_2PRR : gu::MechanismType::type_II_4_2RPR, p);
+  const gu::Pose pose{pl.coordinates[0], pl.coordinates[1], pl.coordinates[5]};
+  const gu::Gu2020Geometry geo = gu::compute_geometry(model, pose);
+  const double tol = 1e-6;  // [m]: the case lists the reconstruction's points to 1e-7 m or better
+  for (std::size_t i = 0; i < 8; ++i) {
+    const gu::LegGeometry& g = geo.legs[i];
+    const PlacedLimb& l = pl.limbs[i];
+    const double miss = std::max((g.B - l.platform).norm(), (g.C - l.base).norm());
+    STIFFX_CHECK(miss < tol, InputError,
+                 "paper method gu2020: limb '"
+                     << l.spec->name << "' is " << miss << " m from the paper model's leg " << i + 1
+                     << " at this pose (hinges C " << g.C.transpose() << ", B " << g.B.transpose()
+                     << "): the case is not analytic/gu2020's layout");
+  }
+  PaperMethodResult r;
+  r.K = gu::compute_stiffness(model, pose);
+  r.description = std::string("Gu et al. 2020 eqs 14-38 (K = J^T k J, eq 38) for ") +
+                  gu::type_name(model.type) +
+                  " on analytic/gu2020's layout (checked against the case's hinges to 1e-6 m), "
+                  "E, G and the leg radius from the case, the paper's stroke-dependent hydraulic "
+                  "stiffness (App. A) and guideway (App. B)";
+  return r;
+}
+
 }  // namespace
 
 PaperMethodResult build_paper_method(const Case& c, const Placement& pl) {
@@ -97,6 +147,8 @@ PaperMethodResult build_paper_method(const Case& c, const Placement& pl) {
       return zhang2018(c, pl);
     case PaperMethod::song2020:
       return song2020(c, pl);
+    case PaperMethod::gu2020:
+      return gu2020(c, pl);
     case PaperMethod::none:
       break;
   }
