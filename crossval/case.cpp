@@ -9,12 +9,68 @@
 
 #include "core/errors.hpp"
 #include "core/section.hpp"
+#include "crossval/case_input.hpp"
 #include "crossval/quantity.hpp"
 
 namespace stiffx::crossval {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// Bounds of the loader (docs/case-format.md, "Limits"). Each is far outside any mechanism in this
+// tool's scope and inside what double arithmetic survives; a value beyond one is a unit mistake.
+//
+// Every number in a file: at most 1e30 in magnitude, so that unit factors (<= 1e9) and the
+// fourth powers of section sizes stay finite (1e30 * 1e9 = 1e39; (1e3 m)^4 = 1e12).
+constexpr double kMaxMagnitude = 1e30;
+// Lengths and coordinates in SI: 1 km. The largest case spans 0.6 m.
+constexpr double kMaxLength = 1e3;
+// Section sizes in SI: 1 nm .. 1 km; smaller makes A*E underflow the assembly's scale.
+constexpr double kMinSectionSize = 1e-9;
+// Elastic moduli in Pa: 1 kPa (softer than any rubber) .. 1e13 Pa (ten times diamond).
+constexpr double kMinModulus = 1e3, kMaxModulus = 1e13;
+// Joint springs and actuator stiffness, in N/m or N*m/rad: 1e-6 .. 1e14. A 1 m steel rod of
+// 10 mm has 1.6e7 N/m axially; a spring 1e7 times stiffer than the links adds nothing the
+// double precision of K can hold (eps 2.2e-16), and makes the FE system ill-conditioned.
+constexpr double kMinSpring = 1e-6, kMaxSpring = 1e14;
+// A check's tolerance on the relative deviation |v - r|/|r|: at most 1 (100 %). Above it a value
+// of the opposite sign, or zero, passes: the check no longer checks anything.
+constexpr double kMaxTolerance = 1;
+// A known deviation's band: within [-10, 10] (-1000 % .. +1000 %); the largest in cases/ is
+// +118 %. A wider band, like a tolerance above 1, accepts any value.
+constexpr double kMaxDeviationBand = 10;
+// Beam elements per segment: at most 1000. A Timoshenko element is exact for a prismatic member
+// under end loads (docs/architecture.md, FE modelling): the cases use 4..8; 1000 per segment
+// and the fine level's factor 2 keep a 6-limb model under 10^5 dofs.
+constexpr int kMaxBeamElementsPerSegment = 1000;
+// Solid element size factor (times the link diameter): 0.01 .. 10. Below 0.01 d a link has
+// ~10^8 tet10 (the resource estimate refuses far earlier); above 10 d an element spans the
+// whole link and gmsh's size is no longer what controls the mesh.
+constexpr double kMinSolidSize = 0.01, kMaxSolidSize = 10;
+// Counts: every list of a case is bounded so that a run's work is bounded by the file.
+// The largest case has 4 limbs, 3 segments and 5 joints per limb, 1 pose, 37 checks.
+constexpr std::size_t kMaxLimbs = 64, kMaxSegments = 64, kMaxJoints = 64, kMaxPoses = 1000,
+                      kMaxChecks = 10000, kMaxPaperValues = 10000, kMaxVariants = 100,
+                      kMaxComparisons = 100, kMaxNotes = 10000, kMaxPoints = 1000,
+                      kMaxNamedItems = 1000;
+// Names that become folder or file names: at most 100 bytes, so that the staging name
+// ".<name>.tmp.<pid>" and prefixes stay below NAME_MAX (255) on every file system.
+constexpr std::size_t kMaxNameBytes = 100;
+
+std::string shown(const YAML::Node& n) {
+  if (!n.IsScalar()) return n.IsMap() ? "a mapping" : n.IsSequence() ? "a list" : "nothing";
+  std::string s = n.Scalar();
+  if (s.size() > 40) s = s.substr(0, 40) + "...";
+  for (char& ch : s)
+    if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) >= 0x7f) ch = '?';
+  return "'" + s + "'";
+}
+
+std::string g(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 /// Unit factors to SI, as chosen in the case's `units` block.
 struct Units {
@@ -39,6 +95,10 @@ class Field {
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(what, *file_, line(), path_);
   }
+  /// Fails with "expected <what>, found <the value here>".
+  [[noreturn]] void expected(const std::string& what) const {
+    fail("expected " + what + ", found " + shown(n_));
+  }
 
   bool has(const std::string& key) const { return n_.IsMap() && n_[key].IsDefined(); }
 
@@ -52,8 +112,15 @@ class Field {
     return Field(n_[i], path_ + "[" + std::to_string(i) + "]", file_);
   }
   std::size_t size() const {
-    if (!n_.IsSequence()) fail("expected a list");
+    if (!n_.IsSequence()) expected("a list");
     return n_.size();
+  }
+  /// size() of a list that may hold at most `max` entries (`what` names them).
+  std::size_t size(std::size_t max, const std::string& what) const {
+    const std::size_t n = size();
+    if (n > max)
+      fail("expected at most " + std::to_string(max) + " " + what + ", found " + std::to_string(n));
+    return n;
   }
 
   /// Every key must be one of `allowed`.
@@ -61,7 +128,8 @@ class Field {
     if (!n_.IsMap()) fail("expected a mapping");
     std::set<std::string> ok(allowed.begin(), allowed.end());
     for (auto it = n_.begin(); it != n_.end(); ++it) {
-      const std::string k = it->first.as<std::string>();
+      if (!it->first.IsScalar()) Field(it->first, path_, file_).expected("a string key");
+      const std::string k = it->first.Scalar();
       if (!ok.count(k)) {
         std::string list;
         for (const auto& a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
@@ -74,30 +142,55 @@ class Field {
   std::vector<std::string> map_keys() const {
     if (!n_.IsMap()) fail("expected a mapping");
     std::vector<std::string> out;
-    for (auto it = n_.begin(); it != n_.end(); ++it) out.push_back(it->first.as<std::string>());
+    for (auto it = n_.begin(); it != n_.end(); ++it) {
+      if (!it->first.IsScalar()) Field(it->first, path_, file_).expected("a string key");
+      out.push_back(it->first.Scalar());
+    }
+    if (out.size() > kMaxNamedItems)
+      fail("expected at most " + std::to_string(kMaxNamedItems) + " entries, found " +
+           std::to_string(out.size()));
     return out;
   }
 
   std::string str() const {
-    if (!n_.IsScalar()) fail("expected a string");
-    return n_.as<std::string>();
+    if (!n_.IsScalar()) expected("a string");
+    const std::string& s = n_.Scalar();
+    if (!valid_utf8(s)) fail("expected a string in valid UTF-8, found invalid bytes");
+    return s;
   }
+  /// A finite, normal (or zero) number of magnitude at most kMaxMagnitude.
   double num() const {
-    if (!n_.IsScalar()) fail("expected a number");
+    if (!n_.IsScalar()) expected("a number");
+    double v = 0;
     try {
-      return n_.as<double>();
+      v = n_.as<double>();
     } catch (const YAML::Exception&) {
-      fail("expected a number, got '" + n_.as<std::string>() + "'");
+      expected("a number");
     }
+    if (!std::isfinite(v)) expected("a finite number");
+    if (std::fpclassify(v) == FP_SUBNORMAL)
+      expected("a number that is zero or of magnitude above 2.2e-308 (not denormal)");
+    if (std::abs(v) > kMaxMagnitude) expected("a number of magnitude at most " + g(kMaxMagnitude));
+    return v;
   }
   double positive() const {
     const double v = num();
-    if (!(v > 0)) fail("expected a positive number");
+    if (!(v > 0)) expected("a positive number");
+    return v;
+  }
+  /// num() * factor, which must lie in [lo, hi] (`unit` is the SI unit of lo and hi).
+  double in_range(double factor, double lo, double hi, const std::string& unit) const {
+    const double v = num() * factor;
+    if (!(v >= lo && v <= hi))
+      fail("expected a value in [" + g(lo) + ", " + g(hi) + "] " + unit + ", found " + g(v) + " " +
+           unit);
     return v;
   }
   int integer() const {
     const double v = num();
-    if (std::floor(v) != v) fail("expected an integer");
+    if (std::floor(v) != v) expected("an integer");
+    // Bounded before the cast: a double outside int's range converts with undefined behaviour.
+    if (std::abs(v) > 1e9) expected("an integer of magnitude at most 1e9");
     return static_cast<int>(v);
   }
   bool boolean() const {
@@ -109,19 +202,32 @@ class Field {
     }
   }
   Vec3 vec3() const {
-    if (!n_.IsSequence() || n_.size() != 3) fail("expected a list of 3 numbers");
+    if (!n_.IsSequence() || n_.size() != 3) expected("a list of 3 numbers");
     return {at(0).num(), at(1).num(), at(2).num()};
   }
   Vec6 vec6() const {
-    if (!n_.IsSequence() || n_.size() != 6) fail("expected a list of 6 numbers");
+    if (!n_.IsSequence() || n_.size() != 6) expected("a list of 6 numbers");
     Vec6 v;
     for (int i = 0; i < 6; ++i) v[i] = at(i).num();
     return v;
   }
+  /// A point in SI (times `factor`): every coordinate within kMaxLength.
+  Vec3 point(double factor) const {
+    const Vec3 v = vec3() * factor;
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(v[i]) <= kMaxLength))
+        at(i).fail("expected a coordinate within +-" + g(kMaxLength) + " m, found " + g(v[i]) +
+                   " m");
+    return v;
+  }
   Vec3 unit3() const {
     const Vec3 v = vec3();
-    if (v.norm() < 1e-12) fail("expected a non-zero axis");
-    return v.normalized();
+    // Scaled by the largest component before the norm: the norm of [1e308, 0, 0] overflows and
+    // that of [1e-200, 0, 0] underflows, though both are valid directions. A direction whose
+    // largest component is below 1e-12 is taken for a mistyped zero, as before.
+    const double m = v.cwiseAbs().maxCoeff();
+    if (!(m >= 1e-12)) fail("expected a non-zero axis, found [0, 0, 0] (or below 1e-12)");
+    return (v / m).normalized();
   }
 
  private:
@@ -140,7 +246,13 @@ std::string file_name(const Field& f, const std::string& what, const std::string
                 extra.find(ch) != std::string::npos);
   if (!ok)
     f.fail("expected a non-empty name of letters, digits, '_', '-'" +
-           (extra.empty() ? std::string() : " or '" + extra + "'") + " (it names " + what + ")");
+           (extra.empty() ? std::string() : " or '" + extra + "'") + " (it names " + what +
+           "), found " + shown(f.node()));
+  if (s.find_first_not_of('.') == std::string::npos)
+    f.fail("expected a name that is not only dots (it names " + what + "), found '" + s + "'");
+  if (s.size() > kMaxNameBytes)
+    f.fail("expected a name of at most " + std::to_string(kMaxNameBytes) + " bytes (it names " +
+           what + "), found " + std::to_string(s.size()));
   return s;
 }
 
@@ -199,11 +311,16 @@ MaterialSpec parse_material(const Field& f, const std::string& name, const Units
   f.keys({"E", "G", "nu", "density"});
   MaterialSpec m;
   m.name = name;
-  m.E = f["E"].positive() * u.modulus;
+  m.E = f["E"].in_range(u.modulus, kMinModulus, kMaxModulus, "Pa");
   if (f.has("G") && f.has("nu")) f.fail("give either G or nu, not both");
   if (f.has("G")) {
-    m.G = f["G"].positive() * u.modulus;
+    m.G = f["G"].in_range(u.modulus, kMinModulus, kMaxModulus, "Pa");
     m.nu = m.E / (2 * m.G) - 1;
+    if (!(m.nu > -1 && m.nu < 0.5))
+      f["G"].fail(
+          "expected G > E/3 (Poisson's ratio E/(2G) - 1 below 0.5), found "
+          "nu = " +
+          g(m.nu));
   } else if (f.has("nu")) {
     m.nu = f["nu"].num();
     if (!(m.nu > -1 && m.nu < 0.5)) f["nu"].fail("expected -1 < nu < 0.5");
@@ -211,7 +328,8 @@ MaterialSpec parse_material(const Field& f, const std::string& name, const Units
   } else {
     f.fail("missing required key 'G' or 'nu'");
   }
-  if (f.has("density")) m.density = f["density"].positive();
+  // Density in kg/m^3: up to 1e6 (osmium is 2.3e4).
+  if (f.has("density")) m.density = f["density"].in_range(1, 1e-6, 1e6, "kg/m^3");
   return m;
 }
 
@@ -223,15 +341,15 @@ SectionSpec parse_section(const Field& f, const std::string& name, const Units& 
   if (shape == "circle") {
     f.keys({"shape", "d", "kappa"});
     s.shape = SectionSpec::Shape::circle;
-    s.d = f["d"].positive() * L;
+    s.d = f["d"].in_range(L, kMinSectionSize, kMaxLength, "m");
     s.A = kPi * s.d * s.d / 4;
     s.Iy = s.Iz = kPi * std::pow(s.d, 4) / 64;
     s.J = 2 * s.Iy;
   } else if (shape == "tube") {
     f.keys({"shape", "d", "d_in", "kappa"});
     s.shape = SectionSpec::Shape::tube;
-    s.d = f["d"].positive() * L;
-    s.d_in = f["d_in"].positive() * L;
+    s.d = f["d"].in_range(L, kMinSectionSize, kMaxLength, "m");
+    s.d_in = f["d_in"].in_range(L, kMinSectionSize, kMaxLength, "m");
     if (s.d_in >= s.d) f["d_in"].fail("expected d_in < d");
     s.A = kPi * (s.d * s.d - s.d_in * s.d_in) / 4;
     s.Iy = s.Iz = kPi * (std::pow(s.d, 4) - std::pow(s.d_in, 4)) / 64;
@@ -239,8 +357,8 @@ SectionSpec parse_section(const Field& f, const std::string& name, const Units& 
   } else if (shape == "rectangle") {
     f.keys({"shape", "b", "h", "kappa"});
     s.shape = SectionSpec::Shape::rectangle;
-    s.b = f["b"].positive() * L;
-    s.h = f["h"].positive() * L;
+    s.b = f["b"].in_range(L, kMinSectionSize, kMaxLength, "m");
+    s.h = f["h"].in_range(L, kMinSectionSize, kMaxLength, "m");
     s.A = s.b * s.h;
     s.Iy = s.b * std::pow(s.h, 3) / 12;
     s.Iz = s.h * std::pow(s.b, 3) / 12;
@@ -250,14 +368,17 @@ SectionSpec parse_section(const Field& f, const std::string& name, const Units& 
   } else if (shape == "general") {
     f.keys({"shape", "A", "Iy", "Iz", "J", "kappa"});
     s.shape = SectionSpec::Shape::general;
-    s.A = f["A"].positive() * L * L;
-    s.Iy = f["Iy"].positive() * std::pow(L, 4);
-    s.Iz = f["Iz"].positive() * std::pow(L, 4);
-    s.J = f["J"].positive() * std::pow(L, 4);
+    // The square and fourth power of the section size bounds.
+    s.A = f["A"].in_range(L * L, kMinSectionSize * kMinSectionSize, kMaxLength * kMaxLength, "m^2");
+    const double lo4 = std::pow(kMinSectionSize, 4), hi4 = std::pow(kMaxLength, 4);
+    s.Iy = f["Iy"].in_range(std::pow(L, 4), lo4, hi4, "m^4");
+    s.Iz = f["Iz"].in_range(std::pow(L, 4), lo4, hi4, "m^4");
+    s.J = f["J"].in_range(std::pow(L, 4), lo4, hi4, "m^4");
   } else {
     f["shape"].fail("unknown shape '" + shape + "' (expected circle, tube, rectangle, general)");
   }
-  if (f.has("kappa")) s.kappa = f["kappa"].positive();
+  // kappa is the shear factor, 5/6 for a rectangle, 0.9 for a circle; (0, 1] always.
+  if (f.has("kappa")) s.kappa = f["kappa"].in_range(1, 1e-3, 1, "(shear factor)");
   return s;
 }
 
@@ -324,7 +445,8 @@ JointSpec parse_joint(const Field& f, const std::string& limb, int n_segments, c
     if (k.node().IsScalar() && k.node().as<std::string>() == "rigid") {
       j.actuator_stiffness = -1;
     } else {
-      j.actuator_stiffness = k.positive() * (j.type == JointType::P ? lin : rot);
+      j.actuator_stiffness = k.in_range(j.type == JointType::P ? lin : rot, kMinSpring, kMaxSpring,
+                                        j.type == JointType::P ? "N/m" : "N*m/rad");
     }
   }
   if (f.has("springs")) {
@@ -332,7 +454,9 @@ JointSpec parse_joint(const Field& f, const std::string& limb, int n_segments, c
     s.keys({"tx", "ty", "tz", "rx", "ry", "rz"});
     const char* names[6] = {"tx", "ty", "tz", "rx", "ry", "rz"};
     for (int c = 0; c < 6; ++c)
-      if (s.has(names[c])) j.springs[c] = s[names[c]].positive() * (c < 3 ? lin : rot);
+      if (s.has(names[c]))
+        j.springs[c] = s[names[c]].in_range(c < 3 ? lin : rot, kMinSpring, kMaxSpring,
+                                            c < 3 ? "N/m" : "N*m/rad");
   }
   return j;
 }
@@ -356,7 +480,7 @@ LimbSpec parse_limb(const Field& f, const Units& u) {
   }
   const Field segs = f["segments"];
   int n_rest = 0;
-  for (std::size_t i = 0; i < segs.size(); ++i) {
+  for (std::size_t i = 0; i < segs.size(kMaxSegments, "segments"); ++i) {
     const Field s = segs.at(i);
     s.keys({"section", "material", "length"});
     SegmentSpec seg;
@@ -368,14 +492,14 @@ LimbSpec parse_limb(const Field& f, const Units& u) {
       seg.length = -1;
       ++n_rest;
     } else {
-      seg.length = len.positive() * u.length;
+      seg.length = len.in_range(u.length, kMinSectionSize, kMaxLength, "m");
     }
     l.segments.push_back(seg);
   }
   if (l.segments.empty()) segs.fail("a limb needs at least one segment");
   if (n_rest > 1) segs.fail("at most one segment may have length 'rest'");
   const Field js = f["joints"];
-  for (std::size_t i = 0; i < js.size(); ++i)
+  for (std::size_t i = 0; i < js.size(kMaxJoints, "joints"); ++i)
     l.joints.push_back(parse_joint(js.at(i), l.name, static_cast<int>(l.segments.size()), u));
   for (std::size_t i = 1; i < l.joints.size(); ++i)
     if (l.joints[i].at < l.joints[i - 1].at)
@@ -391,12 +515,14 @@ PoseSpec parse_pose(const Field& f, const Units& u) {
   p.src = f.src();
   if (f.has("name")) p.name = file_name(f["name"], "report sections and output files", ".");
   for (const char* k : {"x", "y", "z"})
-    if (f.has(k)) p.given[k] = f[k].num() * u.length;
+    if (f.has(k)) p.given[k] = f[k].in_range(u.length, -kMaxLength, kMaxLength, "m");
   for (const char* k : {"alpha", "beta", "gamma"})
-    if (f.has(k)) p.given[k] = f[k].num() * u.angle;
+    // Angles within +-100 rad (16 turns): beyond, a degree value read as radians.
+    if (f.has(k)) p.given[k] = f[k].in_range(u.angle, -100, 100, "rad");
   if (f.has("leg_lengths")) {
     const Field ll = f["leg_lengths"];
-    for (const auto& k : ll.map_keys()) p.leg_lengths[k] = ll[k].positive() * u.length;
+    for (const auto& k : ll.map_keys())
+      p.leg_lengths[k] = ll[k].in_range(u.length, kMinSectionSize, kMaxLength, "m");
   }
   if (f.has("guess")) {
     p.guess = f["guess"].vec6();
@@ -464,6 +590,10 @@ CheckSpec parse_check(const Field& f, const Case& cs) {
     f.fail("give exactly one of tolerance (agreement) and expect_deviation (a known deviation)");
   if (f.has("tolerance")) {
     c.tolerance = f["tolerance"].positive();
+    if (c.tolerance > kMaxTolerance)
+      f["tolerance"].fail("expected a tolerance of at most " + g(kMaxTolerance) +
+                          " (100 %: above it a value of either sign passes), found " +
+                          g(c.tolerance));
   } else {
     const Field b = f["expect_deviation"];
     if (b.size() != 2) b.fail("expected [low, high], the band of the signed deviation (v - r)/|r|");
@@ -471,6 +601,13 @@ CheckSpec parse_check(const Field& f, const Case& cs) {
     c.deviation_low = b.at(0).num();
     c.deviation_high = b.at(1).num();
     if (!(c.deviation_low < c.deviation_high)) b.fail("expected low < high");
+    for (int k = 0; k < 2; ++k) {
+      const double d = k == 0 ? c.deviation_low : c.deviation_high;
+      if (std::abs(d) > kMaxDeviationBand)
+        b.at(static_cast<std::size_t>(k))
+            .fail("expected a deviation within +-" + g(kMaxDeviationBand) +
+                  " (+-1000 %: a wider band accepts any value), found " + g(d));
+    }
     if (c.deviation_low <= 0 && c.deviation_high >= 0)
       b.fail(
           "the band contains 0: a known deviation must fail when the deviation vanishes "
@@ -522,7 +659,7 @@ ComparisonSpec parse_comparison(const Field& f, const std::string& case_file) {
     const Field b = f["close_band"];
     if (b.size() != 2) b.fail("expected [low, high]");
     c.close_low = b.at(0).positive();
-    c.close_high = b.at(1).positive();
+    c.close_high = b.at(1).in_range(1, 0, 100, "(ratio; a band beyond 100 accepts anything)");
     if (!(c.close_low < 1 && c.close_high > 1)) b.fail("expected low < 1 < high");
   }
   return c;
@@ -606,6 +743,7 @@ std::string to_string(JointType t) {
 namespace {
 
 Case parse_case(const YAML::Node& doc, const std::string& file);
+Case load_checked_case(const YAML::Node& doc, const std::string& file);
 
 // The joint node of `root`'s limbs named `joint` ("<limb>.<name or type>"), or an undefined node.
 YAML::Node find_joint(const YAML::Node& root, const std::string& joint) {
@@ -675,14 +813,29 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
   YAML::Node doc;
   try {
     doc = YAML::Load(yaml_text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError("YAML syntax error: " + e.msg, file, e.mark.line + 1, "");
+  } catch (const YAML::Exception& e) {
+    throw InputError("YAML syntax error: " + e.msg, file, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                     "");
   }
+  check_yaml_tree(doc, file);
+  try {
+    return load_checked_case(doc, file);
+  } catch (const YAML::Exception& e) {
+    // A conversion the schema did not foresee: still the input's fault, with its place.
+    throw InputError(
+        "expected a value of the schema's type, found one yaml-cpp cannot convert (" + e.msg + ")",
+        file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "");
+  }
+}
+
+namespace {
+
+Case load_checked_case(const YAML::Node& doc, const std::string& file) {
   Case c = parse_case(doc, file);
   const Field root(doc, "", &c.file);
   if (root.has("variants")) {
     const Field vs = root["variants"];
-    for (std::size_t i = 0; i < vs.size(); ++i) {
+    for (std::size_t i = 0; i < vs.size(kMaxVariants, "variants"); ++i) {
       c.variants.push_back(parse_variant(vs.at(i), doc, file, c.name));
       for (std::size_t k = 0; k + 1 < c.variants.size(); ++k)
         if (c.variants[k].name == c.variants.back().name)
@@ -692,15 +845,13 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
   return c;
 }
 
-namespace {
-
 // platform: points, reference point, type, optional beam-spider flexibility (sections and
 // materials must be parsed already).
 void parse_platform(const Field& plat, const Units& u, Case& c) {
   plat.keys({"points", "reference_point", "type", "flexibility"});
   for (const auto& k : plat["points"].map_keys())
-    c.platform_points[k] = plat["points"][k].vec3() * u.length;
-  if (plat.has("reference_point")) c.reference_point = plat["reference_point"].vec3() * u.length;
+    c.platform_points[k] = plat["points"][k].point(u.length);
+  if (plat.has("reference_point")) c.reference_point = plat["reference_point"].point(u.length);
   if (plat.has("type")) {
     const std::string t = plat["type"].str();
     if (t != "rigid") plat["type"].fail("only 'rigid' platforms are supported by this version");
@@ -730,8 +881,10 @@ LoadSpec parse_loads(const Field& l, const Units& u) {
     load.wrench.tail<3>() *= u.force * u.length;
   }
   if (l.has("gravity")) load.gravity = l["gravity"].vec3();  // always m/s²
-  if (l.has("platform_mass")) load.platform_mass = l["platform_mass"].positive() * u.mass;
-  if (l.has("platform_com")) load.platform_com = l["platform_com"].vec3() * u.length;
+  // Platform mass up to 1e6 kg (1000 t), more than any parallel manipulator carries.
+  if (l.has("platform_mass"))
+    load.platform_mass = l["platform_mass"].in_range(u.mass, 1e-9, 1e6, "kg");
+  if (l.has("platform_com")) load.platform_com = l["platform_com"].point(u.length);
   return load;
 }
 
@@ -740,12 +893,18 @@ MeshSpec parse_mesh(const Field& m) {
   m.keys({"beam_elements_per_segment", "solid_size"});
   if (m.has("beam_elements_per_segment")) {
     mesh.beam_elements_per_segment = m["beam_elements_per_segment"].integer();
-    if (mesh.beam_elements_per_segment < 1) m["beam_elements_per_segment"].fail("expected >= 1");
+    if (mesh.beam_elements_per_segment < 1 ||
+        mesh.beam_elements_per_segment > kMaxBeamElementsPerSegment)
+      m["beam_elements_per_segment"].fail("expected 1.." +
+                                          std::to_string(kMaxBeamElementsPerSegment) + ", found " +
+                                          std::to_string(mesh.beam_elements_per_segment));
   }
   if (m.has("solid_size")) {
     const Field s = m["solid_size"];
     s.keys({"quick", "default", "fine"});
-    for (const auto& k : s.map_keys()) mesh.solid_size[*parse_mesh_level(k)] = s[k].positive();
+    for (const auto& k : s.map_keys())
+      mesh.solid_size[*parse_mesh_level(k)] =
+          s[k].in_range(1, kMinSolidSize, kMaxSolidSize, "(times the link diameter)");
   }
   return mesh;
 }
@@ -768,7 +927,11 @@ AnalyticSpec parse_analytic(const Field& a) {
     a["model"].fail("unknown analytic model '" + an.model + "' (expected generic)");
   if (a.has("params")) {
     a["params"].keys({"shear"});
-    for (const auto& k : a["params"].map_keys()) an.params[k] = a["params"][k].num();
+    for (const auto& k : a["params"].map_keys()) {
+      an.params[k] = a["params"][k].num();
+      if (an.params[k] != 0 && an.params[k] != 1)
+        a["params"][k].expected("0 or 1 (shear neglected or included)");
+    }
   }
   an.shear = an.params.count("shear") && an.params.at("shear") != 0;
   return an;
@@ -802,7 +965,7 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   if (root.has("citation")) c.citation = root["citation"].str();
   if (root.has("notes")) {
     const Field n = root["notes"];
-    for (std::size_t i = 0; i < n.size(); ++i) c.notes.push_back(n.at(i).str());
+    for (std::size_t i = 0; i < n.size(kMaxNotes, "notes"); ++i) c.notes.push_back(n.at(i).str());
   }
   const Units u = parse_units(root["units"]);
 
@@ -814,15 +977,16 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   const Field base = root["base"];
   base.keys({"points"});
   for (const auto& k : base["points"].map_keys())
-    c.base_points[k] = base["points"][k].vec3() * u.length;
+    c.base_points[k] = base["points"][k].point(u.length);
   parse_platform(root["platform"], u, c);
 
   const Field limbs = root["limbs"];
-  for (std::size_t i = 0; i < limbs.size(); ++i) c.limbs.push_back(parse_limb(limbs.at(i), u));
+  for (std::size_t i = 0; i < limbs.size(kMaxLimbs, "limbs"); ++i)
+    c.limbs.push_back(parse_limb(limbs.at(i), u));
   if (c.limbs.empty()) limbs.fail("a case needs at least one limb");
 
   const Field poses = root["poses"];
-  for (std::size_t i = 0; i < poses.size(); ++i) {
+  for (std::size_t i = 0; i < poses.size(kMaxPoses, "poses"); ++i) {
     c.poses.push_back(parse_pose(poses.at(i), u));
     if (c.poses.back().name.empty()) c.poses.back().name = "pose" + std::to_string(i + 1);
   }
@@ -833,15 +997,17 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   if (root.has("analytic")) c.analytic = parse_analytic(root["analytic"]);
   if (root.has("paper")) {
     const Field p = root["paper"];
-    for (std::size_t i = 0; i < p.size(); ++i) c.paper.push_back(parse_paper_value(p.at(i)));
+    for (std::size_t i = 0; i < p.size(kMaxPaperValues, "paper values"); ++i)
+      c.paper.push_back(parse_paper_value(p.at(i)));
   }
   if (root.has("checks")) {
     const Field ch = root["checks"];
-    for (std::size_t i = 0; i < ch.size(); ++i) c.checks.push_back(parse_check(ch.at(i), c));
+    for (std::size_t i = 0; i < ch.size(kMaxChecks, "checks"); ++i)
+      c.checks.push_back(parse_check(ch.at(i), c));
   }
   if (root.has("compare")) {
     const Field cmp = root["compare"];
-    for (std::size_t i = 0; i < cmp.size(); ++i)
+    for (std::size_t i = 0; i < cmp.size(kMaxComparisons, "comparisons"); ++i)
       c.comparisons.push_back(parse_comparison(cmp.at(i), c.file));
   }
   cross_check(c, root);
@@ -857,11 +1023,7 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
 }  // namespace
 
 Case load_case(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot open case file", path, 0, "");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_case_from_string(ss.str(), path);
+  return load_case_from_string(read_case_text(path), path);
 }
 
 }  // namespace stiffx::crossval

@@ -18,3 +18,6 @@ endforeach()
 
 # The include graph against docs/architecture.md (needs nothing but the source tree).
 add_subdirectory(architecture)
+
+# The bad-input corpus: every file refused with its expected file:line:field (tests/bad_inputs/).
+add_subdirectory(bad_inputs)
