@@ -13,6 +13,7 @@ option(STIFFX_WERROR "Treat warnings as errors" OFF)
 option(STIFFX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STIFFX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(STIFFX_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(STIFFX_FUZZ "Build only the libFuzzer targets in fuzz/ (clang; preset fuzz)" OFF)
 
 # ccache, when installed, makes rebuilds in several build trees (release, asan, worktrees) cheap.
 find_program(STIFFX_CCACHE ccache)
@@ -26,6 +27,12 @@ include(StiffxWarnings)
 
 # Every module includes headers as "module/file.hpp" from the project root.
 set(STIFFX_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The fuzz build (scripts/fuzz.sh): core, fem and the fuzz targets only, all instrumented.
+if(STIFFX_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # Modules in dependency order. fem/ and analytic/ depend on core/ only; they meet in crossval/.
 foreach(module core fem meshes analytic crossval)

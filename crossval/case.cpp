@@ -51,8 +51,7 @@ constexpr double kMinSolidSize = 0.01, kMaxSolidSize = 10;
 // The largest case has 4 limbs, 3 segments and 5 joints per limb, 1 pose, 37 checks.
 constexpr std::size_t kMaxLimbs = 64, kMaxSegments = 64, kMaxJoints = 64, kMaxPoses = 1000,
                       kMaxChecks = 10000, kMaxPaperValues = 10000, kMaxVariants = 100,
-                      kMaxComparisons = 100, kMaxNotes = 10000, kMaxPoints = 1000,
-                      kMaxNamedItems = 1000;
+                      kMaxComparisons = 100, kMaxNotes = 10000, kMaxNamedItems = 1000;
 // Names that become folder or file names: at most 100 bytes, so that the staging name
 // ".<name>.tmp.<pid>" and prefixes stay below NAME_MAX (255) on every file system.
 constexpr std::size_t kMaxNameBytes = 100;

@@ -41,6 +41,10 @@ struct RunOptions {
   /// keeps the coarsest level of a default-level study at 0.51 d: gmsh's Delaunay fails on
   /// the thin-walled tubes of some cases at 0.675 d (ratio 1.5).
   double convergence_ratio = 1.3;
+  /// Ceiling of the solid model's estimated memory (mesh, assembly and Cholesky factor) [bytes];
+  /// a model above it is refused before meshing, with the estimate (solid_builder.hpp,
+  /// estimate_solid_resources). 0 = no ceiling (library default; the CLI sets 80 % of RAM).
+  double max_solid_memory_bytes = 0;
   /// Keep the solid model in the PoseRun (for VTK output and the CalculiX deck).
   bool keep_solid_model = true;
   /// Progress callback (stage description); may be empty. The library never prints.

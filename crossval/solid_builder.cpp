@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <map>
+#include <sstream>
 #include <tuple>
 #include <utility>
 
@@ -58,6 +60,66 @@ fem::FaceCoupling fem_coupling(FaceCoupling kind) {
 }
 
 }  // namespace
+
+double solid_size_factor_of(const Case& c, const SolidOptions& opt) {
+  return level_factor(c, opt);
+}
+
+std::string SolidEstimate::describe() const {
+  std::ostringstream os;
+  os << std::setprecision(3) << n_elements << " tet10, " << n_dofs
+     << " dofs, mesh + assembly + Cholesky factor about " << memory_bytes / 1e9 << " GB";
+  return os.str();
+}
+
+SolidEstimate estimate_solid_resources(const Case& c, const Placement& pl, double f) {
+  // Per segment, with V its volume, S its surface and h = f d its element size, gmsh's tet10
+  // meshes have a V/h^3 + b S/h^2 elements and c V/h^3 + e S/h^2 nodes (interior and boundary
+  // terms), and CHOLMOD's factor of a 3D mesh grows as dofs^(4/3) (nested dissection; the
+  // segments are factored nearly independently: they meet at joint nodes only).
+  // Calibrated on the Stewart 6-SPS case (12 segments: tubes 50/40 mm, rods 25 mm) at h = 0.3 d
+  // and 0.15 d: 21,794 / 117,236 tet10, 43,266 / 207,682 nodes, peak RSS 0.52 / 3.09 GB
+  // (/usr/bin/time -v, --models solid --convergence 0); the model reproduces both points. The
+  // baseline is the process without a solid model (libraries, beam model): 0.15 GB.
+  constexpr double kElemPerVolume = 3.209, kElemPerSurface = 2.661;  // per h^3, per h^2
+  constexpr double kNodePerVolume = 3.695, kNodePerSurface = 6.45;
+  constexpr double kBytesPerDof43 = 127, kBaselineBytes = 0.15e9;
+  constexpr double kPi = 3.14159265358979323846;
+  SolidEstimate e;
+  double sum43 = 0;
+  for (const PlacedLimb& l : pl.limbs)
+    for (const PlacedSegment& seg : l.segments) {
+      const SectionSpec& sec = c.sections.at(seg.spec->section);
+      const double d = section_size(sec);
+      if (!(d > 0)) continue;  // a general section: build_solid_model refuses it
+      const double L = (seg.end - seg.start).norm();
+      double A = 0, perimeter = 0;
+      switch (sec.shape) {
+        case SectionSpec::Shape::circle:
+          A = kPi * sec.d * sec.d / 4;
+          perimeter = kPi * sec.d;
+          break;
+        case SectionSpec::Shape::tube:
+          A = kPi * (sec.d * sec.d - sec.d_in * sec.d_in) / 4;
+          perimeter = kPi * (sec.d + sec.d_in);
+          break;
+        case SectionSpec::Shape::rectangle:
+          A = sec.b * sec.h;
+          perimeter = 2 * (sec.b + sec.h);
+          break;
+        case SectionSpec::Shape::general:
+          break;
+      }
+      const double h = f * d;
+      const double vt = A * L / (h * h * h), st = (perimeter * L + 2 * A) / (h * h);
+      const double nodes = kNodePerVolume * vt + kNodePerSurface * st;
+      e.n_elements += kElemPerVolume * vt + kElemPerSurface * st;
+      e.n_dofs += 3 * nodes;
+      sum43 += std::pow(3 * nodes, 4.0 / 3.0);
+    }
+  e.memory_bytes = kBaselineBytes + kBytesPerDof43 * sum43;
+  return e;
+}
 
 SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOptions& opt) {
   // The beam model with one element per segment carries the exact joint, ground and platform

@@ -32,6 +32,26 @@ struct SolidOptions {
   bool joint_springs = true;                    ///< finite joint stiffnesses (as BeamOptions)
 };
 
+/// A-priori size of the solid model at element size factor f, from the geometry alone (no
+/// meshing): what estimate_solid_resources returns.
+struct SolidEstimate {
+  double n_elements = 0;    ///< tet10 elements
+  double n_dofs = 0;        ///< full dofs (3 per node)
+  double memory_bytes = 0;  ///< peak memory of mesh, assembly and factor [bytes]
+  /// "N tet10, M dofs, F GB" for messages.
+  std::string describe() const;
+};
+
+/// Estimates the solid model of the placed case at element size factor `size_factor` (h = f · d
+/// per segment) from each segment's volume and surface: elements and nodes of gmsh's tet10
+/// meshes, and the Cholesky factor's memory as dofs^(4/3) per segment (constants calibrated in
+/// solid_builder.cpp; within a factor of about 2 away from the calibration points).
+/// Runs in microseconds; a refusal based on it comes before gmsh allocates anything.
+SolidEstimate estimate_solid_resources(const Case& c, const Placement& pl, double size_factor);
+
+/// The size factor the solid model of `c` uses with `opt` (the level's, or opt.size_factor).
+double solid_size_factor_of(const Case& c, const SolidOptions& opt);
+
 /// Builds the solid model (see the file comment). Segments of equal section and length share one
 /// mesh (meshed once in the local frame, then placed).
 /// \throws InputError for a "general" section (no shape to mesh) or a gmsh failure.

@@ -8,7 +8,12 @@
 //
 // Exit status: 0 success, 1 a check failed or a case could not be run, 2 bad command line.
 // The CLI is the only place that prints (docs/architecture.md, "Layers").
+#include <unistd.h>
 #include <CLI/CLI.hpp>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
 
 #include <algorithm>
 #include <chrono>
@@ -50,6 +55,28 @@ std::vector<std::string> default_cases() {
   return out;
 }
 
+double physical_memory_bytes();
+
+/// Every requested model that failed (CHOLMOD out of memory, a mesher error, a failed
+/// self-check) at a pose or variant of `run`, as "<model> at <where>: <status>". A model that
+/// does not apply ("not requested", a paper method the case does not name) is not a failure.
+std::vector<std::string> model_failures(const CaseRun& run, const std::string& where = "") {
+  std::vector<std::string> out;
+  for (const auto& p : run.poses)
+    for (ModelKind m : kModelKinds) {
+      const ModelResult& r = p.model(m);
+      if (r.available || r.status == "not requested" ||
+          r.status == "the case names no paper method")
+        continue;
+      out.push_back(std::string(to_string(m)) + " model at pose '" + p.placement.pose_name + "'" + where + ": " +
+                    r.status);
+    }
+  for (const auto& v : run.variants)
+    for (const auto& f : model_failures(*v.run, " of variant '" + v.spec->name + "'"))
+      out.push_back(f);
+  return out;
+}
+
 /// One case file's outcome in this invocation.
 struct Outcome {
   std::string file;
@@ -74,6 +101,14 @@ Outcome run_one(const std::string& file, const RunOptions& base, int idx, int n,
     const std::string tag = "[" + std::to_string(idx) + "/" + std::to_string(n) + "] " + o.name;
     opt.progress = [tag](const std::string& s) { std::cerr << tag << ": " << s << "\n"; };
     o.run = std::make_unique<CaseRun>(run_case(*o.c, opt));
+    // A failed model fails the case: its outputs are not written (the previous ones stay).
+    const auto failures = model_failures(*o.run);
+    if (!failures.empty()) {
+      std::string msg = "case '" + o.name + "': " + std::to_string(failures.size()) +
+                        " model(s) failed, outputs not written:";
+      for (const auto& f : failures) msg += "\n  " + f;
+      throw stiffx::Error(msg);
+    }
     if (!out_dir.empty()) {
       std::cerr << tag << ": writing outputs\n";
       o.out_dir = write_case_outputs(*o.run, out_dir);
@@ -203,8 +238,9 @@ bool write_comparisons(const std::vector<Outcome>& outs, const std::string& out_
 }
 
 int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::string& junit,
-              const std::string& out) {
+              const std::string& out, bool allow_no_checks, double max_solid_memory) {
   RunOptions opt;
+  opt.max_solid_memory_bytes = max_solid_memory;
   opt.mesh_level = mesh;
   // A gate: no convergence study and no RBE3 re-solve (reports written with --out say so).
   opt.convergence_levels = 0;
@@ -213,6 +249,9 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
   const std::vector<Outcome> outs = run_all(files, opt, out);
   bool ok = true;
   std::vector<CaseOutcome> co;
+  std::size_t n_checks = 0;
+  for (const auto& o : outs)
+    if (o.run) n_checks += o.run->all_checks().size();
   for (const auto& o : outs) {
     co.push_back({o.name, o.file, o.run.get(), o.error, o.seconds});
     if (!o.run) {
@@ -245,6 +284,12 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
       return 1;
     }
   }
+  if (ok && n_checks == 0 && !allow_no_checks) {
+    // A gate that checks nothing must not pass silently (a case whose checks were deleted).
+    std::cerr << "error: no checks were evaluated (the case files define none); pass "
+                 "--allow-no-checks to accept that\n";
+    return 1;
+  }
   return ok ? 0 : 1;
 }
 
@@ -257,6 +302,7 @@ int cmd_export(const std::string& file, const std::string& format, MeshLevel mes
                                  : std::array<bool, 4>{false, false, true, false};
     opt.mesh_level = mesh;
     opt.attribution = false;
+    opt.max_solid_memory_bytes = 0.8 * physical_memory_bytes();
     opt.progress = [&](const std::string& st) { std::cerr << c.name << ": " << st << "\n"; };
     const CaseRun r = run_case(c, opt);
     const PoseRun& pose = r.first();
@@ -302,18 +348,67 @@ int cmd_run(const std::vector<std::string>& files, const RunOptions& opt, const 
   return ok ? 0 : 1;
 }
 
-// Parses a comma-separated model list into RunOptions::models.
+// Parses a comma-separated model list into RunOptions::models: at least one model, each once.
 std::optional<std::string> parse_models(const std::string& list, RunOptions& opt) {
   opt.models = {false, false, false, false};
   std::stringstream ss(list);
   std::string item;
+  int n = 0;
   while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
+    if (item.empty())
+      return "expected a comma-separated list of models, found an empty item in '" + list + "'";
     const auto m = parse_model_kind(item);
     if (!m) return "unknown model '" + item + "' (expected analytic, beam, solid, paper_method)";
+    if (opt.models[index_of(*m)]) return "expected each model once, found '" + item + "' twice";
     opt.models[index_of(*m)] = true;
+    ++n;
+  }
+  if (n == 0) return "expected at least one model, found an empty list";
+  return std::nullopt;
+}
+
+// An output directory that exists and is a writable directory, or can be created. Returns the
+// reason it cannot be used, if any (before any case runs, so that hours of solving are not lost
+// to a mistyped --out).
+std::optional<std::string> check_out_dir(const std::string& dir) {
+  if (dir.empty()) return "expected a directory, found an empty path";
+  std::error_code ec;
+  const fs::file_status st = fs::status(dir, ec);
+  if (fs::exists(st)) {
+    if (!fs::is_directory(st)) return "expected a directory, found a file: " + dir;
+  } else {
+    fs::create_directories(dir, ec);
+    if (ec) return "cannot create the directory " + dir + ": " + ec.message();
+  }
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    return "cannot write into " + dir + ": " + std::strerror(errno);
+  return std::nullopt;
+}
+
+// Two case files of one invocation that write the same output folder (the same `name:`, or the
+// same file twice): the second would replace the first. Loads each file once (cheap) before any
+// model runs; files that do not load are reported when they run.
+std::optional<std::string> duplicate_output_folders(const std::vector<std::string>& files) {
+  std::map<std::string, std::string> seen;  // case name -> file
+  for (const auto& f : files) {
+    std::string name;
+    try {
+      name = load_case(f).name;
+    } catch (const std::exception&) {
+      continue;
+    }
+    const auto [it, fresh] = seen.emplace(name, f);
+    if (!fresh)
+      return "cases " + it->second + " and " + f + " both write the output folder '" + name +
+             "' (their `name:`); give them different names or run them separately";
   }
   return std::nullopt;
+}
+
+// The process's physical memory [bytes] (the default ceiling of the solid model's estimate).
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0;
 }
 
 }  // namespace
@@ -346,6 +441,16 @@ int main(int argc, char** argv) {
   check->add_option("--mesh", check_mesh, "mesh level")->check(CLI::IsMember(levels));
   check->add_option("--junit", junit, "write JUnit XML to this file");
   check->add_option("--out", check_out, "also write the reports to this directory");
+  bool allow_no_checks = false;
+  check->add_flag("--allow-no-checks", allow_no_checks,
+                  "exit 0 when the cases define no checks (by default that is an error)");
+  // The solid model's estimated memory ceiling [GB], for run and check (0 = the machine's
+  // physical memory).
+  double max_memory_gb = 0;
+  for (auto* sub : {run, check})
+    sub->add_option("--max-memory", max_memory_gb,
+                    "refuse a solid model whose estimated memory exceeds this many GB "
+                    "(default: the machine's physical memory)");
   std::string export_case, format, export_out = "out", export_mesh = "default";
   auto* exp = app.add_subcommand("export", "export a case's FE model");
   exp->add_option("case", export_case, "case file (.yaml)")->required()->check(CLI::ExistingFile);
@@ -361,7 +466,37 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
 
-  if (*check) return cmd_check(check_cases, *parse_mesh_level(check_mesh), junit, check_out);
+  install_output_signal_cleanup();
+  if (!(std::isfinite(max_memory_gb) && max_memory_gb >= 0)) {
+    std::cerr << "error: --max-memory: expected a non-negative number of GB, found "
+              << max_memory_gb << "\n";
+    return 2;
+  }
+  // Default: 80 % of physical memory, the rest for the OS, gmsh's own peak and the other
+  // models' data.
+  const double max_memory = max_memory_gb > 0 ? max_memory_gb * 1e9 : 0.8 * physical_memory_bytes();
+  const std::string& chosen_out = *check ? check_out : *exp ? export_out : out_dir;
+  if (!chosen_out.empty()) {
+    if (const auto err = check_out_dir(chosen_out)) {
+      std::cerr << "error: --out: " << *err << "\n";
+      return 2;
+    }
+    for (const auto& p : sweep_stale_outputs(chosen_out))
+      std::cerr << "note: removed " << p << ", left by an interrupted run\n";
+  }
+  {
+    const std::vector<std::string> all = *check ? check_cases
+                                         : *exp ? std::vector<std::string>{}
+                                         : *run ? run_cases
+                                                : default_cases();
+    if (const auto err = duplicate_output_folders(all)) {
+      std::cerr << "error: " << *err << "\n";
+      return 2;
+    }
+  }
+  if (*check)
+    return cmd_check(check_cases, *parse_mesh_level(check_mesh), junit, check_out, allow_no_checks,
+                     max_memory);
   if (*exp) return cmd_export(export_case, format, *parse_mesh_level(export_mesh), export_out);
 
   // `stiffx run ...` or `stiffx` alone (every case into out/).
@@ -377,6 +512,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   opt.convergence_levels = convergence_levels;
+  if (!std::isfinite(convergence_ratio)) {  // CLI::Range lets NaN through (NaN < x is false)
+    std::cerr << "error: --convergence-ratio: expected a number in [1.05, 3], found "
+              << convergence_ratio << "\n";
+    return 2;
+  }
   opt.convergence_ratio = convergence_ratio;
+  opt.max_solid_memory_bytes = max_memory;
   return cmd_run(*run ? run_cases : default_cases(), opt, out_dir);
 }

@@ -4,6 +4,7 @@
 #include "crossval/output/report_html.hpp"
 #include "crossval/output/report_markdown.hpp"
 #include "crossval/output/results_json.hpp"
+#include "crossval/output/timings_json.hpp"
 #include "crossval/solid_export.hpp"
 #include "crossval/vtk_output.hpp"
 
@@ -13,6 +14,7 @@ std::string write_case_outputs(const CaseRun& run, const std::string& out_dir) {
   const Case& c = *run.c;
   OutputDir dir(out_dir, c.name);
   dir.write("results.json", results_json(run).dump(2) + "\n");
+  dir.write("timings.json", timings_json(run).dump(2) + "\n");  // apart: results.json is stable
   dir.write("report.md", report_markdown(run));
   dir.write("report.html", report_html(run));
   for (const auto& pose : run.poses) {

@@ -1,7 +1,13 @@
 #include "crossval/output/output_dir.hpp"
 
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -20,7 +26,109 @@ void write_text(const fs::path& p, const std::string& text) {
   if (!out) throw Error("write failed: " + p.string());
 }
 
+// The staging directory being written, for the signal handler: a fixed buffer (a handler may
+// not allocate) and a flag read with a sig_atomic_t store/load.
+char g_staging[4096];
+volatile sig_atomic_t g_have_staging = 0;
+
+void set_active_staging(const std::string& path) {
+  g_have_staging = 0;
+  if (path.empty() || path.size() >= sizeof g_staging) return;
+  std::memcpy(g_staging, path.c_str(), path.size() + 1);
+  g_have_staging = 1;
+}
+
+// Removes the flat staging directory with async-signal-safe calls only (open, getdents64,
+// unlinkat, rmdir): OutputDir writes files, never subdirectories, into it.
+void remove_staging_from_handler() {
+  if (!g_have_staging) return;
+  const int fd = ::open(g_staging, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    alignas(8) char buf[8192];
+    for (;;) {
+      const long n = ::syscall(SYS_getdents64, fd, buf, sizeof buf);
+      if (n <= 0) break;
+      for (long off = 0; off < n;) {
+        // struct linux_dirent64 { u64 ino; s64 off; u16 reclen; u8 type; char name[]; }
+        unsigned short reclen;
+        std::memcpy(&reclen, buf + off + 16, sizeof reclen);
+        const char* name = buf + off + 19;
+        if (!(name[0] == '.' && (name[1] == 0 || (name[1] == '.' && name[2] == 0))))
+          ::unlinkat(fd, name, 0);
+        off += reclen;
+      }
+    }
+    ::close(fd);
+  }
+  ::rmdir(g_staging);
+}
+
+void cleanup_handler(int sig) {
+  remove_staging_from_handler();
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+// Blocks SIGINT, SIGTERM and SIGHUP for its lifetime (the swap of commit()).
+class BlockSignals {
+ public:
+  BlockSignals() {
+    sigset_t s;
+    sigemptyset(&s);
+    sigaddset(&s, SIGINT);
+    sigaddset(&s, SIGTERM);
+    sigaddset(&s, SIGHUP);
+    ::sigprocmask(SIG_BLOCK, &s, &old_);
+  }
+  ~BlockSignals() { ::sigprocmask(SIG_SETMASK, &old_, nullptr); }
+
+ private:
+  sigset_t old_;
+};
+
+bool process_alive(long pid) {
+  if (pid <= 0) return true;  // not a pid: leave it alone
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH;
+}
+
+// The pid of a leftover name ".<x>.tmp.<pid>", ".<x>.old.<pid>" or "<x>.tmp.<pid>", or -1.
+long leftover_pid(const std::string& name) {
+  const auto dot = name.rfind('.');
+  if (dot == std::string::npos || dot + 1 >= name.size()) return -1;
+  const std::string digits = name.substr(dot + 1);
+  if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) return -1;
+  const std::string stem = name.substr(0, dot);
+  const bool tmp = stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".tmp") == 0;
+  const bool old =
+      stem.size() > 4 && stem.compare(stem.size() - 4, 4, ".old") == 0 && name[0] == '.';
+  if (!tmp && !old) return -1;
+  return std::stol(digits);
+}
+
 }  // namespace
+
+std::vector<std::string> sweep_stale_outputs(const std::string& parent) {
+  std::vector<std::string> removed;
+  std::error_code ec;
+  if (!fs::is_directory(parent, ec)) return removed;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const long pid = leftover_pid(name);
+    if (pid < 0 || process_alive(pid)) continue;
+    std::error_code ec2;
+    fs::remove_all(it->path(), ec2);
+    if (!ec2) removed.push_back(it->path().string());
+  }
+  return removed;
+}
+
+void install_output_signal_cleanup() {
+  struct sigaction sa {};
+  sa.sa_handler = cleanup_handler;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
+}
 
 OutputDir::OutputDir(const std::string& parent, const std::string& name)
     : parent_(parent), name_(name) {
@@ -33,10 +141,13 @@ OutputDir::OutputDir(const std::string& parent, const std::string& name)
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
   if (ec) throw Error("cannot create " + staging_ + ": " + ec.message());
+  set_active_staging(staging_);
 }
 
 OutputDir::~OutputDir() {
   if (committed_) return;
+  BlockSignals block;  // the handler must not walk a directory being removed
+  set_active_staging("");
   std::error_code ec;
   fs::remove_all(staging_, ec);
 }
@@ -50,6 +161,9 @@ void OutputDir::write(const std::string& file, const std::string& text) const {
 }
 
 std::string OutputDir::commit() {
+  // No signal between moving the previous output aside and moving the new one in: an
+  // interrupted swap would leave neither at <parent>/<name>.
+  BlockSignals block;
   const fs::path old = fs::path(parent_) / ("." + name_ + ".old." + std::to_string(::getpid()));
   std::error_code ec;
   fs::remove_all(old, ec);
@@ -65,6 +179,7 @@ std::string OutputDir::commit() {
     throw Error("cannot move " + staging_ + " to " + final_ + ": " + ec.message());
   }
   committed_ = true;
+  set_active_staging("");
   fs::remove_all(old, ec);
   return final_;
 }

@@ -6,6 +6,7 @@
 /// removes the staging directory, so a failed run leaves the previous output intact.
 /// Used by `stiffx run` (one per case) and `stiffx export` alike.
 #include <string>
+#include <vector>
 
 namespace stiffx::crossval {
 
@@ -33,6 +34,18 @@ class OutputDir {
   std::string parent_, name_, staging_, final_;
   bool committed_ = false;
 };
+
+/// Removes what interrupted runs left in `parent`: staging and set-aside directories
+/// `.<name>.tmp.<pid>` / `.<name>.old.<pid>` and atomic-write temporaries `<file>.tmp.<pid>`
+/// whose process <pid> no longer exists (a SIGKILL, a power cut). Entries of live processes
+/// (another stiffx writing into the same parent) are left alone.
+/// \return the paths removed. Never throws (an entry that cannot be removed is skipped).
+std::vector<std::string> sweep_stale_outputs(const std::string& parent);
+
+/// Installs SIGINT, SIGTERM and SIGHUP handlers that remove the staging directory of the
+/// OutputDir being written (if any), then terminate the process by the same signal. Commit()
+/// blocks these signals while it swaps directories, so the previous output is never lost.
+void install_output_signal_cleanup();
 
 /// Writes `text` to `path` atomically (temp file in the same directory + rename).
 /// \throws Error on failure, leaving `path` as it was.

@@ -35,7 +35,6 @@ json model_json(const ModelResult& mr, const Wrench& load) {
   if (!mr.available) return jm;
   jm["K"] = matrix_json(mr.K);
   jm["C"] = matrix_json(mr.C);
-  jm["seconds"] = mr.seconds;
   jm["mesh"] = mr.mesh;
   jm["notes"] = mr.notes;
   if (mr.kind != ModelKind::analytic) jm["n_dofs"] = mr.n_dofs;
@@ -84,7 +83,6 @@ json convergence_json(const ConvergenceStudy& st) {
                       {"n_elements", l.n_elements},
                       {"n_dofs", l.n_dofs},
                       {"h_eff", l.h_eff},
-                      {"seconds", l.seconds},
                       {"K_ii", vec(l.K_ii)},
                       {"inv_C_ii", vec(l.inv_C_ii)}});
   conv["levels"] = levels;
@@ -181,7 +179,6 @@ json results_json(const CaseRun& run) {
     variants.push_back(jv);
   }
   j["variants"] = variants;
-  j["seconds"] = run.seconds;
   return j;
 }
 

@@ -73,6 +73,21 @@ void compute_beam_attribution(const Case& c, const RunOptions& opt, PoseRun& pos
   pose.attribution.push_back(plat);
 }
 
+namespace {
+
+// Entries of a solid K below 1e-12 sqrt(K_ii K_jj) set to zero. They are round-off of the
+// factorization, not values: the solid solve's backward error bound is far coarser
+// (SelfChecks::kBoundBackwardError), and such entries (zero by the mechanism's symmetry) were
+// measured to differ at 4e-16 of the diagonal between 1 and 2 BLAS threads; flushing them makes
+// results.json byte-identical across thread counts. sqrt(K_ii K_jj) carries K_ij's unit.
+void flush_round_off(Mat6& K) {
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      if (i != j && std::abs(K(i, j)) < 1e-12 * std::sqrt(std::abs(K(i, i) * K(j, j)))) K(i, j) = 0;
+}
+
+}  // namespace
+
 void compute_coupling_attribution(const Case& c, const RunOptions& opt, PoseRun& pose) {
   STIFFX_CHECK(pose.solid_model, Error, "coupling attribution needs the solid model of the pose");
   AttributionRow row;
@@ -99,6 +114,8 @@ void compute_coupling_attribution(const Case& c, const RunOptions& opt, PoseRun&
     const SolidModel sm3 = build_solid_model(c, pose.placement, s3);
     fem::PlatformStiffnessData d3;
     row.K = solve_solid(sm3, d3).K;
+    flush_round_off(row.K);
+    flush_round_off(row.K_on);
     row.applicable = true;
     std::ostringstream note;
     note << "h = " << std::setprecision(3) << s3.size_factor << " d";

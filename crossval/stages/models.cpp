@@ -125,6 +125,18 @@ void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
     const double t = wall_seconds();
     SolidOptions so;
     so.level = opt.mesh_level;
+    if (opt.max_solid_memory_bytes > 0) {
+      // Refused before gmsh allocates anything (issue 13: a size of 0.01 d meshed without end).
+      const SolidEstimate est =
+          estimate_solid_resources(c, pose.placement, solid_size_factor_of(c, so));
+      if (est.memory_bytes > opt.max_solid_memory_bytes) {
+        std::ostringstream os;
+        os << "estimated " << est.describe() << " at h = " << solid_size_factor_of(c, so)
+           << " d exceeds the limit of " << opt.max_solid_memory_bytes / 1e9
+           << " GB (--max-memory; mesh.solid_size in the case sets h)";
+        throw InputError(os.str());
+      }
+    }
     auto sm = std::make_shared<SolidModel>(build_solid_model(c, pose.placement, so));
     fem::PlatformStiffnessData data;
     auto r = std::make_shared<FeResult>(solve_solid(*sm, data));

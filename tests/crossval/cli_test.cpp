@@ -142,7 +142,11 @@ TEST(Cli, VtuAndPvdOutputsLoadInVtkWithDisplacementEqualToComplianceColumn) {
   ASSERT_TRUE(js["available"].get<bool>()) << js["status"];
   EXPECT_EQ(js["K"].size(), 6u);
   EXPECT_GT(js["n_dofs"].get<int>(), 0);
-  EXPECT_TRUE(js.contains("seconds"));
+  // Wall times live in timings.json, so that results.json compares byte for byte (issue 13).
+  EXPECT_FALSE(js.contains("seconds"));
+  const nlohmann::json tj = nlohmann::json::parse(read(cd / "timings.json"));
+  EXPECT_TRUE(tj["poses"][0]["models"].contains("solid"));
+  EXPECT_GT(tj["poses"][0]["models"]["solid"].get<double>(), 0);
   EXPECT_NE(js["mesh"].get<std::string>().find("tet10"), std::string::npos);
   EXPECT_TRUE(fs::exists(cd / "model.inp"));
   EXPECT_NE(read(cd / "model.inp").find("*STEP"), std::string::npos);

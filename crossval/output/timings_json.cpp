@@ -1,0 +1,39 @@
+#include "crossval/output/timings_json.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+using nlohmann::json;
+
+json model_seconds(const PoseRun& pose) {
+  json m = json::object();
+  for (ModelKind k : kModelKinds)
+    if (pose.model(k).available) m[to_string(k)] = pose.model(k).seconds;
+  return m;
+}
+
+}  // namespace
+
+json timings_json(const CaseRun& run) {
+  json j;
+  j["case"] = run.c->name;
+  j["seconds"] = run.seconds;
+  json poses = json::array();
+  for (const auto& p : run.poses) {
+    json levels = json::array();
+    for (const auto& l : p.convergence.levels) levels.push_back(l.seconds);
+    poses.push_back({{"pose", p.placement.pose_name},
+                     {"models", model_seconds(p)},
+                     {"convergence_levels", levels}});
+  }
+  j["poses"] = poses;
+  json variants = json::array();
+  for (const auto& v : run.variants)
+    variants.push_back({{"name", v.spec->name},
+                        {"seconds", v.run->seconds},
+                        {"models", model_seconds(v.run->first())}});
+  j["variants"] = variants;
+  return j;
+}
+
+}  // namespace stiffx::crossval

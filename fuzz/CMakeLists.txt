@@ -1,0 +1,33 @@
+# libFuzzer targets (issue 13): the case loader (YAML text through the whole schema to the placed
+# mechanism), the gmsh .msh reader and the CalculiX .dat result reader. Built by the `fuzz`
+# preset with clang; every translation unit is instrumented for coverage and ASan + UBSan.
+# scripts/fuzz.sh builds and runs them with seed corpora from cases/, tests/bad_inputs/ and
+# fuzz/seeds/.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "STIFFX_FUZZ needs clang (libFuzzer): configure with the fuzz preset")
+endif()
+add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                    -fno-omit-frame-pointer)
+add_link_options(-fsanitize=address,undefined)
+
+add_subdirectory(${STIFFX_ROOT}/core ${CMAKE_BINARY_DIR}/core)
+add_subdirectory(${STIFFX_ROOT}/fem ${CMAKE_BINARY_DIR}/fem)
+
+# The schema and placement layers of crossval/ (docs/architecture.md, crossval layers): what a
+# case file reaches before any model is built. They include only core/.
+add_library(stiffx_fuzz_loader STATIC
+            ${STIFFX_ROOT}/crossval/case.cpp ${STIFFX_ROOT}/crossval/case_input.cpp
+            ${STIFFX_ROOT}/crossval/quantity.cpp ${STIFFX_ROOT}/crossval/model_kind.cpp
+            ${STIFFX_ROOT}/crossval/mesh_level.cpp ${STIFFX_ROOT}/crossval/pose.cpp)
+target_link_libraries(stiffx_fuzz_loader PUBLIC stiffx::core yaml-cpp)
+stiffx_target_defaults(stiffx_fuzz_loader)
+
+foreach(_t case_loader msh_reader ccx_dat_reader)
+  add_executable(fuzz_${_t} fuzz_${_t}.cpp)
+  target_link_options(fuzz_${_t} PRIVATE -fsanitize=fuzzer)
+  stiffx_target_defaults(fuzz_${_t})
+endforeach()
+target_link_libraries(fuzz_case_loader PRIVATE stiffx_fuzz_loader)
+target_link_libraries(fuzz_msh_reader PRIVATE stiffx::fem)
+target_link_libraries(fuzz_ccx_dat_reader PRIVATE stiffx::fem)
