@@ -278,7 +278,8 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
     os << "*NODE PRINT, NSET=NALLMODEL\nU\n*END STEP\n";
   }
   info.n_steps = static_cast<int>(load_cases.size());
-  STIFFX_CHECK(os.good(), InputError, "error while writing CalculiX deck '" << path << "'");
+  os.close();  // flushes the last buffer: a full disk shows here, not silently after return
+  STIFFX_CHECK(!os.fail(), InputError, "error while writing CalculiX deck '" << path << "'");
   return info;
 }
 

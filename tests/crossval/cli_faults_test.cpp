@@ -1,0 +1,227 @@
+// Issue 13: the command line refuses bad options before running, an interrupted or failing run
+// leaves nothing behind and keeps the previous output, and a full disk fails the run.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/mount.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCases = std::string(STIFFX_SOURCE_DIR) + "/cases/";
+const std::string kSmall = kCases + "zhang2018_2rpu_spr_home.yaml";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("stiffx_faults_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+int stiffx(const std::string& args, const fs::path& dir, std::string* out) {
+  const fs::path log = dir / "log.txt";
+  const std::string cmd =
+      "cd '" + dir.string() + "' && '" + STIFFX_BIN + "' " + args + " >'" + log.string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  *out = read(log);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+/// Entries of `dir` whose name contains ".tmp." or ".old." (leftovers of a run).
+std::vector<std::string> leftovers(const fs::path& dir) {
+  std::vector<std::string> out;
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.find(".tmp.") != std::string::npos || n.find(".old.") != std::string::npos)
+      out.push_back(n);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(CliFaults, EmptyOnlyCommasOrRepeatedModelListIsABadCommandLine) {
+  const fs::path d = scratch("models");
+  std::string out;
+  for (const std::string m : {"''", "',,,'", "beam,beam", "beam,,solid"}) {
+    EXPECT_EQ(stiffx("run '" + kSmall + "' --out out --models " + m, d, &out), 2) << m << out;
+    EXPECT_NE(out.find("error: --models: expected"), std::string::npos) << out;
+  }
+  EXPECT_FALSE(fs::exists(d / "out" / "zhang2018_2rpu_spr_home"));
+}
+
+TEST(CliFaults, NanConvergenceRatioIsABadCommandLine) {
+  const fs::path d = scratch("ratio");
+  std::string out;
+  EXPECT_EQ(stiffx("run '" + kSmall + "' --out out --convergence-ratio nan", d, &out), 2) << out;
+  EXPECT_NE(out.find("--convergence-ratio"), std::string::npos) << out;
+}
+
+TEST(CliFaults, OutputThatIsAFileIsRefusedBeforeAnyCaseRuns) {
+  const fs::path d = scratch("outfile");
+  std::ofstream(d / "afile") << "x";
+  std::string out;
+  EXPECT_EQ(stiffx("run '" + kSmall + "' --out afile --models analytic", d, &out), 2) << out;
+  EXPECT_NE(out.find("expected a directory, found a file"), std::string::npos) << out;
+  EXPECT_EQ(out.find("internal error"), std::string::npos) << out;
+  EXPECT_EQ(out.find("analytic model"), std::string::npos) << "a case ran: " << out;
+}
+
+TEST(CliFaults, UnwritableOutputIsRefusedWithoutInternalError) {
+  const fs::path d = scratch("outro");
+  std::string out;
+  EXPECT_EQ(stiffx("run '" + kSmall + "' --out /proc/stiffx_out --models analytic", d, &out), 2)
+      << out;
+  EXPECT_NE(out.find("error: --out: "), std::string::npos) << out;
+  EXPECT_EQ(out.find("internal error"), std::string::npos) << out;
+}
+
+TEST(CliFaults, CheckOnACaseWithoutChecksExitsOneUnlessAllowed) {
+  const fs::path d = scratch("nochecks");
+  std::string t = read(kSmall);
+  t = t.substr(0, t.find("\nchecks:")) + "\n";
+  std::ofstream(d / "nochecks.yaml") << t;
+  std::string out;
+  EXPECT_EQ(stiffx("check nochecks.yaml --junit j.xml", d, &out), 1) << out;
+  EXPECT_NE(out.find("no checks were evaluated"), std::string::npos) << out;
+  EXPECT_EQ(stiffx("check nochecks.yaml --allow-no-checks", d, &out), 0) << out;
+}
+
+TEST(CliFaults, TwoCasesWithOneOutputFolderAreRefusedBeforeAnythingRuns) {
+  const fs::path d = scratch("samename");
+  fs::copy_file(kSmall, d / "copy.yaml");
+  std::string out;
+  EXPECT_EQ(stiffx("run '" + kSmall + "' copy.yaml --out out --models analytic", d, &out), 2)
+      << out;
+  EXPECT_NE(out.find("both write the output folder 'zhang2018_2rpu_spr_home'"), std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("analytic model"), std::string::npos) << "a case ran: " << out;
+  EXPECT_FALSE(fs::exists(d / "out" / "zhang2018_2rpu_spr_home"));
+}
+
+TEST(CliFaults, StaleStagingFolderOfADeadProcessIsSweptAndALiveOneIsKept) {
+  const fs::path d = scratch("sweep");
+  // pid_max is at most 2^22 on Linux: 4999999 names no process.
+  fs::create_directories(d / "out" / ".zhang2018_2rpu_spr_home.tmp.4999999");
+  std::ofstream(d / "out" / ".zhang2018_2rpu_spr_home.tmp.4999999" / "results.json") << "{}";
+  std::ofstream(d / "out" / "cmp.md.tmp.4999998") << "x";
+  const std::string live = ".other.tmp." + std::to_string(::getpid());
+  fs::create_directories(d / "out" / live);
+  std::string out;
+  EXPECT_EQ(stiffx("run '" + kSmall + "' --out out --models analytic", d, &out), 0) << out;
+  EXPECT_NE(out.find("left by an interrupted run"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "out" / ".zhang2018_2rpu_spr_home.tmp.4999999"));
+  EXPECT_FALSE(fs::exists(d / "out" / "cmp.md.tmp.4999998"));
+  EXPECT_TRUE(fs::exists(d / "out" / live)) << "a live process's staging folder was removed";
+}
+
+// SIGINT at several stages (loading, the models, the writers) leaves no staging folder and the
+// previous output as it was. The writing stage is hit by polling for the staging folder.
+TEST(CliFaults, SigintAtEveryStageLeavesNothingBehindAndKeepsThePreviousOutput) {
+  const fs::path d = scratch("sigint");
+  const std::string case_file = kCases + "stewart_6sps.yaml";
+  std::string out;
+  const std::string args =
+      "run '" + case_file + "' --out out --models analytic,beam --mesh quick --convergence 0";
+  ASSERT_EQ(stiffx(args, d, &out), 0) << out;
+  const fs::path prev = d / "out" / "stewart_6sps" / "results.json";
+  const std::string before = read(prev);
+  ASSERT_FALSE(before.empty());
+  // Delays after the start [s]: while loading (0), during the models (0.2, 0.5), and -1 = as
+  // soon as the staging folder exists (while writing).
+  int n_signalled = 0, n_signalled_writing = 0;
+  for (double delay : {0.0, 0.2, 0.5, -1.0, -1.0, -1.0}) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::chdir(d.c_str());
+      const int fd = ::open("/dev/null", O_WRONLY);
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+      ::execl(STIFFX_BIN, STIFFX_BIN, "run", case_file.c_str(), "--out", "out", "--models",
+              "analytic,beam", "--mesh", "quick", "--convergence", "0", (char*)nullptr);
+      ::_exit(127);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    if (delay >= 0) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    } else {
+      const fs::path staging = d / "out" / (".stewart_6sps.tmp." + std::to_string(pid));
+      while (!fs::exists(staging) &&
+             std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    ::kill(pid, SIGINT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    // Killed by SIGINT, or finished before it arrived (then it exited 0 with a new output).
+    const bool by_signal = WIFSIGNALED(status) && WTERMSIG(status) == SIGINT;
+    n_signalled += by_signal ? 1 : 0;
+    if (delay < 0) n_signalled_writing += by_signal ? 1 : 0;
+    EXPECT_TRUE(by_signal || (WIFEXITED(status) && WEXITSTATUS(status) == 0))
+        << "delay " << delay << " status " << status;
+    EXPECT_TRUE(leftovers(d / "out").empty())
+        << "delay " << delay << ": " << ::testing::PrintToString(leftovers(d / "out"));
+    // The previous output is intact (a finished run writes the same results: byte-identical).
+    EXPECT_EQ(read(prev), before) << "delay " << delay;
+  }
+  // The signal must have interrupted runs, at least one of them while writing (a run takes
+  // about 1 s and writing about 0.1 s of it; the staging folder is polled every 0.2 ms).
+  EXPECT_GE(n_signalled, 4);
+  EXPECT_GE(n_signalled_writing, 1);
+  std::cout << "[sigint] " << n_signalled << " of 6 runs interrupted, " << n_signalled_writing
+            << " of 3 while writing\n";
+}
+
+// A full disk while writing: the run exits 1 and the previous output stays. A 2 MiB tmpfs
+// (root only; skipped otherwise) holds the previous output and a filler leaving 64 kB free.
+TEST(CliFaults, DiskFullWhileWritingExitsOneAndKeepsThePreviousOutput) {
+  const fs::path d = scratch("diskfull");
+  const fs::path mnt = d / "mnt";
+  fs::create_directories(mnt);
+  if (::geteuid() != 0 || ::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=2m") != 0)
+    GTEST_SKIP() << "needs root and tmpfs to make a full disk";
+  std::string out;
+  const std::string args =
+      "run '" + kSmall + "' --out mnt/out --models analytic,beam --mesh quick --convergence 0";
+  const int rc1 = stiffx(args, d, &out);
+  if (rc1 == 0) {
+    const fs::path prev = mnt / "out" / "zhang2018_2rpu_spr_home" / "results.json";
+    const std::string before = read(prev);
+    // Fill the file system up to 64 kB free.
+    {
+      std::ofstream filler(mnt / "filler", std::ios::binary);
+      const std::string block(4096, 'x');
+      while (fs::space(mnt).available > 64 * 1024 && filler.write(block.data(), block.size())) {
+        filler.flush();
+      }
+    }
+    EXPECT_EQ(stiffx(args, d, &out), 1) << out;
+    EXPECT_NE(out.find("error: "), std::string::npos) << out;
+    EXPECT_EQ(out.find("internal error"), std::string::npos) << out;
+    EXPECT_EQ(read(prev), before);
+    EXPECT_TRUE(leftovers(mnt / "out").empty()) << ::testing::PrintToString(leftovers(mnt / "out"));
+  } else {
+    ADD_FAILURE() << "the first run did not fit in 2 MiB: " << out;
+  }
+  ::umount(mnt.c_str());
+}
