@@ -41,6 +41,10 @@ struct RunOptions {
   /// keeps the coarsest level of a default-level study at 0.51 d: gmsh's Delaunay fails on
   /// the thin-walled tubes of some cases at 0.675 d (ratio 1.5).
   double convergence_ratio = 1.3;
+  /// Ceiling of the solid model's estimated memory (mesh, assembly and Cholesky factor) [bytes];
+  /// a model above it is refused before meshing, with the estimate (solid_builder.hpp,
+  /// estimate_solid_resources). 0 = no ceiling (library default; the CLI sets 80 % of RAM).
+  double max_solid_memory_bytes = 0;
   /// Keep the solid model in the PoseRun (for VTK output and the CalculiX deck).
   bool keep_solid_model = true;
   /// Progress callback (stage description); may be empty. The library never prints.
@@ -90,6 +94,9 @@ struct ModelResult {
   ModelKind kind = ModelKind::analytic;
   bool available = false;                ///< false: not requested or not buildable
   std::string status = "not requested";  ///< why not available, or "ok"
+  /// The model does not apply to this case or pose (no paper method named, no printed matrix,
+  /// a matrix printed for another pose): unavailable, but not a failure of the run.
+  bool not_applicable = false;
   Mat6 K = Mat6::Zero();                 ///< [N/m, N/rad, N·m/rad] blocks, maps (v; ω) to (f; m)
   Mat6 C = Mat6::Zero();                 ///< C = K⁻¹
   int n_dofs = 0;                        ///< FE full dofs (0 for analytic)

@@ -93,6 +93,7 @@ void compute_paper_method_model(const Case& c, const RunOptions& opt, PoseRun& p
   ModelResult& m = pose.model(ModelKind::paper_method);
   if (c.analytic.paper_method == PaperMethod::none) {
     m.status = "the case names no paper method";
+    m.not_applicable = true;
     return;
   }
   opt.report("paper method");
@@ -113,12 +114,14 @@ void compute_paper_matrix_model(const Case& c, const RunOptions& opt, PoseRun& p
   ModelResult& m = pose.model(ModelKind::paper_matrix);
   if (!c.paper_matrix) {
     m.status = "the case prints no stiffness matrix";
+    m.not_applicable = true;
     return;
   }
   const PaperMatrixSpec& spec = *c.paper_matrix;
   if (spec.pose != pose.index) {
     m.status =
         "printed for pose '" + c.poses.at(static_cast<std::size_t>(spec.pose)).name + "' only";
+    m.not_applicable = true;
     return;
   }
   opt.report("the paper's printed matrix");
@@ -165,6 +168,18 @@ void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
     const double t = wall_seconds();
     SolidOptions so;
     so.level = opt.mesh_level;
+    if (opt.max_solid_memory_bytes > 0) {
+      // Refused before gmsh allocates anything (issue 13: a size of 0.01 d meshed without end).
+      const SolidEstimate est =
+          estimate_solid_resources(c, pose.placement, solid_size_factor_of(c, so));
+      if (est.memory_bytes > opt.max_solid_memory_bytes) {
+        std::ostringstream os;
+        os << "estimated " << est.describe() << " at h = " << solid_size_factor_of(c, so)
+           << " d exceeds the limit of " << opt.max_solid_memory_bytes / 1e9
+           << " GB (--max-memory; mesh.solid_size in the case sets h)";
+        throw InputError(os.str());
+      }
+    }
     auto sm = std::make_shared<SolidModel>(build_solid_model(c, pose.placement, so));
     fem::PlatformStiffnessData data;
     auto r = std::make_shared<FeResult>(solve_solid(*sm, data));
