@@ -3,6 +3,8 @@
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# Spectra 1.0 (header-only Lanczos over Eigen): the modal solver's shift-invert iteration.
+find_package(spectra 1.0 REQUIRED CONFIG PATHS /usr/share/spectra/cmake)
 
 # --- SuiteSparse / CHOLMOD ---------------------------------------------------------------------
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATHS /usr/include/suitesparse REQUIRED)

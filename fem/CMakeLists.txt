@@ -4,6 +4,7 @@ list(FILTER STIFFX_FEM_SOURCES EXCLUDE REGEX ".*/apps/.*")
 add_library(stiffx_fem ${STIFFX_FEM_SOURCES})
 add_library(stiffx::fem ALIAS stiffx_fem)
 target_link_libraries(stiffx_fem PUBLIC stiffx::core Eigen3::Eigen stiffx::cholmod Threads::Threads
+                      Spectra::Spectra
                       ${VTK_LIBRARIES})
 stiffx_target_defaults(stiffx_fem)
 

@@ -275,6 +275,11 @@ int Model::add_distributing_coupling(const DistributingCoupling& c) {
   distributing_couplings.push_back(c);
   return static_cast<int>(distributing_couplings.size()) - 1;
 }
+int Model::add_mass(const NodalMass& m) {
+  masses.push_back(m);
+  return static_cast<int>(masses.size()) - 1;
+}
+
 int Model::add_support(const Support& s) {
   supports.push_back(s);
   return static_cast<int>(supports.size()) - 1;

@@ -197,6 +197,19 @@ struct Support {
   std::array<bool, 6> fixed{true, true, true, true, true, true};  ///< [ux uy uz θx θy θz]
 };
 
+/// A lumped rigid mass attached to a node (docs/architecture.md, "FE modelling", mass): the rigid
+/// platform's mass and inertia at its reference node, or a point mass (actuator, slider, joint).
+/// Its kinetic energy is ½ m |v + ω × c|² + ½ ωᵀ J_c ω for the node's twist (v; ω), so its
+/// 6×6 mass about the node is [[m I, −m [c]×], [m [c]×, J_c − m [c]×[c]×]] (nodal_mass_matrix).
+/// A 3-DOF node takes a point mass only (c = 0, J_c = 0).
+struct NodalMass {
+  std::string name;         ///< used in messages
+  int node = -1;            ///< the node it is attached to
+  double m = 0;             ///< mass [kg], ≥ 0
+  Vec3 c = Vec3::Zero();    ///< centre of mass − node position [m], base frame
+  Mat3 J_c = Mat3::Zero();  ///< inertia tensor about the centre of mass [kg·m²], base
+};
+
 /// The whole FE model. Build it with the add_* helpers (or fill the vectors), then pass it as
 /// const to the compute_* functions.
 struct Model {
@@ -209,6 +222,7 @@ struct Model {
   std::vector<RigidCoupling> rigid_couplings;                ///< RBE2
   std::vector<DistributingCoupling> distributing_couplings;  ///< RBE3 (solid part)
   std::vector<Support> supports;                             ///< ground supports
+  std::vector<NodalMass> masses;  ///< rigid masses at nodes (platform, point masses); modal only
 
   /// Adds a node at x [m] with n_dofs (6 or 3) dofs; returns its index.
   int add_node(const Vec3& x, int n_dofs = 6);
@@ -235,6 +249,8 @@ struct Model {
   int add_distributing_coupling(const DistributingCoupling& c);
   /// Adds a support; returns its index.
   int add_support(const Support& s);
+  /// Adds a nodal mass; returns its index.
+  int add_mass(const NodalMass& m);
   /// Fully clamps `node` (all its dofs); returns the support index.
   int add_clamp(std::string name, int node);
 };

@@ -3,7 +3,7 @@
 set -euo pipefail
 PKGS=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libsuitesparse-dev libmetis-dev
+  libeigen3-dev libsuitesparse-dev libmetis-dev libspectra-dev
   libopenblas0-pthread libopenblas-pthread-dev
   libgmsh-dev gmsh
   libvtk9-dev zlib1g-dev

@@ -1,0 +1,201 @@
+#include "fem/modal.hpp"
+
+#include <Spectra/SymGEigsShiftSolver.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "fem/mass_assembly.hpp"
+
+namespace stiffx::fem {
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// y = (K − σM)⁻¹ x with the factor in hand (Spectra's OpType for the shift-invert mode). The
+/// factor is computed once before Lanczos starts; set_shift only confirms the shift.
+class FactorSolveOp {
+ public:
+  using Scalar = double;
+  FactorSolveOp(CholmodSolver& solver, Eigen::Index n, double sigma, int& n_ops)
+      : solver_(&solver), n_(n), sigma_(sigma), n_ops_(&n_ops) {}
+  Eigen::Index rows() const { return n_; }
+  Eigen::Index cols() const { return n_; }
+  void set_shift(double sigma) {
+    STIFFX_ASSERT(sigma == sigma_);
+    (void)sigma;
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    MatX b = Eigen::Map<const VecX>(x_in, n_);
+    const MatX y = solver_->solve(b);
+    Eigen::Map<VecX>(y_out, n_) = y.col(0);
+    ++*n_ops_;
+  }
+
+ private:
+  CholmodSolver* solver_;
+  Eigen::Index n_;
+  double sigma_;
+  int* n_ops_;
+};
+
+/// y = M x (Spectra's BOpType).
+class MassProductOp {
+ public:
+  using Scalar = double;
+  explicit MassProductOp(const SparseMatrix& M) : M_(M) {}
+  Eigen::Index rows() const { return M_.rows(); }
+  Eigen::Index cols() const { return M_.cols(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<VecX>(y_out, M_.rows()).noalias() = M_ * Eigen::Map<const VecX>(x_in, M_.cols());
+  }
+
+ private:
+  const SparseMatrix& M_;
+};
+
+std::vector<int> node_groups(const DofMap& dofs, const Reduction& r) {
+  std::vector<int> group(r.n_reduced, 0);
+  int n_groups = 0;
+  for (std::size_t node = 0; node < dofs.first_dof.size(); ++node) {
+    bool any = false;
+    for (int k = 0; k < dofs.n_node_dofs[node]; ++k) {
+      const int q = r.reduced_of_full[dofs.first_dof[node] + k];
+      if (q < 0) continue;
+      group[q] = n_groups;
+      any = true;
+    }
+    n_groups += any ? 1 : 0;
+  }
+  return group;
+}
+
+double inf_norm(const SparseMatrix& A) {
+  VecX row = VecX::Zero(A.rows());
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(A, j); it; ++it) row(it.row()) += std::abs(it.value());
+  return A.rows() > 0 ? row.maxCoeff() : 0.0;
+}
+}  // namespace
+
+void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
+  const auto t_start = Clock::now();
+  STIFFX_CHECK(o.n_modes >= 1, InputError, "modal: n_modes must be >= 1 (got " << o.n_modes << ")");
+  STIFFX_CHECK(o.shift <= 0 && std::isfinite(o.shift), InputError,
+               "modal: the shift must be <= 0 so that K - shift*M is positive definite (got "
+                   << o.shift << ")");
+  validate_model(model);
+  auto t0 = Clock::now();
+  data.mechanisms =
+      o.diagnose_mechanisms ? diagnose_mechanisms(model, o.mechanism) : MechanismReport{};
+  data.seconds.diagnose = since(t0);
+
+  t0 = Clock::now();
+  data.dofs = build_dof_map(model);
+  const ConstraintSet set = build_model_constraints(model, data.dofs, data.mechanisms.idle);
+  data.reduction = build_reduction(set);
+  data.n_reduced_dofs = data.reduction.n_reduced;
+  data.seconds.constraints = since(t0);
+  const int n = data.n_reduced_dofs;
+  STIFFX_CHECK(n > 0, InputError, "modal: every dof of the model is constrained");
+
+  t0 = Clock::now();
+  data.M_full = assemble_mass(model, data.dofs, o.mass);
+  data.M_reduced = reduce_matrix(data.reduction, data.M_full);
+  data.seconds.assemble_M = since(t0);
+  // A modal run needs mass: count the reduced dofs that carry any (the rank of M is at most that).
+  int n_massive = 0;
+  for (int i = 0; i < n; ++i) n_massive += data.M_reduced.coeff(i, i) > 0 ? 1 : 0;
+  STIFFX_CHECK(n_massive > 0, InputError,
+               "modal: the model has no mass (every density and nodal mass is zero); give the "
+               "materials a density or the platform a mass");
+  STIFFX_CHECK(o.n_modes < n_massive, InputError,
+               "modal: " << o.n_modes << " modes asked but only " << n_massive
+                         << " reduced dofs carry mass");
+
+  data.solver.release();
+  data.seconds.assemble_K = 0;
+  build_reduced_pattern(model, data.dofs, data.reduction, data.assembly, o.n_threads);
+  data.seconds.assemble_K =
+      data.assembly.seconds +
+      assemble_reduced_values(model, data.dofs, data.reduction, data.assembly, o.n_threads);
+  const SparseMatrix K = full_from_upper(data.assembly.K);
+  UpperMatrix A_upper;
+  if (o.shift != 0.0) {
+    const SparseMatrix A = K - o.shift * data.M_reduced;
+    A_upper = upper_of(A);
+  } else {
+    A_upper = data.assembly.K;
+  }
+  t0 = Clock::now();
+  if (n >= o.node_ordering_min_dofs)
+    data.solver.analyze(A_upper, node_groups(data.dofs, data.reduction));
+  else
+    data.solver.analyze(A_upper);
+  data.seconds.analyze = since(t0);
+  t0 = Clock::now();
+  data.solver.factorize(A_upper);  // SolverError if K − σM is not positive definite
+  data.seconds.factorize = since(t0);
+  data.solver_stats = data.solver.stats();
+
+  t0 = Clock::now();
+  data.n_operations = 0;
+  FactorSolveOp op(data.solver, n, o.shift, data.n_operations);
+  MassProductOp bop(data.M_reduced);
+  const int nev = o.n_modes;
+  const int ncv = o.ncv > 0 ? std::min(n, o.ncv) : std::min(n, std::max(2 * nev + 1, nev + 20));
+  Spectra::SymGEigsShiftSolver<FactorSolveOp, MassProductOp, Spectra::GEigsMode::ShiftInvert> eigs(
+      op, bop, nev, ncv, o.shift);
+  eigs.init();
+  const Eigen::Index n_conv = eigs.compute(Spectra::SortRule::LargestMagn, o.max_iterations,
+                                           o.tolerance, Spectra::SortRule::SmallestAlge);
+  STIFFX_CHECK(eigs.info() == Spectra::CompInfo::Successful && n_conv >= nev, SolverError,
+               "modal: Lanczos converged " << n_conv << " of " << nev << " modes in "
+                                           << eigs.num_iterations() << " restarts");
+  data.n_iterations = static_cast<int>(eigs.num_iterations());
+  const VecX lambda = eigs.eigenvalues();
+  MatX Q = eigs.eigenvectors();
+  data.seconds.eigen = since(t0);
+
+  // Mass-normalize, residuals (reduced system, the one that was solved).
+  const double K_norm = inf_norm(K), M_norm = inf_norm(data.M_reduced);
+  data.omega2.assign(nev, 0.0);
+  data.frequency_hz.assign(nev, 0.0);
+  data.residual.assign(nev, 0.0);
+  const double lambda_max = lambda.cwiseAbs().maxCoeff();
+  for (int i = 0; i < nev; ++i) {
+    VecX q = Q.col(i);
+    const double mq = q.dot(data.M_reduced * q);
+    STIFFX_CHECK(mq > 0, SolverError, "modal: mode " << i + 1 << " has no kinetic energy");
+    q /= std::sqrt(mq);
+    Q.col(i) = q;
+    const double l = lambda(i);
+    const VecX r = K * q - l * (data.M_reduced * q);
+    data.residual[i] = r.lpNorm<Eigen::Infinity>() /
+                       ((K_norm + std::abs(l) * M_norm) * q.lpNorm<Eigen::Infinity>());
+    STIFFX_CHECK(std::isfinite(data.residual[i]) && data.residual[i] <= o.residual_tolerance,
+                 SolverError,
+                 "modal: mode " << i + 1 << " residual " << data.residual[i] << " exceeds "
+                                << o.residual_tolerance);
+    if (!o.allow_zero_modes)
+      STIFFX_CHECK(l > o.zero_mode_tolerance * lambda_max, SingularStiffness,
+                   "modal: mode " << i + 1 << " has omega^2 = " << l
+                                  << " (zero stiffness: a mechanism the diagnosis missed)");
+    data.omega2[i] = l;
+    data.frequency_hz[i] = l > 0 ? std::sqrt(l) / (2 * M_PI) : 0.0;
+  }
+  data.shapes = data.reduction.T * Q;
+  data.seconds.total = since(t_start);
+}
+
+MatX effective_modal_masses(const Model& model, const ModalData& data, const Vec3& point) {
+  const MatX R = rigid_body_modes(model, data.dofs, point);
+  const MatX G = data.shapes.transpose() * (data.M_full * R);  // n_modes × 6 participation
+  return G.cwiseProduct(G);
+}
+
+}  // namespace stiffx::fem
