@@ -20,7 +20,7 @@ notes:
   - "Iz = 3.97e-8 m4 is pi d^4/64 for d = 30 mm; the circle section reproduces A and Iz of Table I."
 units: {length: mm, force: N, angle: deg, modulus: Pa}
 materials:
-  steel: {E: 2.06e11, G: 7.69e10}
+  steel: {E: 2.06e11, G: 7.69e10, density: 7850}   # density: steel, assumed (modal only)
 sections:
   rod30: {shape: circle, d: 30}
 base:
@@ -73,6 +73,15 @@ poses:
   - {name: home, alpha: 0, beta: 0, z: 853}
 mesh:
   beam_elements_per_segment: 8
+# Natural modes (issue 12). The paper gives no masses: the platform is ASSUMED to be a steel disc of
+# radius 320 mm (just outside the joint circle r_a = 278 mm) and thickness 30 mm, centre of mass
+# at the reference point: m = 7850 pi 0.32^2 0.03 = 75.76 kg, Ixx = Iyy = m (3 r^2 + t^2)/12 =
+# 1.9451 kg m^2, Izz = m r^2/2 = 3.8789 kg m^2 (file units: kg mm^2). The legs' own mass comes
+# from the steel density (7850 kg/m^3, assumed). Mass values change no static stiffness number.
+modal:
+  modes: 10
+  platform: {mass: 75.76, centre_of_mass: [0, 0, 0], inertia: [1.9451e6, 1.9451e6, 3.8789e6, 0, 0, 0]}
+  source: "assumed: steel disc r 320 mm, t 30 mm (the paper gives no platform mass); steel legs 7850 kg/m^3"
 analytic: {model: generic, paper_method: zhang2018}
 paper:
   - {name: k_x, quantity: "K[1,1]", unit: N/um, analytic: 32.97, fea: 31.68, where: "Table II"}

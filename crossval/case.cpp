@@ -720,6 +720,50 @@ void parse_platform(const Field& plat, const Units& u, Case& c) {
   }
 }
 
+// modal: default mode count, the platform's mass and inertia, point masses on the platform.
+ModalSpec parse_modal(const Field& f, const Units& u, const Case& c) {
+  ModalSpec m;
+  m.given = true;
+  m.src = f.src();
+  f.keys({"modes", "platform", "point_masses", "source"});
+  if (f.has("modes")) {
+    m.modes = f["modes"].integer();
+    if (m.modes < 1) f["modes"].fail("expected at least 1 mode");
+  }
+  if (f.has("source")) m.source = f["source"].str();
+  if (f.has("platform")) {
+    const Field p = f["platform"];
+    p.keys({"mass", "centre_of_mass", "inertia"});
+    m.platform_mass = p["mass"].positive() * u.mass;
+    if (p.has("centre_of_mass")) m.platform_com = p["centre_of_mass"].vec3() * u.length;
+    // [Ixx Iyy Izz Ixy Iyz Izx] about the centre of mass, platform axes, mass·length².
+    const Vec6 I = p["inertia"].vec6() * (u.mass * u.length * u.length);
+    m.platform_inertia << I[0], I[3], I[5], I[3], I[1], I[4], I[5], I[4], I[2];
+    const Eigen::SelfAdjointEigenSolver<Mat3> eig(m.platform_inertia);
+    if (!(eig.eigenvalues().minCoeff() > 0))
+      p["inertia"].fail("the inertia tensor must be positive definite");
+  }
+  if (f.has("point_masses")) {
+    const Field pm = f["point_masses"];
+    for (std::size_t i = 0; i < pm.size(); ++i) {
+      const Field e = pm.at(i);
+      e.keys({"name", "at", "mass"});
+      PointMassSpec s;
+      s.name = e["name"].str();
+      s.at = e["at"].str();
+      if (!c.platform_points.count(s.at))
+        e["at"].fail("no platform point named '" + s.at + "' (point masses ride on the platform)");
+      s.x = c.platform_points.at(s.at);
+      s.mass = e["mass"].positive() * u.mass;
+      s.src = e.src();
+      m.point_masses.push_back(s);
+    }
+  }
+  if (m.modes > 0 && m.platform_mass <= 0)
+    f.fail("a modal run needs the platform's mass: give modal.platform.mass and inertia");
+  return m;
+}
+
 LoadSpec parse_loads(const Field& l, const Units& u) {
   LoadSpec load;
   l.keys({"wrench", "gravity", "platform_mass", "platform_com"});
@@ -795,7 +839,7 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   if (!doc.IsMap()) root.fail("a case file is a YAML mapping");
   root.keys({"name", "title", "description", "citation", "notes", "units", "materials", "sections",
              "base", "platform", "limbs", "poses", "loads", "mesh", "analytic", "paper", "checks",
-             "compare", "variants"});
+             "compare", "variants", "modal"});
   c.name = file_name(root["name"], "the output folder");
   if (root.has("title")) c.title = root["title"].str();
   if (root.has("description")) c.description = root["description"].str();
@@ -829,6 +873,7 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   if (c.poses.empty()) poses.fail("a case needs at least one pose");
 
   if (root.has("loads")) c.load = parse_loads(root["loads"], u);
+  if (root.has("modal")) c.modal = parse_modal(root["modal"], u, c);
   if (root.has("mesh")) c.mesh = parse_mesh(root["mesh"]);
   if (root.has("analytic")) c.analytic = parse_analytic(root["analytic"]);
   if (root.has("paper")) {

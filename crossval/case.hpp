@@ -230,6 +230,28 @@ struct AnalyticSpec {
   PaperMethod paper_method = PaperMethod::none;  ///< the paper's own model, reported beside it
 };
 
+/// A point mass rigidly carried by the platform (`modal.point_masses`).
+struct PointMassSpec {
+  std::string name;
+  std::string at;      ///< platform point name
+  Vec3 x = Vec3::Zero();  ///< the point, platform frame [m]
+  double mass = 0;     ///< [kg]
+  SourceRef src;
+};
+
+/// The modal analysis of a case (`modal:` block, docs/case-format.md): the mass the stiffness
+/// models do not need. Material densities are the materials' `density`.
+struct ModalSpec {
+  bool given = false;   ///< the case has a `modal:` block
+  int modes = 0;        ///< default number of modes (`stiffx run --modes N` overrides); 0 = none
+  double platform_mass = 0;                 ///< [kg]
+  Vec3 platform_com = Vec3::Zero();         ///< centre of mass, platform frame [m]
+  Mat3 platform_inertia = Mat3::Zero();     ///< about the centre of mass, platform axes [kg·m²]
+  std::vector<PointMassSpec> point_masses;  ///< carried by the platform
+  std::string source;  ///< where the mass values come from (a paper, or a stated assumption)
+  SourceRef src;
+};
+
 /// The whole case.
 struct Case {
   std::string file;  ///< path it was loaded from
@@ -258,6 +280,7 @@ struct Case {
   std::vector<CheckSpec> checks;
   std::vector<ComparisonSpec> comparisons;
   std::vector<VariantSpec> variants;  ///< what-if variants (each without variants of its own)
+  ModalSpec modal;                    ///< mass and mode count for the modal analysis
   std::vector<std::string> notes;     ///< interpretations stated by the case author
 };
 

@@ -14,6 +14,7 @@
 
 #include "crossval/case.hpp"
 #include "crossval/convergence.hpp"
+#include "crossval/modal_results.hpp"
 #include "crossval/model_kind.hpp"
 #include "crossval/pose.hpp"
 
@@ -41,6 +42,9 @@ struct RunOptions {
   /// keeps the coarsest level of a default-level study at 0.51 d: gmsh's Delaunay fails on
   /// the thin-walled tubes of some cases at 0.675 d (ratio 1.5).
   double convergence_ratio = 1.3;
+  /// Natural modes per FE model (crossval/stages/modal.hpp): −1 = the case's `modal.modes`
+  /// (none without a `modal:` block), 0 = no modal analysis, N > 0 = N modes.
+  int modes = -1;
   /// Keep the solid model in the PoseRun (for VTK output and the CalculiX deck).
   bool keep_solid_model = true;
   /// Progress callback (stage description); may be empty. The library never prints.
@@ -135,6 +139,7 @@ struct PoseRun {
   ConvergenceStudy convergence;             ///< solid mesh study (first pose only)
   std::vector<AttributionRow> attribution;  ///< beam rows every pose; solid row first pose
   std::vector<CheckResult> checks;          ///< the case's checks that belong to this pose
+  std::shared_ptr<const PoseModal> modal;   ///< natural modes (first pose only), if asked
 
   /// The result of model `m`.
   const ModelResult& model(ModelKind m) const { return models[index_of(m)]; }

@@ -3,6 +3,7 @@
 #include "crossval/stages/attribution.hpp"
 #include "crossval/stages/checks.hpp"
 #include "crossval/stages/convergence_study.hpp"
+#include "crossval/stages/modal.hpp"
 #include "crossval/stages/models.hpp"
 #include "crossval/stages/place.hpp"
 
@@ -28,6 +29,7 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
         if (opt.attribution && opt.coupling_attribution) compute_coupling_attribution(c, opt, pose);
       }
     }
+    if (studies) compute_modal(c, opt, pose);
     evaluate_checks(c, pose);
     if (!opt.keep_solid_model) pose.solid_model.reset();
   }
@@ -38,6 +40,7 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
     vo.coupling_attribution = false;
     vo.convergence_levels = 0;
     vo.keep_solid_model = false;
+    vo.modes = 0;
     // A paper's own equations are written for its mechanism: they apply to a load variant only.
     if (v.changes_mechanism) vo.models[index_of(ModelKind::paper_method)] = false;
     vo.progress = [&opt, &v](const std::string& s) {

@@ -50,7 +50,7 @@ void SolidMassProvider::element(int e, std::vector<int>& element_dofs, Eigen::Ma
     Tet10Nodes X;
     for (int a = 0; a < 10; ++a) X.col(a) = model.nodes[s.nodes[a]].x;
     Tet10Matrix M;
-    compute_tet10_mass(X, rho, M, options.kind, e);
+    compute_tet10_mass(X, rho, M, options.kind, e, options.tet10_mass_points);
     Me = M;
   } else {
     Tet4Nodes X;

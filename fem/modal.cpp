@@ -107,13 +107,14 @@ void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
   data.M_full = assemble_mass(model, data.dofs, o.mass);
   data.M_reduced = reduce_matrix(data.reduction, data.M_full);
   data.seconds.assemble_M = since(t0);
-  // A modal run needs mass: count the reduced dofs that carry any (the rank of M is at most that).
+  // A modal run needs mass: count the reduced dofs that carry any (the rank of M is at most that;
+  // M is positive semi-definite, so a zero diagonal means a zero row).
   int n_massive = 0;
   for (int i = 0; i < n; ++i) n_massive += data.M_reduced.coeff(i, i) > 0 ? 1 : 0;
   STIFFX_CHECK(n_massive > 0, InputError,
                "modal: the model has no mass (every density and nodal mass is zero); give the "
                "materials a density or the platform a mass");
-  STIFFX_CHECK(o.n_modes < n_massive, InputError,
+  STIFFX_CHECK(o.n_modes <= n_massive, InputError,
                "modal: " << o.n_modes << " modes asked but only " << n_massive
                          << " reduced dofs carry mass");
 
@@ -144,21 +145,61 @@ void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
 
   t0 = Clock::now();
   data.n_operations = 0;
-  FactorSolveOp op(data.solver, n, o.shift, data.n_operations);
-  MassProductOp bop(data.M_reduced);
   const int nev = o.n_modes;
-  const int ncv = o.ncv > 0 ? std::min(n, o.ncv) : std::min(n, std::max(2 * nev + 1, nev + 20));
-  Spectra::SymGEigsShiftSolver<FactorSolveOp, MassProductOp, Spectra::GEigsMode::ShiftInvert> eigs(
-      op, bop, nev, ncv, o.shift);
-  eigs.init();
-  const Eigen::Index n_conv = eigs.compute(Spectra::SortRule::LargestMagn, o.max_iterations,
-                                           o.tolerance, Spectra::SortRule::SmallestAlge);
-  STIFFX_CHECK(eigs.info() == Spectra::CompInfo::Successful && n_conv >= nev, SolverError,
-               "modal: Lanczos converged " << n_conv << " of " << nev << " modes in "
-                                           << eigs.num_iterations() << " restarts");
-  data.n_iterations = static_cast<int>(eigs.num_iterations());
-  const VecX lambda = eigs.eigenvalues();
-  MatX Q = eigs.eigenvectors();
+  VecX lambda;
+  MatX Q;
+  std::vector<int> massive;
+  for (int i = 0; i < n; ++i)
+    if (data.M_reduced.coeff(i, i) > 0) massive.push_back(i);
+  const int k = static_cast<int>(massive.size());
+  const int ncv_default = std::min(n, std::max(2 * nev + 1, nev + 20));
+  const int dense_limit =
+      o.dense_max_massive_dofs >= 0 ? o.dense_max_massive_dofs : ncv_default - 1;
+  data.dense_condensation = k <= dense_limit && static_cast<double>(k) * n <= o.dense_max_entries;
+  if (data.dense_condensation) {
+    // Few dofs carry mass (massless legs, a rigid platform): condense exactly onto them. With
+    // A = K − σM and X = A⁻¹ E (E: the massive dofs' unit columns), A φ = μ M φ (μ = λ − σ)
+    // becomes X_mm⁻¹ y = μ M_mm y on the massive dofs, and φ = μ X M_mm y.
+    MatX E = MatX::Zero(n, k);
+    for (int j = 0; j < k; ++j) E(massive[j], j) = 1.0;
+    const MatX X = data.solver.solve(E);
+    data.n_operations = 1;
+    MatX X_mm(k, k), M_mm(k, k);
+    for (int a = 0; a < k; ++a)
+      for (int b = 0; b < k; ++b) {
+        X_mm(a, b) = 0.5 * (X(massive[a], b) + X(massive[b], a));
+        M_mm(a, b) = data.M_reduced.coeff(massive[a], massive[b]);
+      }
+    Eigen::LLT<MatX> llt_x(X_mm);
+    STIFFX_CHECK(llt_x.info() == Eigen::Success, SolverError,
+                 "modal: the condensed flexibility is not positive definite");
+    MatX A_c = llt_x.solve(MatX::Identity(k, k));
+    A_c = 0.5 * (A_c + A_c.transpose()).eval();
+    STIFFX_CHECK(Eigen::LLT<MatX>(M_mm).info() == Eigen::Success, InputError,
+                 "modal: the mass on the dofs that carry any is singular (a rotation without "
+                 "inertia?)");
+    const Eigen::GeneralizedSelfAdjointEigenSolver<MatX> eig(A_c, M_mm);
+    STIFFX_CHECK(eig.info() == Eigen::Success, SolverError, "modal: condensed eigenproblem failed");
+    lambda = eig.eigenvalues().head(nev).array() + o.shift;
+    Q.resize(n, nev);
+    for (int i = 0; i < nev; ++i)
+      Q.col(i) = eig.eigenvalues()(i) * (X * (M_mm * eig.eigenvectors().col(i)));
+  } else {
+    FactorSolveOp op(data.solver, n, o.shift, data.n_operations);
+    MassProductOp bop(data.M_reduced);
+    const int ncv = o.ncv > 0 ? std::min(n, o.ncv) : std::min(n, std::max(2 * nev + 1, nev + 20));
+    Spectra::SymGEigsShiftSolver<FactorSolveOp, MassProductOp, Spectra::GEigsMode::ShiftInvert>
+        eigs(op, bop, nev, ncv, o.shift);
+    eigs.init();
+    const Eigen::Index n_conv = eigs.compute(Spectra::SortRule::LargestMagn, o.max_iterations,
+                                             o.tolerance, Spectra::SortRule::SmallestAlge);
+    STIFFX_CHECK(eigs.info() == Spectra::CompInfo::Successful && n_conv >= nev, SolverError,
+                 "modal: Lanczos converged " << n_conv << " of " << nev << " modes in "
+                                             << eigs.num_iterations() << " restarts");
+    data.n_iterations = static_cast<int>(eigs.num_iterations());
+    lambda = eigs.eigenvalues();
+    Q = eigs.eigenvectors();
+  }
   data.seconds.eigen = since(t0);
 
   // Mass-normalize, residuals (reduced system, the one that was solved).

@@ -46,6 +46,13 @@ struct ModalOptions {
   /// Models with at least this many reduced dofs are ordered by METIS on the node graph.
   int node_ordering_min_dofs = 20000;
   int n_threads = 0;  ///< assembly threads (0: as reduced_assembly)
+  /// When fewer reduced dofs carry mass than the Lanczos basis would hold (massless legs on a
+  /// rigid platform: six), Lanczos cannot run on M; the problem is then condensed exactly onto
+  /// those dofs (one multi-column solve with the factor, then a dense generalized
+  /// eigenproblem; its error grows as cond(K)·ε with their number). −1 = that automatic rule;
+  /// ≥ 0 = condense when at most this many dofs carry mass.
+  int dense_max_massive_dofs = -1;
+  double dense_max_entries = 2e7;  ///< …and when n_reduced × n_massive stays below this
 };
 
 /// Wall times [s].
@@ -68,9 +75,10 @@ struct ModalData {
   SparseMatrix M_reduced;        ///< Tᵀ M T
   ReducedPattern assembly;       ///< reduced stiffness Tᵀ K T (upper)
   int n_reduced_dofs = 0;
-  int n_iterations = 0;       ///< Lanczos restarts
-  int n_operations = 0;       ///< solves with the factor of K − σM
-  CholmodStats solver_stats;  ///< of the factorization of K − σM
+  int n_iterations = 0;             ///< Lanczos restarts
+  bool dense_condensation = false;  ///< solved by exact condensation onto the massive dofs
+  int n_operations = 0;             ///< solves with the factor of K − σM
+  CholmodStats solver_stats;        ///< of the factorization of K − σM
   ModalTimings seconds;
   CholmodSolver solver;  ///< workspace
 };

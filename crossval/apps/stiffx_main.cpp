@@ -209,6 +209,7 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
   // A gate: no convergence study and no RBE3 re-solve (reports written with --out say so).
   opt.convergence_levels = 0;
   opt.coupling_attribution = false;
+  opt.modes = 0;  // the gate checks statics; modal runs under `stiffx run` and its own tests
   opt.keep_solid_model = !out.empty();
   const std::vector<Outcome> outs = run_all(files, opt, out);
   bool ok = true;
@@ -257,6 +258,7 @@ int cmd_export(const std::string& file, const std::string& format, MeshLevel mes
                                  : std::array<bool, 4>{false, false, true, false};
     opt.mesh_level = mesh;
     opt.attribution = false;
+    opt.modes = 0;
     opt.progress = [&](const std::string& st) { std::cerr << c.name << ": " << st << "\n"; };
     const CaseRun r = run_case(c, opt);
     const PoseRun& pose = r.first();
@@ -339,6 +341,10 @@ int main(int argc, char** argv) {
   run->add_option("--convergence-ratio", convergence_ratio,
                   "ratio of the target element sizes of successive convergence levels")
       ->check(CLI::Range(1.05, 3.0));
+  int modes = -1;
+  run->add_option("--modes", modes,
+                  "natural modes per FE model (default: the case's modal.modes; 0 = none)")
+      ->check(CLI::Range(0, 500));
   auto* check = app.add_subcommand("check", "evaluate the checks of cases; exit 1 on failure");
   check->add_option("cases", check_cases, "case files (.yaml)")
       ->required()
@@ -378,5 +384,6 @@ int main(int argc, char** argv) {
   }
   opt.convergence_levels = convergence_levels;
   opt.convergence_ratio = convergence_ratio;
+  opt.modes = modes;
   return cmd_run(*run ? run_cases : default_cases(), opt, out_dir);
 }

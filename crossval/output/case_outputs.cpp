@@ -1,5 +1,6 @@
 #include "crossval/output/case_outputs.hpp"
 
+#include "crossval/output/modal_vtk.hpp"
 #include "crossval/output/output_dir.hpp"
 #include "crossval/output/report_html.hpp"
 #include "crossval/output/report_markdown.hpp"
@@ -20,6 +21,7 @@ std::string write_case_outputs(const CaseRun& run, const std::string& out_dir) {
     const std::string prefix = pose.index == 0 ? "" : pose.placement.pose_name + "_";
     write_vtk_outputs(c, pose, dir.staging(), prefix);
   }
+  write_mode_shape_outputs(run.first(), dir.staging());
   if (run.first().solid_model)
     write_solid_ccx_deck(*run.first().solid_model, dir.path("model.inp"),
                          "stiffx solid model of " + c.name + ", six unit wrenches");

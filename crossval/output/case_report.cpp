@@ -1,5 +1,6 @@
 #include "crossval/output/case_report.hpp"
 
+#include "crossval/output/modal_report.hpp"
 #include "crossval/output/report_tables.hpp"
 #include "crossval/output/svg_plots.hpp"
 
@@ -135,6 +136,7 @@ void first_pose(const Case& c, Document& d, const PoseRun& pose) {
   deflection_section(d, pose, 2);
   model_matrices(d, pose, 2);
   eigen_section(d, pose, 2);
+  modal_section(d, pose, 2);
   convergence_section(d, pose, 2);
   attribution_section(c, d, pose, 2);
   checks_section(d, pose, 2);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "crossval/output/modal_json.hpp"
+
 namespace stiffx::crossval {
 namespace {
 
@@ -125,6 +127,7 @@ json pose_json(const PoseRun& pose) {
   j["load"] = vec(pose.load);
   json models = json::object();
   for (ModelKind m : kModelKinds) models[to_string(m)] = model_json(pose.model(m), pose.load);
+  if (pose.modal) add_modal_json(*pose.modal, models);
   j["models"] = models;
   json checks = json::array();
   for (const auto& r : pose.checks) checks.push_back(check_json(r, pl.pose_name));

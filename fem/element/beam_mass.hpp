@@ -29,6 +29,11 @@ struct MassOptions {
   /// Beams: interpolate with the Timoshenko shapes of the stiffness (Φ ≠ 0). Off: the
   /// Euler–Bernoulli (Hermite) shapes whatever the section's shear factor.
   bool shear_consistent = true;
+  /// Tet10 consistent mass quadrature: 15 (the degree-5 Keast rule, exact for straight edges,
+  /// the default) or 4 (the degree-2 stiffness rule, which CalculiX 2.20 uses for the C3D10 mass
+  /// in a *FREQUENCY step, e_c3d.f with intscheme = 0; rank-deficient per element, for the ccx
+  /// comparison only).
+  int tet10_mass_points = 15;
 };
 
 /// 12×12 local mass [kg, kg·m, kg·m²] of a prismatic beam of length L [m] (dof order as

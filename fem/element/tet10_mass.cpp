@@ -40,11 +40,13 @@ const std::array<TetQuadraturePoint, 15>& tet_rule_15point() {
 }
 
 void compute_tet10_mass(const Tet10Nodes& X, double rho, Tet10Matrix& M, MassKind kind,
-                        long element_id) {
+                        long element_id, int n_points) {
+  STIFFX_CHECK(n_points == 15 || n_points == 4, InputError,
+               "tet10 mass: quadrature of " << n_points << " points (expected 15 or 4)");
   STIFFX_CHECK(rho >= 0 && std::isfinite(rho), InputError,
                "tet10 element " << element_id << ": density " << rho << " must be >= 0");
   Eigen::Matrix<double, 10, 10> m = Eigen::Matrix<double, 10, 10>::Zero();
-  for (const TetQuadraturePoint& g : tet_rule_15point()) {
+  const auto accumulate = [&](const TetQuadraturePoint& g) {
     const Mat3 J = X * tet10_shape_derivatives(g.xi);
     const double det = J.determinant();
     STIFFX_CHECK(det > 0.0 && std::isfinite(det), BadElement,
@@ -52,7 +54,11 @@ void compute_tet10_mass(const Tet10Nodes& X, double rho, Tet10Matrix& M, MassKin
                                   << " <= 0 at a mass quadrature point");
     const Eigen::Matrix<double, 10, 1> N = tet10_shape(g.xi);
     m.noalias() += (rho * g.weight * det) * N * N.transpose();
-  }
+  };
+  if (n_points == 15)
+    for (const TetQuadraturePoint& g : tet_rule_15point()) accumulate(g);
+  else
+    for (const TetQuadraturePoint& g : tet_rule_4point()) accumulate(g);
   if (kind == MassKind::Lumped) {
     const double total = m.sum();  // ρV
     const double diag = m.diagonal().sum();

@@ -66,6 +66,10 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
                "CalculiX export covers solid models; the model has " << model.beams.size()
                                                                      << " beam elements");
   STIFFX_CHECK(!model.solids.empty(), InputError, "CalculiX export: the model has no solids");
+  STIFFX_CHECK(options.frequency_modes <= 0 || load_cases.empty(), InputError,
+               "CalculiX export: a modal deck (*FREQUENCY) takes no static load cases");
+  STIFFX_CHECK(options.frequency_modes <= 0 || model.masses.empty(), InputError,
+               "CalculiX export: nodal masses are not exported (ccx 2.20 has no rotary inertia)");
   validate_model(model);
   // ccx solves unsupported models without a word (docs/architecture.md, "Measured facts"): check
   // first.
@@ -128,6 +132,7 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
       if (header) {
         const Material& mat = model.materials[m];
         os << "*MATERIAL, NAME=MAT" << m << "\n*ELASTIC\n" << mat.E << ", " << mat.nu << "\n";
+        if (options.frequency_modes > 0) os << "*DENSITY\n" << mat.rho << "\n";
         os << "*SOLID SECTION, ELSET=" << elset << ", MATERIAL=MAT" << m << "\n";
       }
     }
@@ -278,8 +283,40 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
     os << "*NODE PRINT, NSET=NALLMODEL\nU\n*END STEP\n";
   }
   info.n_steps = static_cast<int>(load_cases.size());
+  if (options.frequency_modes > 0) {
+    // ccx's default shift-invert Lanczos (ARPACK) for the lowest modes; eigenvalues go to .dat.
+    os << "*STEP\n*FREQUENCY\n" << options.frequency_modes << "\n*END STEP\n";
+    info.n_steps = 1;
+  }
   STIFFX_CHECK(os.good(), InputError, "error while writing CalculiX deck '" << path << "'");
   return info;
+}
+
+std::vector<double> read_ccx_dat_eigenvalues(const std::string& dat_path) {
+  std::ifstream in(dat_path);
+  STIFFX_CHECK(in.good(), InputError, "cannot read ccx output '" << dat_path << "'");
+  std::string line;
+  bool in_table = false;
+  std::vector<double> out;
+  while (std::getline(in, line)) {
+    if (line.find("E I G E N V A L U E   O U T P U T") != std::string::npos) {
+      in_table = true;
+      continue;
+    }
+    if (!in_table) continue;
+    if (line.find("P A R T I C I P A T I O N") != std::string::npos ||
+        line.find("E I G E N V A L U E   N U M B E R") != std::string::npos)
+      break;
+    std::istringstream ls(line);
+    int mode = 0;
+    double eig = 0;
+    if (!(ls >> mode >> eig)) continue;  // headings and blank lines
+    STIFFX_CHECK(mode == static_cast<int>(out.size()) + 1, InputError,
+                 "ccx output '" << dat_path << "': eigenvalue table out of order at mode " << mode);
+    out.push_back(eig);
+  }
+  STIFFX_CHECK(!out.empty(), InputError, "ccx output '" << dat_path << "' has no eigenvalue table");
+  return out;
 }
 
 CcxRun run_ccx(const std::string& inp_path, int n_threads) {

@@ -47,6 +47,10 @@ std::vector<CcxLoadCase> unit_wrench_load_cases(int node);
 struct CcxDeckOptions {
   CcxRigidStyle rigid_style = CcxRigidStyle::RigidBody;
   std::string heading = "stiffx solid model";
+  /// > 0: the deck is a modal one: materials get *DENSITY and a single *FREQUENCY step for this
+  /// many modes replaces the static steps (the load cases must be empty). Nodal masses are not
+  /// exported (InputError): ccx 2.20 has no rotary inertia for a rigid mass.
+  int frequency_modes = 0;
 };
 
 /// Node numbering of a written deck.
@@ -64,6 +68,10 @@ struct CcxDeckInfo {
 /// beams.
 CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& load_cases,
                            const std::string& path, const CcxDeckOptions& options = {});
+
+/// Eigenvalues ω² [rad²/s²] of the *FREQUENCY step printed in a .dat file ("E I G E N V A L U E
+/// O U T P U T" table), in mode order. Throws InputError if the table is missing or malformed.
+std::vector<double> read_ccx_dat_eigenvalues(const std::string& dat_path);
 
 /// Result of a ccx run.
 struct CcxRun {

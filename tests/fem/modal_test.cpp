@@ -4,12 +4,22 @@
 // and 12-1; Timoshenko 1921 for the shear beam), never from the element code.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <string>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "core/errors.hpp"
 #include "fem/modal.hpp"
+
+/// A deviation as text for RecordProperty (std::to_string prints 6 fixed decimals).
+static std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3e", v);
+  return b;
+}
 
 namespace stiffx::fem {
 namespace {
@@ -92,7 +102,7 @@ TEST(Modal, CantileverFirstBendingFrequenciesEqualEulerBernoulliClosedForm) {
   const std::vector<double> fe = omegas(r.model, 5, eb_mass());
   // Hermite elements with consistent mass converge as h⁴: at 200 elements mode 5 (β L = 14.1)
   // is ~1e-9 off; 1e-6 is the figure, well above both that and the 1e-14 roots' digits.
-  RecordProperty("deviation", std::to_string(max_rel_dev(fe, cantilever_bending(s, 5))));
+  RecordProperty("deviation", sci(max_rel_dev(fe, cantilever_bending(s, 5))));
   EXPECT_LT(max_rel_dev(fe, cantilever_bending(s, 5)), 1e-6);
 }
 
@@ -104,8 +114,8 @@ TEST(Modal, CantileverBendingFrequencyConvergesAtFourthOrder) {
     err.push_back(max_rel_dev(omegas(r.model, 2, eb_mass()), cantilever_bending(s, 2)));
   }
   const double p1 = std::log2(err[0] / err[1]), p2 = std::log2(err[1] / err[2]);
-  RecordProperty("order_4_8", std::to_string(p1));
-  RecordProperty("order_8_16", std::to_string(p2));
+  RecordProperty("order_4_8", sci(p1));
+  RecordProperty("order_8_16", sci(p2));
   // Cubic Hermite + consistent mass: eigenvalue error O(h^(2(p+1−m))) = O(h⁴) (Strang & Fix §6);
   // the coarse pair is still pre-asymptotic for mode 2, hence the band.
   EXPECT_NEAR(p2, 4.0, 0.3) << "errors " << err[0] << " " << err[1] << " " << err[2];
@@ -126,14 +136,14 @@ TEST(Modal, AxialRodFrequenciesEqualClosedFormAndConvergeAtSecondOrder) {
   // Linear elements, consistent mass: ω_h/ω − 1 ≈ (kh)²/24 = 6.4e-7 for mode 3 at 2000
   // elements (k = 5π/2L), under the 1e-6.
   const double dev = max_rel_dev(omegas(fine.model, 3), fixed_free_rod(c, 3));
-  RecordProperty("deviation", std::to_string(dev));
+  RecordProperty("deviation", sci(dev));
   EXPECT_LT(dev, 1e-6);
   std::vector<double> err;
   for (int n : {8, 16, 32}) {
     const Rod r = make_rod(n, kL, s, {true, false, false, false, false, false}, true);
     err.push_back(max_rel_dev(omegas(r.model, 1), fixed_free_rod(c, 1)));
   }
-  RecordProperty("order", std::to_string(std::log2(err[1] / err[2])));
+  RecordProperty("order", sci(std::log2(err[1] / err[2])));
   EXPECT_NEAR(std::log2(err[1] / err[2]), 2.0, 0.05);  // (kh)²/24: second order
 }
 
@@ -169,14 +179,14 @@ TEST(Modal, StubbySimplySupportedBeamEqualsTimoshenkoFrequencyEquation) {
   // elements it is ~6e-7, under the 1e-6.
   const Rod fine = make_rod(1600, kL, s, {false, true, false, false, false, true}, false, true);
   const std::vector<double> fe = omegas(fine.model, 3);
-  RecordProperty("deviation", std::to_string(max_rel_dev(fe, ref)));
+  RecordProperty("deviation", sci(max_rel_dev(fe, ref)));
   EXPECT_LT(max_rel_dev(fe, ref), 1e-6);
   std::vector<double> err;
   for (int n : {25, 50, 100}) {
     const Rod r = make_rod(n, kL, s, {false, true, false, false, false, true}, false, true);
     err.push_back(max_rel_dev(omegas(r.model, 1), {ref[0]}));
   }
-  RecordProperty("order_50_100", std::to_string(std::log2(err[1] / err[2])));
+  RecordProperty("order_50_100", sci(std::log2(err[1] / err[2])));
   EXPECT_NEAR(std::log2(err[1] / err[2]), 2.0, 0.1) << err[0] << " " << err[1] << " " << err[2];
   // The correction is real: Euler–Bernoulli is ≥ 5% off already for mode 1.
   const double eb1 = M_PI * M_PI * std::sqrt(kSteel.E * s.Iz / (kSteel.rho * s.A)) / (kL * kL);
@@ -246,5 +256,29 @@ TEST(Modal, MechanismIsRefusedByName) {
   EXPECT_THROW(compute_modes(m, ModalOptions{}, d), SingularStiffness);
 }
 
+}  // namespace
+}  // namespace stiffx::fem
+
+namespace stiffx::fem {
+namespace {
+TEST(Modal, CondensationOntoMassiveDofsEqualsLanczos) {
+  // Two algorithms on one model: exact condensation (dense) and shift-invert Lanczos.
+  const Rod r = make_rod(30, kL, Section::circle(0.02, kSteel.nu),
+                         {true, true, true, true, true, true}, true);
+  ModalOptions dense, lanczos;
+  dense.n_modes = lanczos.n_modes = 8;
+  dense.dense_max_massive_dofs = 1000;  // force the condensation (180 massive dofs)
+  lanczos.dense_max_massive_dofs = 0;
+  ModalData a, b;
+  compute_modes(r.model, dense, a);
+  compute_modes(r.model, lanczos, b);
+  ASSERT_TRUE(a.dense_condensation);
+  ASSERT_FALSE(b.dense_condensation);
+  // The condensation inverts the 180×180 flexibility block: its error is ~cond(K)·ε, with
+  // cond(K) ~ 1e7 for this clamped rod (measured: 3e-10 … 2e-9), hence 1e-8; Lanczos itself is at
+  // the round-off of its residual (ResidualsAreAtRoundOff…).
+  for (int i = 0; i < 8; ++i)
+    EXPECT_NEAR(a.omega2[i], b.omega2[i], 1e-8 * b.omega2[i]) << "mode " << i + 1;
+}
 }  // namespace
 }  // namespace stiffx::fem

@@ -1,0 +1,41 @@
+#include "crossval/output/modal_json.hpp"
+
+namespace stiffx::crossval {
+
+void add_modal_json(const PoseModal& pm, nlohmann::json& models) {
+  using nlohmann::json;
+  const auto v6 = [](const Vec6& v) { return std::vector<double>(v.data(), v.data() + 6); };
+  for (ModelKind k : kModelKinds) {
+    const ModelModes& mm = pm.model(k);
+    json modal{{"available", mm.available},
+               {"status", mm.status},
+               {"total_mass", mm.total_mass},
+               {"seconds", mm.seconds},
+               {"n_modes_asked", k == ModelKind::analytic ? 6 : pm.n_modes},
+               {"mass_source", pm.mass_source},
+               {"condensed", mm.condensed}};
+    json modes = json::array();
+    for (const ModeResult& m : mm.modes)
+      modes.push_back({{"frequency_hz", m.frequency_hz},
+                       {"omega2", m.omega2},
+                       {"platform_twist", v6(m.platform_twist)},
+                       {"effective_mass", v6(m.effective_mass)},
+                       {"residual", m.residual},
+                       {"platform_energy", m.platform_energy},
+                       {"kind", m.platform_mode ? "platform" : "limb"},
+                       {"analytic_pair", m.analytic_pair},
+                       {"analytic_mac", m.analytic_mac}});
+    const MatX& mac = pm.mac_with_analytic[index_of(k)];
+    json jm = json::array();
+    for (int i = 0; i < mac.rows(); ++i) {
+      json r = json::array();
+      for (int j = 0; j < mac.cols(); ++j) r.push_back(mac(i, j));
+      jm.push_back(r);
+    }
+    modal["mac_with_analytic"] = jm;
+    models[to_string(k)]["modes"] = modes;
+    models[to_string(k)]["modal"] = modal;
+  }
+}
+
+}  // namespace stiffx::crossval

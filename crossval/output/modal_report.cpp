@@ -1,0 +1,149 @@
+#include "crossval/output/modal_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "crossval/output/format.hpp"
+
+namespace stiffx::crossval {
+namespace {
+
+const char* kDirs[6] = {"x", "y", "z", "θx", "θy", "θz"};
+
+/// The FE mode (0-based) of `m` that pairs best with analytic mode j, or −1.
+int paired_mode(const PoseModal& pm, ModelKind k, int j) {
+  const MatX& mac = pm.mac_with_analytic[index_of(k)];
+  int best = -1;
+  for (int i = 0; i < mac.rows(); ++i)
+    if (pm.model(k).modes[i].analytic_pair == j && (best < 0 || mac(i, j) > mac(best, j))) best = i;
+  return best;
+}
+
+std::string mode_cell(const ModeResult& m) {
+  return fmt(m.frequency_hz, 5) + (m.platform_mode ? "" : " (limb)");
+}
+
+}  // namespace
+
+std::string effective_mass_svg(const ModelModes& m, const Mat6& Mp) {
+  (void)Mp;
+  Vec6 total = Vec6::Zero();
+  for (const ModeResult& r : m.modes) total += r.effective_mass;
+  const int n = static_cast<int>(m.modes.size());
+  const double row = 22, left = 120, W = 640, bar_w = (W - left - 20) / 6.0;
+  const double H = 40 + row * n;
+  std::ostringstream os;
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+     << "\" role=\"img\" aria-label=\"effective modal masses\">\n";
+  for (int j = 0; j < 6; ++j)
+    os << "<text x=\"" << left + j * bar_w + 4 << "\" y=\"16\" font-size=\"12\" "
+       << "font-family=\"sans-serif\">" << kDirs[j] << "</text>\n";
+  for (int i = 0; i < n; ++i) {
+    const ModeResult& r = m.modes[i];
+    const double y = 26 + i * row;
+    os << "<text x=\"4\" y=\"" << y + 13 << "\" font-size=\"12\" font-family=\"sans-serif\">"
+       << i + 1 << ": " << fmt(r.frequency_hz, 4) << " Hz</text>\n";
+    for (int j = 0; j < 6; ++j) {
+      // Fraction of the effective mass the computed modes hold in this direction.
+      const double f = total(j) > 0 ? r.effective_mass(j) / total(j) : 0.0;
+      os << "<rect x=\"" << left + j * bar_w << "\" y=\"" << y << "\" width=\""
+         << std::max(0.5, f * (bar_w - 6)) << "\" height=\"" << row - 6 << "\" fill=\""
+         << (r.platform_mode ? "#1f77b4" : "#ff7f0e") << "\"><title>" << kDirs[j] << ": "
+         << fmt(r.effective_mass(j), 4) << " (" << pct(f) << ")</title></rect>\n";
+    }
+  }
+  os << "</svg>\n";
+  return os.str();
+}
+
+void modal_section(Document& d, const PoseRun& pose, int h) {
+  if (!pose.modal) return;
+  const PoseModal& pm = *pose.modal;
+  d.heading(h, "Natural modes");
+  d.paragraph(
+      "Analytic: the rigid platform on the limbs' static stiffness, eig(K, M_platform), massless "
+      "limbs (6 modes). Beam and solid: the FE models with the materials' densities and the "
+      "platform's rigid mass at its reference node, the " +
+      std::to_string(pm.n_modes) +
+      " lowest modes (shift-invert Lanczos on one Cholesky factor). A mode is a platform mode "
+      "when the platform holds at least half of its kinetic energy, else a limb mode. FE modes "
+      "are paired with the analytic ones by the MAC of their platform twists (weighted by the "
+      "platform mass). Platform mass about the reference point: " +
+      fmt(pm.platform_mass(0, 0), 5) +
+      " kg; mass source: " + (pm.mass_source.empty() ? "not stated" : pm.mass_source) + ".");
+  const ModelModes& an = pm.model(ModelKind::analytic);
+  // Paired platform modes.
+  Table t;
+  t.head = {"analytic mode",    "analytic [Hz]",          "beam [Hz] (mode, MAC)",
+            "beam vs analytic", "solid [Hz] (mode, MAC)", "solid vs analytic"};
+  for (int j = 0; an.available && j < 6; ++j) {
+    std::vector<std::string> r{std::to_string(j + 1), fmt(an.modes[j].frequency_hz, 5)};
+    for (ModelKind k : {ModelKind::beam, ModelKind::solid}) {
+      const ModelModes& mm = pm.model(k);
+      const int i = mm.available ? paired_mode(pm, k, j) : -1;
+      if (i < 0) {
+        r.push_back(mm.available ? "no mode pairs" : "n/a");
+        r.push_back("");
+      } else {
+        r.push_back(mode_cell(mm.modes[i]) + " (" + std::to_string(i + 1) + ", " +
+                    fmt(mm.modes[i].analytic_mac, 3) + ")");
+        r.push_back(signed_pct(mm.modes[i].frequency_hz, an.modes[j].frequency_hz));
+      }
+    }
+    t.rows.push_back(r);
+  }
+  if (an.available) {
+    d.table(t);
+  } else {
+    d.paragraph("Analytic modes not available: " + an.status);
+  }
+  // Every FE mode.
+  for (ModelKind k : {ModelKind::beam, ModelKind::solid}) {
+    const ModelModes& mm = pm.model(k);
+    d.heading(h + 1, std::string(to_string(k)) + " model modes");
+    if (!mm.available) {
+      d.paragraph("not available: " + mm.status);
+      continue;
+    }
+    d.paragraph("Total mass " + fmt(mm.total_mass, 5) + " kg, " +
+                std::to_string(mm.n_reduced_dofs) + " reduced dofs, " + fmt(mm.seconds, 3) + " s" +
+                (mm.condensed ? " (condensed exactly onto the dofs that carry mass)" : "") + ".");
+    Table m;
+    m.head = {"mode", "f [Hz]", "kind", "platform energy", "best analytic (MAC)", "residual"};
+    for (std::size_t i = 0; i < mm.modes.size(); ++i) {
+      const ModeResult& r = mm.modes[i];
+      m.rows.push_back({std::to_string(i + 1), fmt(r.frequency_hz, 5),
+                        r.platform_mode ? "platform" : "limb", pct(r.platform_energy),
+                        r.analytic_pair >= 0 ? std::to_string(r.analytic_pair + 1) + " (" +
+                                                   fmt(r.analytic_mac, 3) + ")"
+                                             : "",
+                        fmt(r.residual, 2)});
+    }
+    d.table(m);
+    const MatX& mac = pm.mac_with_analytic[index_of(k)];
+    if (mac.size() > 0) {
+      Table x;
+      x.head = {"MAC: " + std::string(to_string(k)) + " mode \\ analytic mode"};
+      for (int j = 0; j < mac.cols(); ++j) x.head.push_back(std::to_string(j + 1));
+      for (int i = 0; i < mac.rows(); ++i) {
+        std::vector<std::string> r{std::to_string(i + 1)};
+        for (int j = 0; j < mac.cols(); ++j) r.push_back(fmt(mac(i, j), 2));
+        x.rows.push_back(r);
+      }
+      d.table(x);
+    }
+    Table e;
+    e.head = {"mode", "m_eff x [kg]", "y", "z", "θx [kg·m²]", "θy", "θz"};
+    for (std::size_t i = 0; i < mm.modes.size(); ++i) {
+      std::vector<std::string> r{std::to_string(i + 1)};
+      for (int j = 0; j < 6; ++j) r.push_back(fmt(mm.modes[i].effective_mass(j), 3));
+      e.rows.push_back(r);
+    }
+    d.paragraph("Effective modal masses about the reference point (base frame):");
+    d.table(e);
+    d.svg(effective_mass_svg(mm, pm.platform_mass));
+  }
+}
+
+}  // namespace stiffx::crossval

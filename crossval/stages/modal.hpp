@@ -1,0 +1,26 @@
+#pragma once
+/// \file
+/// Stage "modal" (docs/architecture.md, "Data flow", modal): natural frequencies and mode shapes
+/// of the built models at a pose. Analytic: the rigid platform on the limbs' static stiffness,
+/// eig(K_analytic, M_platform) — six modes, massless limbs. Beam and solid: the built FE model
+/// (not changed: a copy gets the masses) with the platform's rigid mass at its reference node and
+/// the materials' densities, the lowest N modes by fem::compute_modes. Each FE mode is paired
+/// with an analytic mode by the MAC of the platform twists (mass-weighted by the platform mass),
+/// and called a platform mode when the platform holds at least half its kinetic energy.
+#include "crossval/results.hpp"
+
+namespace stiffx::crossval {
+
+/// Number of modes the run asks for: options.modes if ≥ 0, else the case's modal.modes.
+int modal_mode_count(const Case& c, const RunOptions& opt);
+
+/// The platform's rigid mass (platform + point masses) about the reference point, base frame, at
+/// placement `pl`.
+Mat6 platform_mass_matrix(const Case& c, const Placement& pl);
+
+/// Fills pose.modal for the models built at the pose (pose.analytic, pose.beam_model,
+/// pose.solid_model). A model whose modal solve fails is unavailable with the reason.
+/// \throws InputError when modes are asked but the case gives no platform mass (never zeros).
+void compute_modal(const Case& c, const RunOptions& opt, PoseRun& pose);
+
+}  // namespace stiffx::crossval

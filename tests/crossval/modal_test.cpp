@@ -1,0 +1,133 @@
+// The modal analysis of the cases: exactness of the beam FE modes against the 6×6 rigid-platform
+// eigenproblem when the legs are massless, the stage's outputs, and mass-free runs refused.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include <cmath>
+#include <filesystem>
+
+#include "analytic/rigid_platform_modes.hpp"
+#include "core/errors.hpp"
+#include "crossval/analytic_builder.hpp"
+#include "crossval/beam_builder.hpp"
+#include "crossval/case.hpp"
+#include "crossval/output/results_json.hpp"
+#include "crossval/pose.hpp"
+#include "crossval/run.hpp"
+#include "crossval/stages/modal.hpp"
+#include "fem/modal.hpp"
+
+/// A deviation as text for RecordProperty (std::to_string prints 6 fixed decimals).
+static std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3e", v);
+  return b;
+}
+
+using namespace stiffx;
+using namespace stiffx::crossval;
+
+namespace {
+const std::string kCases = std::string(STIFFX_SOURCE_DIR) + "/cases/";
+
+std::vector<std::string> case_files() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(kCases))
+    if (e.path().extension() == ".yaml") out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+TEST(Modal, MasslessLegBeamFrequenciesEqualRigidPlatformOnBeamStiffnessForEveryCase) {
+  // With density-0 legs only the platform carries mass, so the FE eigenproblem condenses exactly
+  // onto the platform's six dofs: K_c = the beam model's own 6×6 platform stiffness (the same
+  // condensation statics computes), and the frequencies must equal eig(K_beam, M_platform).
+  // (The analytic model equals this K only with shear on and ideal joints — Zhang's case, pinned
+  // to 1e-9 in models_test; the other cases differ by modelling, so the exact reference is the
+  // beam model's own K.) 1e-8: both sides are backward-stable factorizations of one matrix;
+  // cond(K) ~ 1e4–1e8 in these cases leaves ≥ 1e-8 of the 1e-16 round-off.
+  for (const std::string& file : case_files()) {
+    SCOPED_TRACE(file);
+    Case c = load_case(file);
+    for (auto& [name, m] : c.materials) m.density = 0;
+    const Placement pl = solve_pose(c, c.poses[0]);
+    BeamModel bm = build_beam_model(c, pl);
+    fem::PlatformStiffnessData sd;
+    const Mat6 K = solve_beam(bm, sd).K;
+    const Vec3 x_ref = bm.model.nodes[bm.reference_node].x;
+    fem::NodalMass p;
+    p.name = "platform";
+    p.node = bm.reference_node;
+    p.m = 50;
+    p.c = Vec3(0.01, 0.02, 0.03);
+    p.J_c = Vec3(1.0, 1.2, 2.0).asDiagonal();
+    bm.model.add_mass(p);
+    const Mat6 Mp = analytic::rigid_body_mass_about(p.m, x_ref + p.c, p.J_c, x_ref);
+    const analytic::RigidPlatformModes ref = analytic::compute_rigid_platform_modes(K, Mp);
+    fem::ModalOptions o;
+    o.n_modes = 6;
+    o.mechanism.reference_node = bm.reference_node;
+    fem::ModalData d;
+    fem::compute_modes(bm.model, o, d);
+    double dev = 0;
+    for (int i = 0; i < 6; ++i)
+      dev = std::max(dev, std::abs(d.omega2[i] - ref.omega2(i)) / ref.omega2(i));
+    RecordProperty(std::filesystem::path(file).stem().string(), sci(dev));
+    EXPECT_LT(dev, 1e-8);
+  }
+}
+
+TEST(Modal, ZhangHomeStageGivesPlatformModesPairedWithTheAnalyticOnes) {
+  const Case c = load_case(kCases + "zhang2018_2rpu2spr_home.yaml");
+  RunOptions opt;
+  opt.models = {true, true, false, false};
+  opt.attribution = false;
+  const CaseRun run = run_case(c, opt);
+  ASSERT_TRUE(run.first().modal);
+  const PoseModal& pm = *run.first().modal;
+  const ModelModes& an = pm.model(ModelKind::analytic);
+  const ModelModes& be = pm.model(ModelKind::beam);
+  ASSERT_TRUE(an.available) << an.status;
+  ASSERT_TRUE(be.available) << be.status;
+  ASSERT_EQ(be.modes.size(), 10u);
+  // Total mass: platform + four steel rods of the case (ρ A Σ l), exact in the FE mass.
+  EXPECT_GT(be.total_mass, 75.76);
+  for (const ModeResult& m : be.modes) EXPECT_LT(m.residual, 1e-10);
+  // The first mode is a platform mode and pairs with the first analytic mode (MAC > 0.9).
+  EXPECT_TRUE(be.modes[0].platform_mode);
+  EXPECT_EQ(be.modes[0].analytic_pair, 0);
+  EXPECT_GT(be.modes[0].analytic_mac, 0.9);
+  const nlohmann::json j = results_json(run);
+  EXPECT_EQ(j["models"]["beam"]["modes"].size(), 10u);
+  EXPECT_TRUE(j["models"]["beam"]["modes"][0].contains("effective_mass"));
+}
+
+TEST(Modal, ModesAskedOfACaseWithoutPlatformMassAreRefused) {
+  Case c = load_case(kCases + "zhang2018_2rpu2spr_home.yaml");
+  c.modal = ModalSpec{};  // no mass given
+  RunOptions opt;
+  opt.models = {true, true, false, false};
+  opt.attribution = false;
+  opt.modes = 4;
+  EXPECT_THROW(run_case(c, opt), InputError);
+}
+
+TEST(Modal, CaseLoaderRefusesModesWithoutPlatformMass) {
+  const std::string yaml = R"(
+name: t
+units: {length: m, force: N, angle: rad, modulus: Pa}
+materials: {steel: {E: 2e11, nu: 0.3}}
+sections: {rod: {shape: circle, d: 0.02}}
+base: {points: {B: [0, 0, 0]}}
+platform: {points: {A: [0, 0, 1]}}
+limbs:
+  - {name: l, base: B, platform: A, segments: [{section: rod, material: steel, length: rest}],
+     joints: [{type: fixed, at: base}]}
+poses: [{name: home, z: 1}]
+modal: {modes: 3}
+)";
+  EXPECT_THROW(load_case_from_string(yaml, "t.yaml"), InputError);
+}
