@@ -11,12 +11,15 @@ namespace {
 
 const char* kDirs[6] = {"x", "y", "z", "θx", "θy", "θz"};
 
-/// The FE mode (0-based) of `m` that pairs best with analytic mode j, or −1.
+/// The FE platform mode (0-based) of `k` that pairs best with analytic mode j, or −1. Limb modes
+/// are left out: their platform twist is tiny and its direction says nothing about the pairing.
 int paired_mode(const PoseModal& pm, ModelKind k, int j) {
   const MatX& mac = pm.mac_with_analytic[index_of(k)];
   int best = -1;
   for (int i = 0; i < mac.rows(); ++i)
-    if (pm.model(k).modes[i].analytic_pair == j && (best < 0 || mac(i, j) > mac(best, j))) best = i;
+    if (pm.model(k).modes[i].platform_mode && pm.model(k).modes[i].analytic_pair == j &&
+        (best < 0 || mac(i, j) > mac(best, j)))
+      best = i;
   return best;
 }
 
@@ -83,7 +86,7 @@ void modal_section(Document& d, const PoseRun& pose, int h) {
       const ModelModes& mm = pm.model(k);
       const int i = mm.available ? paired_mode(pm, k, j) : -1;
       if (i < 0) {
-        r.push_back(mm.available ? "no mode pairs" : "n/a");
+        r.push_back(mm.available ? "no platform mode among the computed ones" : "n/a");
         r.push_back("");
       } else {
         r.push_back(mode_cell(mm.modes[i]) + " (" + std::to_string(i + 1) + ", " +
