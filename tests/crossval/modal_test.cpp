@@ -7,12 +7,16 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
 
 #include "analytic/rigid_platform_modes.hpp"
 #include "core/errors.hpp"
 #include "crossval/analytic_builder.hpp"
 #include "crossval/beam_builder.hpp"
 #include "crossval/case.hpp"
+#include "crossval/output/case_outputs.hpp"
 #include "crossval/output/results_json.hpp"
 #include "crossval/pose.hpp"
 #include "crossval/run.hpp"
@@ -130,4 +134,36 @@ poses: [{name: home, z: 1}]
 modal: {modes: 3}
 )";
   EXPECT_THROW(load_case_from_string(yaml, "t.yaml"), InputError);
+}
+
+TEST(Modal, CaseOutputsHoldTheModalReportSectionAndAModeShapePvdTimedByFrequency) {
+  const Case c = load_case(kCases + "stewart_6sps.yaml");
+  RunOptions opt;
+  opt.models = {true, true, false, false};
+  opt.attribution = false;
+  const CaseRun run = run_case(c, opt);
+  const std::string out = ::testing::TempDir() + "stiffx_modal_outputs";
+  std::filesystem::remove_all(out);
+  const std::string dir = write_case_outputs(run, out);
+  std::ifstream pvd(dir + "/modes_beam.pvd");
+  ASSERT_TRUE(pvd.good());
+  std::stringstream ss;
+  ss << pvd.rdbuf();
+  const std::string text = ss.str();
+  // One DataSet per mode, its timestep the mode's frequency [Hz] (ParaView's Animate Modes).
+  const std::regex ds("timestep=\"([^\"]+)\"[^>]*file=\"(modes_beam_[0-9]+\\.vtu)\"");
+  const auto& modes = run.first().modal->model(ModelKind::beam).modes;
+  std::size_t i = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), ds); it != std::sregex_iterator();
+       ++it, ++i) {
+    ASSERT_LT(i, modes.size());
+    EXPECT_NEAR(std::stod((*it)[1]), modes[i].frequency_hz, 1e-5 * modes[i].frequency_hz);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + std::string((*it)[2])));
+  }
+  EXPECT_EQ(i, modes.size());
+  std::ifstream md(dir + "/report.md");
+  std::stringstream ms;
+  ms << md.rdbuf();
+  EXPECT_NE(ms.str().find("## Natural modes"), std::string::npos);
+  EXPECT_NE(ms.str().find("MAC: beam mode"), std::string::npos);
 }
