@@ -1,6 +1,7 @@
 #include "fem/modal.hpp"
 
 #include <Spectra/SymGEigsShiftSolver.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +16,31 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
+
+/// OpenBLAS on one thread for its lifetime (looked up with dlsym as in fem/cholmod_solver.cpp; a
+/// no-op with another BLAS). Lanczos does one single-right-hand-side solve per step: memory-bound
+/// triangular solves, where OpenBLAS's second thread only adds its spin-wait. Measured
+/// (bench/modal, 2.8e4 dofs, 20 modes, 2-core VM at load 9): Lanczos 1.65 s on one thread
+/// against 8.8 s on two.
+class SingleThreadBlas {
+ public:
+  SingleThreadBlas() {
+    set_ = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    auto get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    if (set_ == nullptr || get == nullptr) return;
+    saved_ = get();
+    set_(1);
+  }
+  ~SingleThreadBlas() {
+    if (set_ != nullptr && saved_ > 0) set_(saved_);
+  }
+  SingleThreadBlas(const SingleThreadBlas&) = delete;
+  SingleThreadBlas& operator=(const SingleThreadBlas&) = delete;
+
+ private:
+  void (*set_)(int) = nullptr;
+  int saved_ = 0;
+};
 
 /// y = (K − σM)⁻¹ x with the factor in hand (Spectra's OpType for the shift-invert mode). The
 /// factor is computed once before Lanczos starts; set_shift only confirms the shift.
@@ -105,8 +131,10 @@ void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
 
   t0 = Clock::now();
   data.M_full = assemble_mass(model, data.dofs, o.mass);
-  data.M_reduced = reduce_matrix(data.reduction, data.M_full);
   data.seconds.assemble_M = since(t0);
+  t0 = Clock::now();
+  data.M_reduced = reduce_matrix(data.reduction, data.M_full);
+  data.seconds.reduce_M = since(t0);
   // A modal run needs mass: count the reduced dofs that carry any (the rank of M is at most that;
   // M is positive semi-definite, so a zero diagonal means a zero row).
   int n_massive = 0;
@@ -185,6 +213,7 @@ void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
     for (int i = 0; i < nev; ++i)
       Q.col(i) = eig.eigenvalues()(i) * (X * (M_mm * eig.eigenvectors().col(i)));
   } else {
+    const SingleThreadBlas one_thread;
     FactorSolveOp op(data.solver, n, o.shift, data.n_operations);
     MassProductOp bop(data.M_reduced);
     const int ncv = o.ncv > 0 ? std::min(n, o.ncv) : std::min(n, std::max(2 * nev + 1, nev + 20));

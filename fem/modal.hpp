@@ -57,8 +57,8 @@ struct ModalOptions {
 
 /// Wall times [s].
 struct ModalTimings {
-  double diagnose = 0, constraints = 0, assemble_K = 0, assemble_M = 0, analyze = 0, factorize = 0,
-         eigen = 0, total = 0;
+  double diagnose = 0, constraints = 0, assemble_K = 0, assemble_M = 0, reduce_M = 0, analyze = 0,
+         factorize = 0, eigen = 0, total = 0;
 };
 
 /// Results and workspace of compute_modes.

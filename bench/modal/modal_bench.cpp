@@ -111,6 +111,7 @@ int main(int argc, char** argv) try {
                    {"constraints", d.seconds.constraints},
                    {"assemble_K", d.seconds.assemble_K},
                    {"assemble_M", d.seconds.assemble_M},
+                   {"reduce_M", d.seconds.reduce_M},
                    {"analyze", d.seconds.analyze},
                    {"factorize_K", d.seconds.factorize},
                    {"lanczos", d.seconds.eigen},
