@@ -14,6 +14,7 @@
 
 #include "crossval/case.hpp"
 #include "crossval/convergence.hpp"
+#include "crossval/modal_results.hpp"
 #include "crossval/model_kind.hpp"
 #include "crossval/pose.hpp"
 
@@ -45,6 +46,9 @@ struct RunOptions {
   /// a model above it is refused before meshing, with the estimate (solid_builder.hpp,
   /// estimate_solid_resources). 0 = no ceiling (library default; the CLI sets 80 % of RAM).
   double max_solid_memory_bytes = 0;
+  /// Natural modes per FE model (crossval/stages/modal.hpp): −1 = the case's `modal.modes`
+  /// (none without a `modal:` block), 0 = no modal analysis, N > 0 = N modes.
+  int modes = -1;
   /// Keep the solid model in the PoseRun (for VTK output and the CalculiX deck).
   bool keep_solid_model = true;
   /// Progress callback (stage description); may be empty. The library never prints.
@@ -160,6 +164,7 @@ struct PoseRun {
   std::vector<AttributionRow> attribution;  ///< beam rows every pose; solid row first pose
   PaperMatrixAnalysis paper_matrix;         ///< the printed matrix, at its pose
   std::vector<CheckResult> checks;          ///< the case's checks that belong to this pose
+  std::shared_ptr<const PoseModal> modal;   ///< natural modes (first pose only), if asked
 
   /// The result of model `m`.
   const ModelResult& model(ModelKind m) const { return models[index_of(m)]; }
