@@ -837,9 +837,9 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   c.file = file;
   const Field root(doc, "", &c.file);
   if (!doc.IsMap()) root.fail("a case file is a YAML mapping");
-  root.keys({"name", "title", "description", "citation", "notes", "units", "materials", "sections",
-             "base", "platform", "limbs", "poses", "loads", "mesh", "analytic", "paper", "checks",
-             "compare", "variants", "modal"});
+  root.keys({"name",     "title", "description", "citation", "notes",    "units", "materials",
+             "sections", "base",  "platform",    "limbs",    "poses",    "loads", "mesh",
+             "analytic", "paper", "checks",      "compare",  "variants", "modal"});
   c.name = file_name(root["name"], "the output folder");
   if (root.has("title")) c.title = root["title"].str();
   if (root.has("description")) c.description = root["description"].str();

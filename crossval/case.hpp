@@ -233,17 +233,17 @@ struct AnalyticSpec {
 /// A point mass rigidly carried by the platform (`modal.point_masses`).
 struct PointMassSpec {
   std::string name;
-  std::string at;      ///< platform point name
+  std::string at;         ///< platform point name
   Vec3 x = Vec3::Zero();  ///< the point, platform frame [m]
-  double mass = 0;     ///< [kg]
+  double mass = 0;        ///< [kg]
   SourceRef src;
 };
 
 /// The modal analysis of a case (`modal:` block, docs/case-format.md): the mass the stiffness
 /// models do not need. Material densities are the materials' `density`.
 struct ModalSpec {
-  bool given = false;   ///< the case has a `modal:` block
-  int modes = 0;        ///< default number of modes (`stiffx run --modes N` overrides); 0 = none
+  bool given = false;  ///< the case has a `modal:` block
+  int modes = 0;       ///< default number of modes (`stiffx run --modes N` overrides); 0 = none
   double platform_mass = 0;                 ///< [kg]
   Vec3 platform_com = Vec3::Zero();         ///< centre of mass, platform frame [m]
   Mat3 platform_inertia = Mat3::Zero();     ///< about the centre of mass, platform axes [kg·m²]
