@@ -669,6 +669,8 @@ VariantSpec parse_variant(const Field& f, const YAML::Node& doc, const std::stri
   return v;
 }
 
+void parse_sweeps(const Field& f, const YAML::Node& doc, const std::string& file, Case& c);
+
 }  // namespace
 
 Case load_case_from_string(const std::string& yaml_text, const std::string& file) {
@@ -689,6 +691,7 @@ Case load_case_from_string(const std::string& yaml_text, const std::string& file
           vs.at(i)["name"].fail("duplicate variant name '" + c.variants.back().name + "'");
     }
   }
+  if (root.has("sweep")) parse_sweeps(root["sweep"], doc, file, c);
   return c;
 }
 
@@ -795,7 +798,7 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   if (!doc.IsMap()) root.fail("a case file is a YAML mapping");
   root.keys({"name", "title", "description", "citation", "notes", "units", "materials", "sections",
              "base", "platform", "limbs", "poses", "loads", "mesh", "analytic", "paper", "checks",
-             "compare", "variants"});
+             "compare", "variants", "sweep"});
   c.name = file_name(root["name"], "the output folder");
   if (root.has("title")) c.title = root["title"].str();
   if (root.has("description")) c.description = root["description"].str();
@@ -855,6 +858,371 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
 }
 
 }  // namespace
+
+// --- sweep: (docs/case-format.md, "Sweeps") ---------------------------------------------------
+
+namespace {
+
+bool is_length_coordinate(const std::string& k) { return k == "x" || k == "y" || k == "z"; }
+bool is_angle_coordinate(const std::string& k) {
+  return k == "alpha" || k == "beta" || k == "gamma";
+}
+int coordinate_index(const std::string& k) {
+  static const char* names[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
+  for (int i = 0; i < 6; ++i)
+    if (k == names[i]) return i;
+  return -1;
+}
+
+struct SweepUnits {
+  Units u;
+  std::string length = "m", angle = "rad";
+  double factor(const std::string& k) const {
+    return is_length_coordinate(k) ? u.length : is_angle_coordinate(k) ? u.angle : 1.0;
+  }
+  std::string name(const std::string& k) const {
+    return is_length_coordinate(k) ? length : is_angle_coordinate(k) ? angle : "-";
+  }
+};
+
+// [lo, hi, n]: n ≥ 1 values from lo to hi inclusive (n = 1: lo), in file units.
+std::vector<double> parse_range(const Field& f) {
+  if (f.size() != 3) f.fail("expected [first, last, count]");
+  const double lo = f.at(0).num(), hi = f.at(1).num();
+  const int n = f.at(2).integer();
+  if (n < 1 || n > 1000000) f.at(2).fail("expected a count between 1 and 1000000");
+  std::vector<double> v(static_cast<std::size_t>(n));
+  // Each value from its index (not by accumulation), so a point is reproducible on its own.
+  for (int i = 0; i < n; ++i) v[i] = n == 1 ? lo : lo + (hi - lo) * i / (n - 1);
+  return v;
+}
+
+// A pose coordinate key of a sweep, refused unless it is one of x y z alpha beta gamma.
+std::string coordinate_key(const Field& f, const std::string& k) {
+  if (coordinate_index(k) < 0)
+    f.fail("unknown pose coordinate '" + k + "' (expected x, y, z, alpha, beta, gamma)");
+  return k;
+}
+
+// The pose of a sweep point: the case's first pose with `given` overriding its coordinates (and
+// the guess of each overridden coordinate, so a solve starts at the point).
+std::shared_ptr<const PoseSpec> sweep_pose(const Case& c, const std::map<std::string, double>& given,
+                                           const std::string& name) {
+  auto p = std::make_shared<PoseSpec>(c.poses.front());
+  p->name = name;
+  for (const auto& [k, v] : given) {
+    p->given[k] = v;
+    p->guess[coordinate_index(k)] = v;
+  }
+  return p;
+}
+
+std::map<std::string, double> parse_fixed(const Field& f, const SweepUnits& su) {
+  std::map<std::string, double> fixed;
+  for (const auto& k : f.map_keys()) fixed[coordinate_key(f, k)] = f[k].num() * su.factor(k);
+  return fixed;
+}
+
+SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const SweepUnits& su) {
+  f.keys({"name", "kind", "claim", "why", "model", "quantity", "quantity2", "reference", "axis",
+          "direction", "extreme", "at", "tolerance", "expect_deviation"});
+  SweepCheckSpec k;
+  k.src_file = f.src().file;
+  k.src_line = f.line();
+  k.src_field = f.path();
+  k.name = file_name(f["name"], "the check in reports and JUnit", ".");
+  const std::string kind = f["kind"].str();
+  if (kind == "symmetric") k.kind = SweepCheckSpec::Kind::symmetric;
+  else if (kind == "extreme_at") k.kind = SweepCheckSpec::Kind::extreme_at;
+  else if (kind == "monotonic") k.kind = SweepCheckSpec::Kind::monotonic;
+  else if (kind == "max_deviation") k.kind = SweepCheckSpec::Kind::max_deviation;
+  else if (kind == "equal_quantities") k.kind = SweepCheckSpec::Kind::equal_quantities;
+  else
+    f["kind"].fail("unknown sweep check kind '" + kind +
+                   "' (expected symmetric, extreme_at, monotonic, max_deviation, "
+                   "equal_quantities)");
+  k.claim = f["claim"].str();
+  k.why = f["why"].str();
+  if (k.why.size() < 8) f["why"].fail("justify the tolerance in a sentence");
+  k.model = model_kind(f["model"]);
+  k.quantity = f["quantity"].str();
+  k.q = quantity(f["quantity"]);
+  auto axis_index = [&](const Field& a) {
+    const std::string name = a.str();
+    for (std::size_t i = 0; i < s.axes.size(); ++i)
+      if (s.axes[i].name == name) return name;
+    a.fail("the sweep has no axis '" + name + "'");
+  };
+  using K = SweepCheckSpec::Kind;
+  if (k.kind == K::symmetric || k.kind == K::monotonic) k.axis = axis_index(f["axis"]);
+  if (k.kind == K::monotonic) {
+    const std::string d = f["direction"].str();
+    if (d != "increasing" && d != "decreasing")
+      f["direction"].fail("expected increasing or decreasing");
+    k.direction = d == "increasing" ? 1 : -1;
+  }
+  if (k.kind == K::extreme_at) {
+    const std::string e = f["extreme"].str();
+    if (e != "max" && e != "min") f["extreme"].fail("expected max or min");
+    k.maximum = e == "max";
+    const Field at = f["at"];
+    for (const auto& ax : s.axes) {
+      if (!at.has(ax.name)) at.fail("give the claimed location on axis '" + ax.name + "'");
+      k.at.push_back(at[ax.name].num() * su.factor(ax.name));
+    }
+  }
+  if (k.kind == K::max_deviation) {
+    const Field r = f["reference"];
+    r.keys({"model"});
+    k.ref_model = model_kind(r["model"]);
+  }
+  if (k.kind == K::equal_quantities) {
+    k.quantity2 = f["quantity2"].str();
+    k.q2 = quantity(f["quantity2"]);
+  }
+  if (f.has("tolerance") == f.has("expect_deviation"))
+    f.fail("give exactly one of tolerance (the claim holds) and expect_deviation (stiffx "
+           "contradicts it by a measured amount)");
+  if (f.has("tolerance")) {
+    k.tolerance = f["tolerance"].num();
+    if (!(k.tolerance >= 0)) f["tolerance"].fail("expected a number >= 0");
+  } else {
+    const Field b = f["expect_deviation"];
+    if (b.size() != 2) b.fail("expected [low, high], the band of the check's statistic");
+    k.expected_deviation = true;
+    k.deviation_low = b.at(0).num();
+    k.deviation_high = b.at(1).num();
+    if (!(0 < k.deviation_low && k.deviation_low < k.deviation_high))
+      b.fail("expected 0 < low < high: a contradiction must fail when it vanishes");
+  }
+  return k;
+}
+
+// One design-sweep case: the document with the parameter set to `value` (file units), parsed
+// like a variant (first pose only, no checks, comparisons, variants or sweeps of its own).
+std::shared_ptr<const Case> design_case(const Field& f, const YAML::Node& doc,
+                                        const std::string& file, const std::string& name,
+                                        const std::vector<std::string>& sections,
+                                        const std::vector<std::string>& joints,
+                                        const std::string& field, double value) {
+  YAML::Node copy = YAML::Clone(doc);
+  for (const char* k : {"variants", "checks", "compare", "sweep", "paper"}) copy.remove(k);
+  copy["name"] = name;
+  if (copy["poses"].IsSequence() && copy["poses"].size() > 1) {
+    YAML::Node only(YAML::NodeType::Sequence);
+    only.push_back(copy["poses"][0]);
+    copy["poses"] = only;
+  }
+  for (const auto& s : sections) {
+    if (!copy["sections"][s].IsDefined()) f["sections"].fail("no section named '" + s + "'");
+    copy["sections"][s][field] = value;
+  }
+  for (const auto& j : joints) {
+    YAML::Node target = find_joint(copy, j);
+    if (!target.IsDefined()) f["joints"].fail("no joint named '" + j + "' in the case's limbs");
+    target[field] = value;
+  }
+  return std::make_shared<const Case>(parse_case(copy, file));
+}
+
+SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& file,
+                      const Case& c, const SweepUnits& su) {
+  f.keys({"name", "title", "grid", "trajectory", "design", "fixed", "checks"});
+  SweepSpec s;
+  s.name = file_name(f["name"], "the sweep's output folder");
+  if (f.has("title")) s.title = f["title"].str();
+  const int n_kinds = int(f.has("grid")) + int(f.has("trajectory")) + int(f.has("design"));
+  if (n_kinds != 1) f.fail("give exactly one of grid, trajectory, design");
+  std::map<std::string, double> fixed;
+  if (f.has("fixed")) fixed = parse_fixed(f["fixed"], su);
+  auto point_name = [&](std::size_t i) { return s.name + "#" + std::to_string(i); };
+  if (f.has("grid")) {
+    s.kind = SweepSpec::Kind::grid;
+    const Field g = f["grid"];
+    const auto keys = g.map_keys();
+    if (keys.empty() || keys.size() > 2) g.fail("a grid has one or two axes");
+    for (const auto& k : keys) {
+      SweepAxis ax;
+      ax.name = coordinate_key(g, k);
+      if (fixed.count(k)) g[k].fail("coordinate '" + k + "' is both swept and fixed");
+      ax.shown = parse_range(g[k]);
+      for (double v : ax.shown) ax.values.push_back(v * su.factor(k));
+      ax.unit = su.name(k);
+      s.axes.push_back(ax);
+    }
+    // Row-major: the first axis varies slowest.
+    const std::size_t n0 = s.axes[0].values.size();
+    const std::size_t n1 = s.axes.size() > 1 ? s.axes[1].values.size() : 1;
+    for (std::size_t i = 0; i < n0; ++i)
+      for (std::size_t j = 0; j < n1; ++j) {
+        std::map<std::string, double> given = fixed;
+        given[s.axes[0].name] = s.axes[0].values[i];
+        SweepPointSpec p;
+        p.grid.push_back(static_cast<int>(i));
+        if (s.axes.size() > 1) {
+          given[s.axes[1].name] = s.axes[1].values[j];
+          p.grid.push_back(static_cast<int>(j));
+        }
+        p.pose = sweep_pose(c, given, point_name(s.points.size()));
+        s.points.push_back(p);
+      }
+  } else if (f.has("trajectory")) {
+    s.kind = SweepSpec::Kind::trajectory;
+    const Field t = f["trajectory"];
+    SweepAxis ax;
+    if (t.has("points")) {
+      t.keys({"points"});
+      ax.name = "point";
+      ax.unit = "-";
+      const Field ps = t["points"];
+      for (std::size_t i = 0; i < ps.size(); ++i) {
+        std::map<std::string, double> given = fixed;
+        for (const auto& [k, v] : parse_fixed(ps.at(i), su)) given[k] = v;
+        ax.values.push_back(static_cast<double>(i));
+        ax.shown.push_back(static_cast<double>(i));
+        SweepPointSpec p;
+        p.grid = {static_cast<int>(i)};
+        p.pose = sweep_pose(c, given, point_name(i));
+        s.points.push_back(p);
+      }
+    } else {
+      // Parametric: coordinate(t) = offset + slope t + amplitude sin(frequency t + phase), in the
+      // coordinate's file unit (frequency and phase in rad per unit t and rad): Gu 2020 eq 39.
+      ax.name = "t";
+      ax.unit = "-";
+      ax.shown = parse_range(t["t"]);
+      ax.values = ax.shown;
+      struct Term {
+        std::string k;
+        double offset = 0, slope = 0, amplitude = 0, frequency = 0, phase = 0;
+      };
+      std::vector<Term> terms;
+      for (const auto& k : t.map_keys()) {
+        if (k == "t") continue;
+        const Field e = t[k];
+        coordinate_key(t, k);
+        e.keys({"offset", "slope", "amplitude", "frequency", "phase"});
+        Term term;
+        term.k = k;
+        if (e.has("offset")) term.offset = e["offset"].num();
+        if (e.has("slope")) term.slope = e["slope"].num();
+        if (e.has("amplitude")) term.amplitude = e["amplitude"].num();
+        if (e.has("frequency")) term.frequency = e["frequency"].num();
+        if (e.has("phase")) term.phase = e["phase"].num();
+        terms.push_back(term);
+      }
+      if (terms.empty()) t.fail("a parametric trajectory gives at least one coordinate of t");
+      for (std::size_t i = 0; i < ax.values.size(); ++i) {
+        const double tv = ax.values[i];
+        std::map<std::string, double> given = fixed;
+        for (const auto& term : terms)
+          given[term.k] = (term.offset + term.slope * tv +
+                           term.amplitude * std::sin(term.frequency * tv + term.phase)) *
+                          su.factor(term.k);
+        SweepPointSpec p;
+        p.grid = {static_cast<int>(i)};
+        p.pose = sweep_pose(c, given, point_name(i));
+        s.points.push_back(p);
+      }
+    }
+    if (s.points.empty()) t.fail("a trajectory needs at least one point");
+    s.axes.push_back(ax);
+  } else {
+    s.kind = SweepSpec::Kind::design;
+    const Field d = f["design"];
+    d.keys({"sections", "joints", "field", "values", "range", "unit"});
+    std::vector<std::string> sections, joints;
+    if (d.has("sections"))
+      for (std::size_t i = 0; i < d["sections"].size(); ++i)
+        sections.push_back(d["sections"].at(i).str());
+    if (d.has("joints"))
+      for (std::size_t i = 0; i < d["joints"].size(); ++i)
+        joints.push_back(d["joints"].at(i).str());
+    if (sections.empty() == joints.empty())
+      d.fail("give the sections or the joints whose field the sweep changes (one of them)");
+    const std::string field = d["field"].str();
+    SweepAxis ax;
+    ax.name = field;
+    ax.unit = d.has("unit") ? d["unit"].str() : "as in the case file";
+    if (d.has("values") == d.has("range")) d.fail("give exactly one of values and range");
+    if (d.has("values")) {
+      for (std::size_t i = 0; i < d["values"].size(); ++i)
+        ax.shown.push_back(d["values"].at(i).num());
+    } else {
+      ax.shown = parse_range(d["range"]);
+    }
+    if (ax.shown.empty()) d.fail("a design sweep needs at least one value");
+    ax.values = ax.shown;
+    std::string what;
+    for (const auto& n : sections) what += (what.empty() ? "" : ", ") + ("section " + n);
+    for (const auto& n : joints) what += (what.empty() ? "" : ", ") + ("joint " + n);
+    s.design_parameter = field + " of " + what;
+    for (std::size_t i = 0; i < ax.shown.size(); ++i) {
+      s.design_cases.push_back(design_case(d, doc, file, c.name + "-" + s.name + "-" +
+                                                             std::to_string(i),
+                                           sections, joints, field, ax.shown[i]));
+      SweepPointSpec p;
+      p.grid = {static_cast<int>(i)};
+      p.design = static_cast<int>(i);
+      p.pose = sweep_pose(*s.design_cases.back(), fixed, point_name(i));
+      s.points.push_back(p);
+    }
+    s.axes.push_back(ax);
+  }
+  if (f.has("checks")) {
+    const Field ch = f["checks"];
+    for (std::size_t i = 0; i < ch.size(); ++i) s.checks.push_back(parse_sweep_check(ch.at(i), s, su));
+  }
+  return s;
+}
+
+}  // namespace
+
+namespace {
+
+void parse_sweeps(const Field& f, const YAML::Node& doc, const std::string& file, Case& c) {
+  SweepUnits su;
+  const Field root(doc, "", &c.file);
+  su.u = parse_units(root["units"]);
+  if (root["units"].has("length")) su.length = root["units"]["length"].str();
+  if (root["units"].has("angle")) su.angle = root["units"]["angle"].str();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    c.sweeps.push_back(parse_sweep(f.at(i), doc, file, c, su));
+    for (std::size_t k = 0; k + 1 < c.sweeps.size(); ++k)
+      if (c.sweeps[k].name == c.sweeps.back().name)
+        f.at(i)["name"].fail("duplicate sweep name '" + c.sweeps.back().name + "'");
+  }
+}
+
+}  // namespace
+
+std::string to_string(SweepSpec::Kind k) {
+  switch (k) {
+    case SweepSpec::Kind::grid:
+      return "grid";
+    case SweepSpec::Kind::trajectory:
+      return "trajectory";
+    case SweepSpec::Kind::design:
+      return "design";
+  }
+  return "?";
+}
+
+std::string to_string(SweepCheckSpec::Kind k) {
+  switch (k) {
+    case SweepCheckSpec::Kind::symmetric:
+      return "symmetric";
+    case SweepCheckSpec::Kind::extreme_at:
+      return "extreme_at";
+    case SweepCheckSpec::Kind::monotonic:
+      return "monotonic";
+    case SweepCheckSpec::Kind::max_deviation:
+      return "max_deviation";
+    case SweepCheckSpec::Kind::equal_quantities:
+      return "equal_quantities";
+  }
+  return "?";
+}
 
 Case load_case(const std::string& path) {
   std::ifstream in(path);

@@ -17,6 +17,7 @@
 #include "crossval/mesh_level.hpp"
 #include "crossval/model_kind.hpp"
 #include "crossval/quantity.hpp"
+#include "crossval/sweep_spec.hpp"
 
 namespace stiffx::crossval {
 
@@ -258,6 +259,7 @@ struct Case {
   std::vector<CheckSpec> checks;
   std::vector<ComparisonSpec> comparisons;
   std::vector<VariantSpec> variants;  ///< what-if variants (each without variants of its own)
+  std::vector<SweepSpec> sweeps;      ///< workspace, trajectory and design sweeps (`sweep:`)
   std::vector<std::string> notes;     ///< interpretations stated by the case author
 };
 

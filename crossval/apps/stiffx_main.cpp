@@ -5,6 +5,8 @@
 //              [--convergence N] [--convergence-ratio R]
 //   stiffx check CASE... [--mesh LEVEL] [--junit FILE] [--out DIR]   exit 1 if a check fails
 //   stiffx export CASE --format vtu|inp|msh [--out DIR] [--mesh LEVEL]
+//   stiffx sweep CASE [--models ...] [--out DIR] [--shard i/N]   stiffness maps (sweep_command)
+//   stiffx sweep --merge PARTS... [--out DIR]
 //
 // Exit status: 0 success, 1 a check failed or a case could not be run, 2 bad command line.
 // The CLI is the only place that prints (docs/architecture.md, "Layers").
@@ -21,6 +23,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "crossval/apps/sweep_command.hpp"
 #include "crossval/case.hpp"
 #include "crossval/output/case_outputs.hpp"
 #include "crossval/output/check_text.hpp"
@@ -354,6 +357,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"vtu", "inp", "msh"}));
   exp->add_option("--out", export_out, "output directory (writes <out>/<case>_export/)");
   exp->add_option("--mesh", export_mesh, "solid mesh level")->check(CLI::IsMember(levels));
+  SweepCommand sweep_cmd;
+  auto* sweep = add_sweep_subcommand(app, sweep_cmd);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -362,6 +367,7 @@ int main(int argc, char** argv) {
   }
 
   if (*check) return cmd_check(check_cases, *parse_mesh_level(check_mesh), junit, check_out);
+  if (*sweep) return run_sweep_command(sweep_cmd);
   if (*exp) return cmd_export(export_case, format, *parse_mesh_level(export_mesh), export_out);
 
   // `stiffx run ...` or `stiffx` alone (every case into out/).

@@ -101,12 +101,17 @@ void compute_paper_method_model(const Case& c, const RunOptions& opt, PoseRun& p
 }
 
 void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
+  fem::PlatformStiffnessData data;
+  compute_beam_model(c, opt, pose, data);
+}
+
+void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose,
+                        fem::PlatformStiffnessData& data) {
   opt.report("beam FE model");
   const double t = wall_seconds();
   BeamOptions bo;
   bo.elements_per_segment = beam_elements_per_segment(c.mesh, opt.mesh_level);
   auto bm = std::make_shared<BeamModel>(build_beam_model(c, pose.placement, bo));
-  fem::PlatformStiffnessData data;
   auto r = std::make_shared<FeResult>(solve_beam(*bm, data));
   ModelResult& m = pose.model(ModelKind::beam);
   fill_fe_result(m, *r, t,

@@ -5,6 +5,10 @@
 /// beam_builder, solid_builder), solves it and fills the pose's ModelResult.
 #include "crossval/results.hpp"
 
+namespace stiffx::fem {
+struct PlatformStiffnessData;
+}
+
 namespace stiffx::crossval {
 
 /// The analytic screw-theory model at the pose: fills pose.model(analytic) and pose.analytic.
@@ -14,6 +18,13 @@ void compute_analytic_model(const Case& c, const RunOptions& opt, PoseRun& pose)
 /// The beam FE model at the pose: fills pose.model(beam), pose.beam_model and pose.beam.
 /// \throws SingularStiffness naming the joints for a mechanism.
 void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose);
+
+/// As above with a caller-owned solver workspace, kept from pose to pose (a sweep): CHOLMOD's
+/// symbolic analysis is reused while the sparsity pattern is unchanged, and only the numeric
+/// factorization is redone (docs/architecture.md, "Factor once, solve many"). The results are
+/// those of a fresh workspace (tests/crossval/sweep_test.cpp).
+void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose,
+                        fem::PlatformStiffnessData& workspace);
 
 /// The solid FE model at the pose: fills pose.model(solid), pose.solid_model and pose.solid.
 /// A failure to mesh or solve (stiffx::Error) leaves the model unavailable with the reason in

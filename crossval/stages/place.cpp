@@ -14,10 +14,13 @@ Wrench applied_wrench(const Case& c, const Placement& pl) {
 }
 
 PoseRun place_pose(const Case& c, int pose_index, const RunOptions& opt) {
-  const PoseSpec& spec = c.poses.at(static_cast<std::size_t>(pose_index));
-  opt.report("solving pose '" + spec.name + "'");
+  return place_pose(c, c.poses.at(static_cast<std::size_t>(pose_index)), pose_index, opt);
+}
+
+PoseRun place_pose(const Case& c, const PoseSpec& spec, int index, const RunOptions& opt) {
+  if (opt.progress) opt.report("solving pose '" + spec.name + "'");
   PoseRun pr;
-  pr.index = pose_index;
+  pr.index = index;
   for (ModelKind m : kModelKinds) pr.model(m).kind = m;
   pr.placement = solve_pose(c, spec);
   pr.load = applied_wrench(c, pr.placement);

@@ -12,6 +12,10 @@ namespace stiffx::crossval {
 /// \throws InputError for a pose that cannot be solved (crossval/pose.hpp).
 PoseRun place_pose(const Case& c, int pose_index, const RunOptions& opt);
 
+/// As above for a pose that is not one of Case::poses (a sweep point): `index` is stored in
+/// PoseRun::index as given. \throws InputError for a pose that cannot be solved.
+PoseRun place_pose(const Case& c, const PoseSpec& spec, int index, const RunOptions& opt);
+
 /// The applied wrench (f; m) [N, N·m] about the placed reference point, base frame: the case
 /// wrench plus the platform's weight at its centre of mass.
 Wrench applied_wrench(const Case& c, const Placement& pl);

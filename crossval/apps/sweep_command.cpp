@@ -1,0 +1,207 @@
+#include "crossval/apps/sweep_command.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "crossval/case.hpp"
+#include "crossval/output/format.hpp"
+#include "crossval/output/sweep_outputs.hpp"
+#include "crossval/stages/sweep.hpp"
+
+namespace fs = std::filesystem;
+
+namespace stiffx::crossval {
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open", path, 0, "");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// "i/N" → (i, N); false when malformed.
+bool parse_shard(const std::string& s, int& i, int& n) {
+  const auto slash = s.find('/');
+  if (slash == std::string::npos) return false;
+  try {
+    std::size_t a = 0, b = 0;
+    i = std::stoi(s.substr(0, slash), &a);
+    n = std::stoi(s.substr(slash + 1), &b);
+    return a == slash && b == s.size() - slash - 1 && n >= 1 && i >= 0 && i < n;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// A progress line with the rate and an ETA, on a terminal only, at most 10 times a second.
+std::function<void(int, int)> progress_line(const std::string& tag) {
+  if (!isatty(fileno(stderr))) return {};
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last = std::make_shared<double>(-1);
+  return [=](int done, int total) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (done < total && t - *last < 0.1) return;
+    *last = t;
+    const double rate = t > 0 ? done / t : 0;
+    const double eta = rate > 0 ? (total - done) / rate : 0;
+    std::fprintf(stderr, "\r%s: %d/%d points (%.0f%%), %.0f points/s, ETA %.0f s   ", tag.c_str(),
+                 done, total, 100.0 * done / total, rate, eta);
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
+}
+
+// Prints the checks; returns true when all pass.
+bool print_checks(const SweepRun& r) {
+  bool ok = true;
+  for (const auto& c : r.checks) {
+    const auto& k = *c.spec;
+    std::cout << (!c.passed              ? "FAIL "
+                  : k.expected_deviation ? "KNOWN "
+                                         : "PASS ")
+              << r.c->name << " sweep " << r.spec->name << " " << k.name << ": "
+              << to_string(k.kind) << " " << to_string(k.model) << " " << k.quantity << " = "
+              << (c.evaluated ? fmt(c.value, 4) : "-") << " ("
+              << (k.expected_deviation ? "known contradiction in [" + fmt(k.deviation_low) + ", " +
+                                             fmt(k.deviation_high) + "]"
+                                       : "<= " + fmt(k.tolerance))
+              << "); " << c.detail << "\n";
+    ok = ok && c.passed;
+  }
+  return ok;
+}
+
+void print_summary(const SweepRun& r, const std::string& dir) {
+  int unreached = 0;
+  for (const auto& p : r.points) unreached += p.placed ? 0 : 1;
+  std::cout << r.c->name << " sweep " << r.spec->name << " (" << to_string(r.spec->kind)
+            << "): " << r.points.size() << " points";
+  if (r.n_shards > 1) std::cout << " (shard " << r.shard << "/" << r.n_shards << ")";
+  std::cout << ", " << unreached << " not reached";
+  for (ModelKind m : kModelKinds) {
+    if (!r.models[index_of(m)]) continue;
+    int ok = 0;
+    for (const auto& p : r.points) ok += p.model(m).available ? 1 : 0;
+    std::cout << ", " << to_string(m) << " " << ok;
+  }
+  if (r.seconds > 0)
+    std::cout << "; " << fmt(r.seconds, 3) << " s on " << r.n_threads << " thread"
+              << (r.n_threads == 1 ? "" : "s") << " ("
+              << fmt(static_cast<double>(r.points.size()) / r.seconds, 4) << " points/s)";
+  std::cout << " → " << dir << "\n";
+}
+
+int merge(const SweepCommand& cmd) {
+  std::vector<SweepRun> parts;
+  std::unique_ptr<Case> c;
+  for (const std::string& arg : cmd.merge) {
+    const std::string file = fs::is_directory(arg) ? (fs::path(arg) / "sweep.json").string() : arg;
+    const std::string text = read_text(file);
+    if (!c) c = std::make_unique<Case>(load_case(sweep_json_case_file(text, file)));
+    parts.push_back(read_sweep_json(text, *c, file));
+  }
+  const SweepRun r = merge_sweeps(std::move(parts));
+  const std::string dir = write_sweep_outputs(r, cmd.out);
+  print_summary(r, dir);
+  return print_checks(r) ? 0 : 1;
+}
+
+}  // namespace
+
+CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommand& cmd) {
+  auto* s = app.add_subcommand(
+      "sweep", "stiffness maps over a case's sweeps (grid, trajectory, design parameter)");
+  s->add_option("case", cmd.case_file, "case file (.yaml) with a sweep: block")
+      ->check(CLI::ExistingFile);
+  s->add_option("--sweep", cmd.sweeps, "run only this sweep of the case (repeatable)");
+  s->add_option("--models", cmd.models,
+                "comma-separated subset of analytic,paper_method,beam,solid");
+  s->add_option("--out", cmd.out, "output directory (writes <out>/<case>_sweep_<name>/)");
+  s->add_option("--shard", cmd.shard,
+                "i/N: evaluate the points with index % N == i and write a partial result");
+  s->add_option("--threads", cmd.threads, "worker threads (0: one per core)")
+      ->check(CLI::Range(0, 256));
+  s->add_option("--mesh", cmd.mesh, "mesh level of the FE models")
+      ->check(CLI::IsMember({"quick", "default", "fine"}));
+  s->add_option("--merge", cmd.merge, "join shard results (directories or sweep.json files)");
+  return s;
+}
+
+int run_sweep_command(const SweepCommand& cmd) {
+  try {
+    if (!cmd.merge.empty()) {
+      if (!cmd.case_file.empty() || !cmd.shard.empty()) {
+        std::cerr << "error: --merge takes part results only (no CASE, no --shard)\n";
+        return 2;
+      }
+      return merge(cmd);
+    }
+    if (cmd.case_file.empty()) {
+      std::cerr << "error: sweep: give a CASE file or --merge PARTS\n";
+      return 2;
+    }
+    SweepOptions opt;
+    opt.models = {false, false, false, false};
+    std::stringstream ss(cmd.models);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      if (item.empty()) continue;
+      const auto m = parse_model_kind(item);
+      if (!m) {
+        std::cerr << "error: --models: unknown model '" << item << "'\n";
+        return 2;
+      }
+      opt.models[index_of(*m)] = true;
+    }
+    if (!cmd.shard.empty() && !parse_shard(cmd.shard, opt.shard, opt.n_shards)) {
+      std::cerr << "error: --shard: expected i/N with 0 <= i < N, got '" << cmd.shard << "'\n";
+      return 2;
+    }
+    opt.n_threads = cmd.threads;
+    opt.mesh_level = *parse_mesh_level(cmd.mesh);
+    Case c = load_case(cmd.case_file);
+    if (c.sweeps.empty()) {
+      std::cerr << "error: " << cmd.case_file << " has no sweep: block\n";
+      return 1;
+    }
+    bool ok = true;
+    int n_run = 0;
+    for (const SweepSpec& s : c.sweeps) {
+      if (!cmd.sweeps.empty() &&
+          std::find(cmd.sweeps.begin(), cmd.sweeps.end(), s.name) == cmd.sweeps.end())
+        continue;
+      ++n_run;
+      opt.progress = progress_line(c.name + " sweep " + s.name);
+      const SweepRun r = run_sweep(c, s, opt);
+      const std::string dir = write_sweep_outputs(r, cmd.out);
+      print_summary(r, dir);
+      ok = print_checks(r) && ok;
+    }
+    if (n_run == 0) {
+      std::cerr << "error: no sweep of " << c.name << " is named as asked\n";
+      return 2;
+    }
+    return ok ? 0 : 1;
+  } catch (const stiffx::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace stiffx::crossval

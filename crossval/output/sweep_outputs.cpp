@@ -1,0 +1,567 @@
+#include "crossval/output/sweep_outputs.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "crossval/output/format.hpp"
+#include "crossval/output/output_dir.hpp"
+
+namespace stiffx::crossval {
+
+namespace {
+
+using json = nlohmann::json;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const char* kCoord[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
+
+std::string mname(ModelKind m) {
+  return to_string(m);
+}
+
+std::vector<ModelKind> requested(const SweepRun& r) {
+  std::vector<ModelKind> out;
+  for (ModelKind m : kModelKinds)
+    if (r.models[index_of(m)]) out.push_back(m);
+  return out;
+}
+
+// Round-trip text of a double (17 significant digits); "nan" for NaN.
+std::string exact(double v) {
+  if (std::isnan(v)) return "nan";
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string o = "\"";
+  for (char ch : s) o += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return o + "\"";
+}
+
+json num(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+double num_of(const json& j) {
+  return j.is_null() ? kNaN : j.get<double>();
+}
+
+json mat_json(const Mat6& M) {
+  json a = json::array();
+  for (int i = 0; i < 6; ++i)
+    for (int k = 0; k < 6; ++k) a.push_back(num(M(i, k)));
+  return a;
+}
+Mat6 mat_of(const json& a) {
+  Mat6 M;
+  for (int i = 0; i < 6; ++i)
+    for (int k = 0; k < 6; ++k) M(i, k) = num_of(a.at(static_cast<std::size_t>(6 * i + k)));
+  return M;
+}
+json vec_json(const Vec6& v) {
+  json a = json::array();
+  for (int i = 0; i < 6; ++i) a.push_back(num(v[i]));
+  return a;
+}
+Vec6 vec_of(const json& a) {
+  Vec6 v;
+  for (int i = 0; i < 6; ++i) v[i] = num_of(a.at(static_cast<std::size_t>(i)));
+  return v;
+}
+
+std::size_t column_index(const std::string& name) {
+  const auto& cols = sweep_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    if (cols[i].name == name) return i;
+  return cols.size();
+}
+
+}  // namespace
+
+std::string sweep_csv(const SweepRun& r) {
+  const SweepSpec& s = *r.spec;
+  std::ostringstream os;
+  os << "index";
+  for (const auto& ax : s.axes) os << "," << csv_field(ax.name + " [" + ax.unit + "]");
+  for (const char* k : kCoord) os << ",pose_" << k;
+  os << ",pose_status";
+  const auto models = requested(r);
+  for (ModelKind m : models) {
+    os << "," << mname(m) << "_status";
+    for (const auto& col : sweep_columns()) os << "," << mname(m) << "_" << col.name;
+  }
+  os << "\n";
+  for (const SweepPoint& p : r.points) {
+    const SweepPointSpec& ps = s.points[static_cast<std::size_t>(p.index)];
+    os << p.index;
+    for (std::size_t a = 0; a < s.axes.size(); ++a)
+      os << "," << exact(s.axes[a].shown[static_cast<std::size_t>(ps.grid[a])]);
+    for (int i = 0; i < 6; ++i) os << "," << (p.placed ? exact(p.coordinates[i]) : "nan");
+    os << "," << csv_field(p.status);
+    for (ModelKind m : models) {
+      os << "," << csv_field(p.model(m).status);
+      for (double v : sweep_values(p, m)) os << "," << exact(v);
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::string sweep_json(const SweepRun& r) {
+  const SweepSpec& s = *r.spec;
+  json j;
+  j["format"] = "stiffx-sweep-1";
+  j["case"] = r.c->name;
+  j["case_file"] = r.c->file;
+  j["sweep"] = s.name;
+  j["title"] = s.title;
+  j["kind"] = to_string(s.kind);
+  if (!s.design_parameter.empty()) j["design_parameter"] = s.design_parameter;
+  j["shard"] = r.shard;
+  j["n_shards"] = r.n_shards;
+  j["n_points_total"] = s.points.size();
+  json models = json::array();
+  for (ModelKind m : requested(r)) models.push_back(mname(m));
+  j["models"] = models;
+  json axes = json::array();
+  for (const auto& ax : s.axes)
+    axes.push_back({{"name", ax.name}, {"unit", ax.unit}, {"values", ax.shown}});
+  j["axes"] = axes;
+  json cols = json::array();
+  for (const auto& c : sweep_columns()) cols.push_back({{"name", c.name}, {"unit", c.unit}});
+  j["columns"] = cols;
+  json pts = json::array();
+  for (const SweepPoint& p : r.points) {
+    json jp;
+    jp["index"] = p.index;
+    jp["grid"] = s.points[static_cast<std::size_t>(p.index)].grid;
+    jp["placed"] = p.placed;
+    jp["status"] = p.status;
+    jp["coordinates"] = vec_json(p.coordinates);
+    jp["load"] = vec_json(p.load);
+    json jm = json::object();
+    for (ModelKind m : requested(r)) {
+      const SweepModelValue& v = p.model(m);
+      json e;
+      e["available"] = v.available;
+      e["status"] = v.status;
+      e["K"] = mat_json(v.K);
+      e["C"] = mat_json(v.C);
+      json ix = json::object();
+      const auto vals = sweep_values(p, m);
+      for (std::size_t c = 0; c < vals.size(); ++c) ix[sweep_columns()[c].name] = num(vals[c]);
+      e["indices"] = ix;
+      jm[mname(m)] = e;
+    }
+    jp["models"] = jm;
+    pts.push_back(jp);
+  }
+  j["points"] = pts;
+  if (r.complete()) {
+    json in = json::object();
+    for (ModelKind m : requested(r)) {
+      const SweepIntegrals g = sweep_integrals(r, m);
+      in[mname(m)] = {{"n_points", g.n_points}, {"how", g.how},        {"asi", num(g.asi)},
+                      {"csi", num(g.csi)},      {"tlsi", num(g.tlsi)}, {"tasi", num(g.tasi)},
+                      {"ksi", num(g.ksi)}};
+    }
+    j["integrals"] = in;
+    json ch = json::array();
+    for (const SweepCheckResult& c : r.checks) {
+      const SweepCheckSpec& k = *c.spec;
+      json e = {{"name", k.name},
+                {"kind", to_string(k.kind)},
+                {"claim", k.claim},
+                {"model", to_string(k.model)},
+                {"quantity", k.quantity},
+                {"evaluated", c.evaluated},
+                {"value", num(c.value)},
+                {"passed", c.passed},
+                {"expected_deviation", k.expected_deviation},
+                {"detail", c.detail},
+                {"why", k.why}};
+      if (k.expected_deviation)
+        e["band"] = {k.deviation_low, k.deviation_high};
+      else
+        e["tolerance"] = k.tolerance;
+      ch.push_back(e);
+    }
+    j["checks"] = ch;
+  }
+  return j.dump(1) + "\n";
+}
+
+std::string sweep_json_case_file(const std::string& text, const std::string& file) {
+  try {
+    const json j = json::parse(text);
+    return j.at("case_file").get<std::string>();
+  } catch (const json::exception& e) {
+    throw InputError(std::string("not a stiffx sweep.json: ") + e.what(), file, 0, "");
+  }
+}
+
+SweepRun read_sweep_json(const std::string& text, const Case& c, const std::string& file) {
+  try {
+    const json j = json::parse(text);
+    if (j.at("format") != "stiffx-sweep-1")
+      throw InputError("not a stiffx-sweep-1 file", file, 0, "format");
+    if (j.at("case").get<std::string>() != c.name)
+      throw InputError(
+          "a sweep of case '" + j.at("case").get<std::string>() + "', not '" + c.name + "'", file,
+          0, "case");
+    SweepRun r;
+    r.c = &c;
+    const std::string name = j.at("sweep").get<std::string>();
+    for (const auto& s : c.sweeps)
+      if (s.name == name) r.spec = &s;
+    if (!r.spec) throw InputError("the case has no sweep '" + name + "'", file, 0, "sweep");
+    if (j.at("n_points_total").get<std::size_t>() != r.spec->points.size())
+      throw InputError("the sweep in the case file has changed since this part was written", file,
+                       0, "n_points_total");
+    r.shard = j.at("shard").get<int>();
+    r.n_shards = j.at("n_shards").get<int>();
+    r.models = {false, false, false, false};
+    for (const auto& m : j.at("models")) {
+      const auto k = parse_model_kind(m.get<std::string>());
+      if (!k) throw InputError("unknown model " + m.dump(), file, 0, "models");
+      r.models[index_of(*k)] = true;
+    }
+    for (const auto& jp : j.at("points")) {
+      SweepPoint p;
+      p.index = jp.at("index").get<int>();
+      if (p.index < 0 || p.index >= static_cast<int>(r.spec->points.size()))
+        throw InputError("point index out of range", file, 0, "points");
+      p.placed = jp.at("placed").get<bool>();
+      p.status = jp.at("status").get<std::string>();
+      p.coordinates = vec_of(jp.at("coordinates"));
+      p.load = vec_of(jp.at("load"));
+      for (ModelKind m : kModelKinds) {
+        if (!r.models[index_of(m)]) continue;
+        const json& e = jp.at("models").at(mname(m));
+        SweepModelValue& v = p.model(m);
+        v.available = e.at("available").get<bool>();
+        v.status = e.at("status").get<std::string>();
+        v.K = mat_of(e.at("K"));
+        v.C = mat_of(e.at("C"));
+      }
+      r.points.push_back(p);
+    }
+    return r;
+  } catch (const json::exception& e) {
+    throw InputError(std::string("malformed sweep.json: ") + e.what(), file, 0, "");
+  }
+}
+
+// --- report.html ---------------------------------------------------------------------------
+
+namespace {
+
+// A colour of a sequential map (dark blue → yellow) for t in [0, 1].
+std::string seq_colour(double t) {
+  static const double stops[5][3] = {
+      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  t = std::clamp(t, 0.0, 1.0) * 4;
+  const int i = std::min(3, static_cast<int>(t));
+  const double f = t - i;
+  std::ostringstream os;
+  os << "rgb(";
+  for (int c = 0; c < 3; ++c)
+    os << (c ? "," : "") << static_cast<int>(stops[i][c] + f * (stops[i + 1][c] - stops[i][c]));
+  os << ")";
+  return os.str();
+}
+// Diverging (blue – white – red) for t in [−1, 1].
+std::string div_colour(double t) {
+  t = std::clamp(t, -1.0, 1.0);
+  const int a = static_cast<int>(255 * (1 - std::abs(t)));
+  std::ostringstream os;
+  if (t >= 0)
+    os << "rgb(255," << a << "," << a << ")";
+  else
+    os << "rgb(" << a << "," << a << ",255)";
+  return os.str();
+}
+
+// A heatmap of values on a 2-axis grid (value per point index; NaN grey).
+std::string heatmap_svg(const SweepSpec& s, const std::vector<double>& v, const std::string& title,
+                        bool diverging) {
+  const int n0 = static_cast<int>(s.axes[0].values.size());
+  const int n1 = static_cast<int>(s.axes[1].values.size());
+  const double W = 260, H = 260, L = 50, T = 24;
+  const double cw = W / n0, ch = H / n1;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (double x : v)
+    if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+  const double amax = std::max(std::abs(lo), std::abs(hi));
+  std::ostringstream os;
+  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << L + W + 20 << "' height='"
+     << T + H + 56 << "'><text x='" << L << "' y='16' font-size='12'>" << html_escape(title)
+     << "</text>";
+  for (int i = 0; i < n0; ++i)
+    for (int j = 0; j < n1; ++j) {
+      const double x = v[static_cast<std::size_t>(i * n1 + j)];
+      std::string fill = "#bbb";
+      if (std::isfinite(x))
+        fill = diverging ? div_colour(amax > 0 ? x / amax : 0)
+                         : seq_colour(hi > lo ? (x - lo) / (hi - lo) : 0.5);
+      os << "<rect x='" << fmt(L + i * cw, 5) << "' y='" << fmt(T + H - (j + 1) * ch, 5)
+         << "' width='" << fmt(cw + 0.3, 4) << "' height='" << fmt(ch + 0.3, 4) << "' fill='"
+         << fill << "'/>";
+    }
+  const auto& a0 = s.axes[0];
+  const auto& a1 = s.axes[1];
+  os << "<text x='" << L << "' y='" << T + H + 14 << "' font-size='10'>" << fmt(a0.shown.front())
+     << "</text><text x='" << L + W - 30 << "' y='" << T + H + 14 << "' font-size='10'>"
+     << fmt(a0.shown.back()) << "</text><text x='" << L + W / 2 - 20 << "' y='" << T + H + 26
+     << "' font-size='11'>" << html_escape(a0.name + " [" + a0.unit + "]") << "</text>";
+  os << "<text x='2' y='" << T + H << "' font-size='10'>" << fmt(a1.shown.front())
+     << "</text><text x='2' y='" << T + 10 << "' font-size='10'>" << fmt(a1.shown.back())
+     << "</text><text x='2' y='" << T + H / 2 << "' font-size='11'>" << html_escape(a1.name)
+     << "</text>";
+  os << "<text x='" << L << "' y='" << T + H + 44 << "' font-size='11'>"
+     << (diverging ? "blue −" + fmt(amax) + " · white 0 · red +" + fmt(amax)
+                   : "min " + fmt(lo) + " (dark) · max " + fmt(hi) + " (yellow)")
+     << "</text></svg>";
+  return os.str();
+}
+
+// Line plot of one column over a 1-axis sweep, one polyline per series.
+std::string line_svg(const SweepSpec& s,
+                     const std::vector<std::pair<std::string, std::vector<double>>>& series,
+                     const std::string& title) {
+  static const char* colours[4] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+  const auto& ax = s.axes[0];
+  const double W = 320, H = 200, L = 60, T = 24;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& [n, v] : series)
+    for (double x : v)
+      if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+  if (!(hi > lo))
+    hi = lo + (std::isfinite(lo) ? std::max(1e-300, std::abs(lo) * 1e-6) : 1),
+    lo = std::isfinite(lo) ? lo : 0;
+  const double x0 = ax.shown.front(), x1 = ax.shown.size() > 1 ? ax.shown.back() : x0 + 1;
+  auto X = [&](double x) { return L + W * (x - x0) / (x1 - x0); };
+  auto Y = [&](double y) { return T + H - H * (y - lo) / (hi - lo); };
+  std::ostringstream os;
+  os << "<svg xmlns='http://www.w3.org/2000/svg' width='" << L + W + 130 << "' height='"
+     << T + H + 40 << "'><text x='" << L << "' y='16' font-size='12'>" << html_escape(title)
+     << "</text><rect x='" << L << "' y='" << T << "' width='" << W << "' height='" << H
+     << "' fill='none' stroke='#888'/>";
+  os << "<text x='2' y='" << T + 10 << "' font-size='10'>" << fmt(hi) << "</text><text x='2' y='"
+     << T + H << "' font-size='10'>" << fmt(lo) << "</text>";
+  os << "<text x='" << L << "' y='" << T + H + 14 << "' font-size='10'>" << fmt(x0)
+     << "</text><text x='" << L + W - 30 << "' y='" << T + H + 14 << "' font-size='10'>" << fmt(x1)
+     << "</text><text x='" << L + W / 2 - 20 << "' y='" << T + H + 28 << "' font-size='11'>"
+     << html_escape(ax.name + " [" + ax.unit + "]") << "</text>";
+  int k = 0;
+  for (const auto& [name, v] : series) {
+    std::string pts;
+    for (std::size_t i = 0; i < v.size() && i < ax.shown.size(); ++i)
+      if (std::isfinite(v[i])) pts += fmt(X(ax.shown[i]), 6) + "," + fmt(Y(v[i]), 6) + " ";
+    os << "<polyline fill='none' stroke-width='1.5' stroke='" << colours[k % 4] << "' points='"
+       << pts << "'/><text x='" << L + W + 8 << "' y='" << T + 14 + 14 * k
+       << "' font-size='11' fill='" << colours[k % 4] << "'>" << html_escape(name) << "</text>";
+    ++k;
+  }
+  os << "</svg>";
+  return os.str();
+}
+
+// The per-point values of column `col` of model m, by point index (NaN where missing).
+std::vector<double> column_map(const SweepRun& r, ModelKind m, std::size_t col) {
+  std::vector<double> v(r.spec->points.size(), kNaN);
+  for (const SweepPoint& p : r.points)
+    v[static_cast<std::size_t>(p.index)] = sweep_values(p, m)[col];
+  return v;
+}
+
+std::vector<double> deviation_map(const std::vector<double>& a, const std::vector<double>& ref) {
+  std::vector<double> d(a.size(), kNaN);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::isfinite(a[i]) && std::isfinite(ref[i]) && ref[i] != 0)
+      d[i] = (a[i] - ref[i]) / std::abs(ref[i]);
+  return d;
+}
+
+// The columns drawn: the paper's diagonal stiffnesses and the eigenvalue extremes; the
+// deflections too when the sweep has a load.
+std::vector<std::string> plotted_columns(const SweepRun& r) {
+  std::vector<std::string> cols = {"K11", "K22", "K33", "K44", "K55", "K66", "eig_min", "eig_max"};
+  bool loaded = false;
+  for (const auto& p : r.points) loaded = loaded || !p.load.isZero();
+  if (loaded)
+    for (const char* d : {"d1", "d2", "d3", "d4", "d5", "d6"}) cols.push_back(d);
+  if (r.spec->kind != SweepSpec::Kind::grid)
+    for (const char* d : {"ksi", "tlsi", "tasi"}) cols.push_back(d);
+  return cols;
+}
+
+}  // namespace
+
+std::string sweep_html(const SweepRun& r) {
+  const SweepSpec& s = *r.spec;
+  std::ostringstream os;
+  const std::string title = r.c->name + " — sweep " + s.name;
+  os << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>" << html_escape(title)
+     << "</title><style>body{font-family:sans-serif;max-width:1200px;margin:auto}"
+        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;"
+        "font-size:13px}.fail{color:#b00}.pass{color:#070}.maps{display:flex;flex-wrap:wrap}"
+        "</style></head><body><h1>"
+     << html_escape(title) << "</h1><p>" << html_escape(s.title) << "</p>";
+  int unreachable = 0;
+  for (const auto& p : r.points) unreachable += p.placed ? 0 : 1;
+  os << "<p>" << to_string(s.kind) << " sweep of " << s.points.size() << " points";
+  if (!s.design_parameter.empty()) os << " over the " << html_escape(s.design_parameter);
+  os << "; " << unreachable << " not reached.";
+  for (ModelKind m : requested(r)) {
+    int ok = 0;
+    for (const auto& p : r.points) ok += p.model(m).available ? 1 : 0;
+    os << " " << mname(m) << ": " << ok << " available.";
+  }
+  os << "</p>";
+  if (!r.checks.empty()) {
+    os << "<h2>Checks of the paper's claims</h2><table><tr><th>check</th><th>claim</th><th>model "
+          "/ quantity</th><th>statistic</th><th>criterion</th><th>result</th><th>where</th>"
+          "<th>why</th></tr>";
+    for (const auto& c : r.checks) {
+      const auto& k = *c.spec;
+      os << "<tr><td>" << html_escape(k.name) << "</td><td>" << html_escape(k.claim) << "</td><td>"
+         << to_string(k.model) << " " << html_escape(k.quantity) << " (" << to_string(k.kind)
+         << ")</td><td>" << (c.evaluated ? fmt(c.value, 4) : "-") << "</td><td>"
+         << (k.expected_deviation ? "known contradiction, in [" + fmt(k.deviation_low) + ", " +
+                                        fmt(k.deviation_high) + "]"
+                                  : "≤ " + fmt(k.tolerance))
+         << "</td><td class='" << (c.passed ? "pass" : "fail") << "'>"
+         << (c.passed ? (k.expected_deviation ? "KNOWN" : "PASS") : "FAIL") << "</td><td>"
+         << html_escape(c.detail) << "</td><td>" << html_escape(k.why) << "</td></tr>";
+    }
+    os << "</table>";
+  }
+  os << "<h2>Workspace integrals (Gu 2020 eqs 41–42, d_c = 1 m)</h2><table><tr><th>model</th>"
+        "<th>points</th><th>ASI</th><th>CSI</th><th>TLSI</th><th>TASI</th><th>KSI</th><th>how</th>"
+        "</tr>";
+  for (ModelKind m : requested(r)) {
+    const SweepIntegrals g = sweep_integrals(r, m);
+    os << "<tr><td>" << mname(m) << "</td><td>" << g.n_points << "</td><td>" << fmt(g.asi)
+       << "</td><td>" << fmt(g.csi) << "</td><td>" << fmt(g.tlsi) << "</td><td>" << fmt(g.tasi)
+       << "</td><td>" << fmt(g.ksi) << "</td><td>" << html_escape(g.how) << "</td></tr>";
+  }
+  os << "</table>";
+  const auto cols = plotted_columns(r);
+  const bool grid2 = s.axes.size() == 2;
+  const std::vector<ModelKind> models = requested(r);
+  const bool has_beam = r.models[index_of(ModelKind::beam)];
+  std::vector<ModelKind> refs;
+  for (ModelKind m : {ModelKind::analytic, ModelKind::paper_method})
+    if (r.models[index_of(m)]) refs.push_back(m);
+  for (const std::string& cname : cols) {
+    const std::size_t col = column_index(cname);
+    const SweepColumn& cd = sweep_columns()[col];
+    os << "<h3>" << html_escape(cname) << " [" << html_escape(cd.unit)
+       << "]</h3><div class='maps'>";
+    if (grid2) {
+      for (ModelKind m : models)
+        os << heatmap_svg(s, column_map(r, m, col), mname(m) + " " + cname, false);
+      if (has_beam)
+        for (ModelKind ref : refs)
+          os << heatmap_svg(
+              s, deviation_map(column_map(r, ModelKind::beam, col), column_map(r, ref, col)),
+              "(beam − " + mname(ref) + ") / |" + mname(ref) + "| " + cname, true);
+    } else {
+      std::vector<std::pair<std::string, std::vector<double>>> series;
+      for (ModelKind m : models) series.push_back({mname(m), column_map(r, m, col)});
+      os << line_svg(s, series, cname);
+      if (has_beam && !refs.empty()) {
+        std::vector<std::pair<std::string, std::vector<double>>> dev;
+        for (ModelKind ref : refs)
+          dev.push_back({"beam vs " + mname(ref), deviation_map(column_map(r, ModelKind::beam, col),
+                                                                column_map(r, ref, col))});
+        os << line_svg(s, dev, "relative deviation of beam FE, " + cname);
+      }
+    }
+    os << "</div>";
+  }
+  std::vector<const SweepPoint*> odd;
+  for (const auto& p : r.points) {
+    bool bad = !p.placed;
+    for (ModelKind m : models) bad = bad || !p.model(m).available;
+    if (bad) odd.push_back(&p);
+  }
+  if (!odd.empty()) {
+    os << "<h2>Points not reached or with a model unavailable</h2><table><tr><th>point</th><th>pose"
+          "</th>";
+    for (ModelKind m : models) os << "<th>" << mname(m) << "</th>";
+    os << "</tr>";
+    for (std::size_t i = 0; i < odd.size() && i < 200; ++i) {
+      os << "<tr><td>" << odd[i]->index << "</td><td>" << html_escape(odd[i]->status) << "</td>";
+      for (ModelKind m : models) os << "<td>" << html_escape(odd[i]->model(m).status) << "</td>";
+      os << "</tr>";
+    }
+    os << "</table>";
+    if (odd.size() > 200) os << "<p>… " << odd.size() - 200 << " more in sweep.csv</p>";
+  }
+  os << "</body></html>\n";
+  return os.str();
+}
+
+std::string sweep_vts(const SweepRun& r) {
+  const SweepSpec& s = *r.spec;
+  const int n0 = static_cast<int>(s.axes[0].values.size());
+  const int n1 = s.axes.size() > 1 ? static_cast<int>(s.axes[1].values.size()) : 1;
+  std::ostringstream os;
+  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"StructuredGrid\" version=\"0.1\" "
+        "byte_order=\"LittleEndian\">\n<StructuredGrid WholeExtent=\"0 "
+     << n0 - 1 << " 0 " << n1 - 1 << " 0 0\">\n<Piece Extent=\"0 " << n0 - 1 << " 0 " << n1 - 1
+     << " 0 0\">\n<PointData>\n";
+  // VTK orders points with the first index fastest; the sweep's points are row-major with the
+  // second axis fastest: point (i, j) of VTK is sweep point i·n1 + j.
+  auto write_array = [&](const std::string& name, const std::vector<double>& v) {
+    os << "<DataArray type=\"Float64\" Name=\"" << name << "\" format=\"ascii\">\n";
+    for (int j = 0; j < n1; ++j)
+      for (int i = 0; i < n0; ++i) os << exact(v[static_cast<std::size_t>(i * n1 + j)]) << " ";
+    os << "\n</DataArray>\n";
+  };
+  const auto models = requested(r);
+  for (ModelKind m : models)
+    for (std::size_t c = 0; c < sweep_columns().size(); ++c)
+      write_array(mname(m) + "_" + sweep_columns()[c].name, column_map(r, m, c));
+  if (r.models[index_of(ModelKind::beam)])
+    for (ModelKind ref : {ModelKind::analytic, ModelKind::paper_method})
+      if (r.models[index_of(ref)])
+        for (const char* cname : {"K11", "K22", "K33", "K44", "K55", "K66", "eig_min", "eig_max"}) {
+          const std::size_t c = column_index(cname);
+          write_array("dev_beam_vs_" + mname(ref) + "_" + cname,
+                      deviation_map(column_map(r, ModelKind::beam, c), column_map(r, ref, c)));
+        }
+  os << "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+        "format=\"ascii\">\n";
+  for (int j = 0; j < n1; ++j)
+    for (int i = 0; i < n0; ++i)
+      os << exact(s.axes[0].shown[static_cast<std::size_t>(i)]) << " "
+         << (s.axes.size() > 1 ? exact(s.axes[1].shown[static_cast<std::size_t>(j)]) : "0")
+         << " 0\n";
+  os << "</DataArray>\n</Points>\n</Piece>\n</StructuredGrid>\n</VTKFile>\n";
+  return os.str();
+}
+
+std::string write_sweep_outputs(const SweepRun& r, const std::string& out_dir) {
+  std::string name = r.c->name + "_sweep_" + r.spec->name;
+  if (r.n_shards > 1) name += "_part" + std::to_string(r.shard) + "of" + std::to_string(r.n_shards);
+  OutputDir dir(out_dir, name);
+  dir.write("sweep.json", sweep_json(r));
+  if (r.complete()) {
+    dir.write("sweep.csv", sweep_csv(r));
+    dir.write("report.html", sweep_html(r));
+    dir.write("sweep.vts", sweep_vts(r));
+  }
+  return dir.commit();
+}
+
+}  // namespace stiffx::crossval

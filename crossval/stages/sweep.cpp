@@ -1,0 +1,370 @@
+#include "crossval/stages/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "core/errors.hpp"
+#include "crossval/stages/models.hpp"
+#include "crossval/stages/place.hpp"
+#include "fem/platform_stiffness.hpp"
+
+namespace stiffx::crossval {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+RunOptions run_options(const SweepOptions& o) {
+  RunOptions ro;
+  ro.models = o.models;
+  ro.mesh_level = o.mesh_level;
+  ro.attribution = false;
+  ro.coupling_attribution = false;
+  ro.convergence_levels = 0;
+  ro.keep_solid_model = false;
+  return ro;
+}
+
+SweepModelValue value_of(const ModelResult& m) {
+  SweepModelValue v;
+  v.available = m.available;
+  v.status = m.status;
+  if (m.available || m.self_checks.failure.size() > 0) {
+    v.K = m.K;
+    v.C = m.C;
+  }
+  return v;
+}
+
+// Runs one model stage; a stiffx::Error (a singular model, a solver failure) becomes the
+// model's status at this point instead of ending the sweep.
+template <class F>
+void guarded(PoseRun& pose, ModelKind m, F&& stage) {
+  try {
+    stage();
+  } catch (const SingularStiffness& e) {
+    pose.model(m).available = false;
+    pose.model(m).status = std::string("singular here: ") + e.what();
+  } catch (const Error& e) {
+    pose.model(m).available = false;
+    pose.model(m).status = std::string("failed here: ") + e.what();
+  }
+}
+
+SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const SweepOptions& o,
+                          const RunOptions& ro, fem::PlatformStiffnessData& ws) {
+  const SweepPointSpec& ps = s.points.at(static_cast<std::size_t>(index));
+  const Case& c = ps.design >= 0 ? *s.design_cases.at(static_cast<std::size_t>(ps.design)) : base;
+  SweepPoint p;
+  p.index = index;
+  PoseRun pose;
+  try {
+    pose = place_pose(c, *ps.pose, index, ro);
+  } catch (const Error& e) {
+    p.status = std::string("unreachable: ") + e.what();
+    for (ModelKind m : kModelKinds)
+      if (o.models[index_of(m)]) p.model(m).status = "pose not reached";
+    return p;
+  }
+  p.placed = true;
+  p.status = "ok";
+  p.coordinates = pose.placement.coordinates;
+  p.load = pose.load;
+  if (ro.wants(ModelKind::analytic))
+    guarded(pose, ModelKind::analytic, [&] { compute_analytic_model(c, ro, pose); });
+  if (ro.wants(ModelKind::paper_method))
+    guarded(pose, ModelKind::paper_method, [&] { compute_paper_method_model(c, ro, pose); });
+  if (ro.wants(ModelKind::beam))
+    guarded(pose, ModelKind::beam, [&] {
+      if (o.reuse_workspace) {
+        compute_beam_model(c, ro, pose, ws);
+      } else {
+        fem::PlatformStiffnessData fresh;
+        compute_beam_model(c, ro, pose, fresh);
+      }
+    });
+  if (ro.wants(ModelKind::solid))
+    guarded(pose, ModelKind::solid, [&] { compute_solid_model(c, ro, pose); });
+  for (ModelKind m : kModelKinds)
+    if (o.models[index_of(m)]) p.model(m) = value_of(pose.model(m));
+  return p;
+}
+
+}  // namespace
+
+SweepPoint evaluate_sweep_point(const Case& c, const SweepSpec& s, int index,
+                                const SweepOptions& opt) {
+  fem::PlatformStiffnessData ws;
+  return evaluate_point(c, s, index, opt, run_options(opt), ws);
+}
+
+SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
+  STIFFX_CHECK(opt.n_shards >= 1 && opt.shard >= 0 && opt.shard < opt.n_shards, InputError,
+               "shard " << opt.shard << "/" << opt.n_shards << " is not i/N with 0 <= i < N");
+  const double t0 = wall_seconds();
+  SweepRun r;
+  r.c = &c;
+  r.spec = &s;
+  r.models = opt.models;
+  r.shard = opt.shard;
+  r.n_shards = opt.n_shards;
+  std::vector<int> mine;
+  for (int i = 0; i < static_cast<int>(s.points.size()); ++i)
+    if (i % opt.n_shards == opt.shard) mine.push_back(i);
+  r.points.resize(mine.size());
+  int n_threads = opt.n_threads > 0
+                      ? opt.n_threads
+                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  n_threads = std::max(1, std::min<int>(n_threads, static_cast<int>(mine.size())));
+  r.n_threads = n_threads;
+  const RunOptions ro = run_options(opt);
+  // Each point is written to its own slot by whichever worker takes it: the order of the results
+  // does not depend on the threads, and each point's numbers depend only on the point (a reused
+  // symbolic analysis is the one a fresh workspace would compute for the same pattern).
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex progress_mutex;
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
+  auto worker = [&](int t) {
+    try {
+      fem::PlatformStiffnessData ws;
+      for (std::size_t k = next++; k < mine.size(); k = next++) {
+        r.points[k] = evaluate_point(c, s, mine[k], opt, ro, ws);
+        const int d = ++done;
+        if (opt.progress) {
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          opt.progress(d, static_cast<int>(mine.size()));
+        }
+      }
+    } catch (...) {
+      errors[static_cast<std::size_t>(t)] = std::current_exception();
+      next = mine.size();
+    }
+  };
+  if (n_threads == 1) {
+    worker(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < n_threads; ++t) pool.emplace_back(worker, t);
+    for (auto& th : pool) th.join();
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  r.seconds = wall_seconds() - t0;
+  if (r.complete()) evaluate_sweep_checks(r);
+  return r;
+}
+
+namespace {
+
+// Position of a point on the axes (SI), from its grid indices.
+std::vector<double> location(const SweepSpec& s, const SweepPointSpec& p) {
+  std::vector<double> x;
+  for (std::size_t a = 0; a < s.axes.size(); ++a)
+    x.push_back(s.axes[a].values[static_cast<std::size_t>(p.grid[a])]);
+  return x;
+}
+
+std::string describe(const SweepSpec& s, const std::vector<int>& grid) {
+  std::ostringstream os;
+  for (std::size_t a = 0; a < s.axes.size(); ++a)
+    os << (a ? ", " : "") << s.axes[a].name << " = "
+       << s.axes[a].shown[static_cast<std::size_t>(grid[a])] << " " << s.axes[a].unit;
+  return os.str();
+}
+
+// The point at grid indices `g`, or -1.
+int point_at(const SweepSpec& s, const std::vector<int>& g) {
+  // Grid points are row-major over the axes; other sweeps have one axis with one point each.
+  if (s.axes.size() == 1) return g[0];
+  const int n1 = static_cast<int>(s.axes[1].values.size());
+  return g[0] * n1 + g[1];
+}
+
+// Index of the value -v on an axis (within 1e-9 of the axis span), or -1.
+int mirror_index(const SweepAxis& ax, int i) {
+  const double v = ax.values[static_cast<std::size_t>(i)];
+  double span = 0;
+  for (double w : ax.values) span = std::max(span, std::abs(w));
+  for (std::size_t k = 0; k < ax.values.size(); ++k)
+    if (std::abs(ax.values[k] + v) <= 1e-9 * std::max(span, 1e-300)) return static_cast<int>(k);
+  return -1;
+}
+
+void evaluate_check(const SweepRun& r, SweepCheckResult& out) {
+  const SweepCheckSpec& k = *out.spec;
+  const SweepSpec& s = *r.spec;
+  using K = SweepCheckSpec::Kind;
+  std::vector<double> q(r.points.size(), kNaN);
+  double scale = 0;
+  int n_ok = 0;
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    q[i] = sweep_quantity(k.q, r.points[i], k.model);
+    if (std::isfinite(q[i])) {
+      scale = std::max(scale, std::abs(q[i]));
+      ++n_ok;
+    }
+  }
+  if (n_ok < 2) {
+    out.detail = std::string("fewer than two points have model ") + to_string(k.model);
+    return;
+  }
+  std::ostringstream detail;
+  double stat = 0;
+  switch (k.kind) {
+    case K::symmetric: {
+      std::size_t a = 0;
+      while (s.axes[a].name != k.axis) ++a;
+      int n_pairs = 0;
+      std::vector<int> worst;
+      for (std::size_t i = 0; i < r.points.size(); ++i) {
+        std::vector<int> g = s.points[i].grid;
+        const int m = mirror_index(s.axes[a], g[a]);
+        if (m < 0) continue;
+        g[a] = m;
+        const int j = point_at(s, g);
+        if (!std::isfinite(q[i]) || !std::isfinite(q[static_cast<std::size_t>(j)])) continue;
+        ++n_pairs;
+        const double d = std::abs(q[i] - q[static_cast<std::size_t>(j)]) / scale;
+        if (d >= stat) {
+          stat = d;
+          worst = s.points[i].grid;
+        }
+      }
+      if (n_pairs == 0) {
+        out.detail = "no mirrored pairs on axis " + k.axis;
+        return;
+      }
+      detail << n_pairs << " mirrored pairs about " << k.axis << " = 0; largest difference at "
+             << describe(s, worst);
+      break;
+    }
+    case K::extreme_at: {
+      std::size_t best = 0;
+      bool first = true;
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        if (!std::isfinite(q[i])) continue;
+        if (first || (k.maximum ? q[i] > q[best] : q[i] < q[best])) best = i;
+        first = false;
+      }
+      const std::vector<double> x = location(s, s.points[best]);
+      double d2 = 0;
+      for (std::size_t a = 0; a < x.size(); ++a) d2 += (x[a] - k.at[a]) * (x[a] - k.at[a]);
+      stat = std::sqrt(d2);
+      detail << (k.maximum ? "max" : "min") << " " << q[best] << " at "
+             << describe(s, s.points[best].grid);
+      break;
+    }
+    case K::monotonic: {
+      std::size_t a = 0;
+      while (s.axes[a].name != k.axis) ++a;
+      std::vector<int> worst;
+      for (std::size_t i = 0; i < r.points.size(); ++i) {
+        std::vector<int> g = s.points[i].grid;
+        if (g[a] + 1 >= static_cast<int>(s.axes[a].values.size())) continue;
+        ++g[a];
+        const int j = point_at(s, g);
+        if (!std::isfinite(q[i]) || !std::isfinite(q[static_cast<std::size_t>(j)])) continue;
+        const double against = -k.direction * (q[static_cast<std::size_t>(j)] - q[i]) / scale;
+        if (against > stat) {
+          stat = against;
+          worst = s.points[i].grid;
+        }
+      }
+      detail << (stat > 0 ? "largest step against the trend from " + describe(s, worst)
+                          : std::string("monotone"));
+      break;
+    }
+    case K::max_deviation: {
+      int n = 0;
+      std::size_t worst = 0;
+      for (std::size_t i = 0; i < r.points.size(); ++i) {
+        const double ref = sweep_quantity(k.q, r.points[i], *k.ref_model);
+        if (!std::isfinite(q[i]) || !std::isfinite(ref)) continue;
+        ++n;
+        const double d = relative_deviation(q[i], ref);
+        if (d >= stat) {
+          stat = d;
+          worst = i;
+        }
+      }
+      if (n == 0) {
+        out.detail = "no point has both models";
+        return;
+      }
+      detail << n << " points; largest at " << describe(s, s.points[worst].grid);
+      break;
+    }
+    case K::equal_quantities: {
+      std::size_t worst = 0;
+      for (std::size_t i = 0; i < r.points.size(); ++i) {
+        const double q2 = sweep_quantity(k.q2, r.points[i], k.model);
+        if (!std::isfinite(q[i]) || !std::isfinite(q2)) continue;
+        const double d = std::abs(q[i] - q2) / scale;
+        if (d >= stat) {
+          stat = d;
+          worst = i;
+        }
+      }
+      detail << "largest difference at " << describe(s, s.points[worst].grid);
+      break;
+    }
+  }
+  out.evaluated = true;
+  out.value = stat;
+  out.detail = detail.str();
+  out.passed = k.expected_deviation ? (stat >= k.deviation_low && stat <= k.deviation_high)
+                                    : stat <= k.tolerance;
+}
+
+}  // namespace
+
+void evaluate_sweep_checks(SweepRun& r) {
+  r.checks.clear();
+  for (const SweepCheckSpec& k : r.spec->checks) {
+    SweepCheckResult out;
+    out.spec = &k;
+    evaluate_check(r, out);
+    r.checks.push_back(out);
+  }
+}
+
+SweepRun merge_sweeps(std::vector<SweepRun> parts) {
+  STIFFX_CHECK(!parts.empty(), InputError, "merge: no parts");
+  SweepRun r = parts.front();
+  r.points.clear();
+  r.checks.clear();
+  r.seconds = 0;
+  const int n = r.n_shards;
+  std::vector<bool> seen(static_cast<std::size_t>(n), false);
+  for (const SweepRun& p : parts) {
+    STIFFX_CHECK(p.spec == r.spec && p.c == r.c, InputError, "merge: parts of different sweeps");
+    STIFFX_CHECK(p.n_shards == n, InputError,
+                 "merge: parts of " << n << " and " << p.n_shards << " shards");
+    STIFFX_CHECK(p.models == r.models, InputError, "merge: parts ran different models");
+    STIFFX_CHECK(!seen[static_cast<std::size_t>(p.shard)], InputError,
+                 "merge: shard " << p.shard << "/" << n << " given twice");
+    seen[static_cast<std::size_t>(p.shard)] = true;
+    r.seconds += p.seconds;
+    r.n_threads = std::max(r.n_threads, p.n_threads);
+    for (const SweepPoint& pt : p.points) r.points.push_back(pt);
+  }
+  for (int i = 0; i < n; ++i)
+    STIFFX_CHECK(seen[static_cast<std::size_t>(i)], InputError,
+                 "merge: shard " << i << "/" << n << " is missing");
+  std::sort(r.points.begin(), r.points.end(),
+            [](const SweepPoint& a, const SweepPoint& b) { return a.index < b.index; });
+  STIFFX_CHECK(r.complete(), InputError,
+               "merge: " << r.points.size() << " points, the sweep has " << r.spec->points.size());
+  r.shard = 0;
+  r.n_shards = 1;
+  evaluate_sweep_checks(r);
+  return r;
+}
+
+}  // namespace stiffx::crossval

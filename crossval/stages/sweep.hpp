@@ -1,0 +1,47 @@
+#pragma once
+/// \file
+/// Stage "sweep" (docs/architecture.md, "Sweeps"): every point of a case's sweep through the
+/// same stages as a single run (place_pose, compute_analytic_model, compute_paper_method_model,
+/// compute_beam_model, compute_solid_model), spread over worker threads, each with its own
+/// solver workspace (symbolic analysis kept across its poses). A point the mechanism cannot take,
+/// or where a model is singular, is recorded with its reason and the sweep goes on.
+#include <functional>
+
+#include "crossval/results.hpp"
+#include "crossval/sweep_results.hpp"
+
+namespace stiffx::crossval {
+
+/// What a sweep runs.
+struct SweepOptions {
+  std::array<bool, 4> models{true, true, true, false};  ///< by ModelKind (solid off by default)
+  MeshLevel mesh_level = MeshLevel::standard;
+  /// Worker threads (0: hardware concurrency). Results do not depend on it, bit for bit
+  /// (tests/crossval/sweep_test.cpp).
+  int n_threads = 0;
+  int shard = 0, n_shards = 1;  ///< evaluate the points with index % n_shards == shard
+  /// Keep one solver workspace per worker across poses (false: a fresh one per pose, the
+  /// benchmark's reference).
+  bool reuse_workspace = true;
+  /// Called after each finished point with (points done, points of this shard); from a worker
+  /// thread, serialized. May be empty. The library never prints.
+  std::function<void(int, int)> progress;
+};
+
+/// Evaluates the points of sweep `s` of case `c` (this shard's), and, when the run holds every
+/// point, its checks.
+SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt);
+
+/// One point, as run_sweep evaluates it (with a fresh workspace).
+SweepPoint evaluate_sweep_point(const Case& c, const SweepSpec& s, int index,
+                                const SweepOptions& opt);
+
+/// Evaluates the sweep-level checks of a complete run into r.checks.
+void evaluate_sweep_checks(SweepRun& r);
+
+/// Joins shards of one sweep (same case, sweep, models, shard count; each shard once) into the
+/// complete run, points in index order, and evaluates its checks.
+/// \throws InputError for parts that do not fit together.
+SweepRun merge_sweeps(std::vector<SweepRun> parts);
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,132 @@
+#include "crossval/sweep_results.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "analytic/indices.hpp"
+#include "core/errors.hpp"
+
+namespace stiffx::crossval {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const char* kDof[6] = {"1", "2", "3", "4", "5", "6"};
+const char* kStiffUnit[6] = {"N/m", "N/m", "N/m", "N*m/rad", "N*m/rad", "N*m/rad"};
+const char* kDefUnit[6] = {"m", "m", "m", "rad", "rad", "rad"};
+}  // namespace
+
+const std::vector<SweepColumn>& sweep_columns() {
+  static const std::vector<SweepColumn> cols = [] {
+    std::vector<SweepColumn> c;
+    for (int i = 0; i < 6; ++i) c.push_back({std::string("K") + kDof[i] + kDof[i], kStiffUnit[i]});
+    for (int i = 0; i < 6; ++i)
+      c.push_back({std::string("invC") + kDof[i] + kDof[i], kStiffUnit[i]});
+    c.push_back({"eig_min", "mixed (SI)"});
+    c.push_back({"eig_max", "mixed (SI)"});
+    c.push_back({"eig_t_min", "N/m"});
+    c.push_back({"eig_t_max", "N/m"});
+    c.push_back({"eig_r_min", "N*m/rad"});
+    c.push_back({"eig_r_max", "N*m/rad"});
+    c.push_back({"ksi", "-"});
+    c.push_back({"tlsi", "N/m"});
+    c.push_back({"tasi", "N*m/rad"});
+    c.push_back({"asi_integrand", "m/N (d_c = 1 m)"});
+    c.push_back({"csi_integrand", "m/N (d_c = 1 m)"});
+    for (int i = 0; i < 6; ++i) c.push_back({std::string("d") + kDof[i], kDefUnit[i]});
+    return c;
+  }();
+  return cols;
+}
+
+std::vector<double> sweep_values(const SweepPoint& p, ModelKind m) {
+  std::vector<double> v(sweep_columns().size(), kNaN);
+  const SweepModelValue& r = p.model(m);
+  if (!r.available) return v;
+  std::size_t k = 0;
+  for (int i = 0; i < 6; ++i) v[k++] = r.K(i, i);
+  for (int i = 0; i < 6; ++i) v[k++] = 1.0 / r.C(i, i);
+  try {
+    // d_c = 1 m: Gu 2020's characteristic length is not printed; RVRs do not depend on it.
+    const analytic::StiffnessIndices ix = analytic::compute_indices(r.K, 1.0);
+    v[k++] = ix.eigenvalues[0];
+    v[k++] = ix.eigenvalues[5];
+    v[k++] = ix.translational_eigenvalues[0];
+    v[k++] = ix.translational_eigenvalues[2];
+    v[k++] = ix.rotational_eigenvalues[0];
+    v[k++] = ix.rotational_eigenvalues[2];
+    v[k++] = ix.ksi;
+    v[k++] = ix.tlsi;
+    v[k++] = ix.tasi;
+    v[k++] = ix.active_measure;
+    v[k++] = ix.constraint_measure;
+  } catch (const Error&) {
+    k += 11;  // K not positive definite: the indices stay NaN
+  }
+  const Vec6 d = r.C * p.load;
+  for (int i = 0; i < 6; ++i) v[k++] = d[i];
+  return v;
+}
+
+double sweep_quantity(const Quantity& q, const SweepPoint& p, ModelKind m) {
+  const SweepModelValue& r = p.model(m);
+  if (!r.available) return kNaN;
+  return evaluate(q, r.K, r.C, p.load, p.coordinates);
+}
+
+SweepIntegrals sweep_integrals(const SweepRun& r, ModelKind m) {
+  SweepIntegrals s;
+  std::vector<Mat6> Ks;
+  std::vector<Vec3> pts;
+  std::vector<double> tl, ta, ks;
+  for (const auto& p : r.points) {
+    const SweepModelValue& v = p.model(m);
+    if (!v.available) continue;
+    try {
+      const analytic::StiffnessIndices ix = analytic::compute_indices(v.K, 1.0);
+      Ks.push_back(v.K);
+      pts.push_back(p.coordinates.head<3>());
+      tl.push_back(ix.tlsi);
+      ta.push_back(ix.tasi);
+      ks.push_back(ix.ksi);
+    } catch (const Error&) {
+    }
+  }
+  s.n_points = static_cast<int>(Ks.size());
+  if (Ks.empty()) {
+    s.asi = s.csi = s.tlsi = s.tasi = s.ksi = kNaN;
+    return s;
+  }
+  bool path = r.spec->kind == SweepSpec::Kind::trajectory && Ks.size() >= 2;
+  if (path) {
+    double length = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
+    path = length > 0;
+  }
+  if (path) {
+    s.how = "path average (arc length, trapezoidal; Gu 2020 eqs 41-42)";
+    s.asi = analytic::asi(Ks, pts, 1.0);
+    s.csi = analytic::csi(Ks, pts, 1.0);
+    s.tlsi = analytic::path_average(tl, pts);
+    s.tasi = analytic::path_average(ta, pts);
+    s.ksi = analytic::path_average(ks, pts);
+  } else {
+    s.how = "mean over the points";
+    double a = 0, c = 0, t1 = 0, t2 = 0, k = 0;
+    for (std::size_t i = 0; i < Ks.size(); ++i) {
+      a += analytic::active_compliance_measure(Ks[i], 1.0);
+      c += analytic::constraint_compliance_measure(Ks[i], 1.0);
+      t1 += tl[i];
+      t2 += ta[i];
+      k += ks[i];
+    }
+    const double n = static_cast<double>(Ks.size());
+    s.asi = a / n;
+    s.csi = c / n;
+    s.tlsi = t1 / n;
+    s.tasi = t2 / n;
+    s.ksi = k / n;
+  }
+  return s;
+}
+
+}  // namespace stiffx::crossval

@@ -1,0 +1,90 @@
+#pragma once
+/// \file
+/// What a sweep computes, as plain data (docs/architecture.md, "Layers": data): per sweep point
+/// the solved pose, the applied wrench and each model's K and C with its status; the sweep-level
+/// checks. Every index of the outputs (K_ii, 1/C_ii, eigenvalue extremes, KSI, TLSI, TASI, the
+/// integrands of ASI and CSI, the deflection) is derived from these by sweep_columns, so a
+/// merged sweep (read back from its shards' JSON) writes the same files as an unsharded one.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "crossval/case.hpp"
+#include "crossval/model_kind.hpp"
+
+namespace stiffx::crossval {
+
+/// One model at one sweep point.
+struct SweepModelValue {
+  bool available = false;
+  std::string status = "not requested";  ///< "ok", or why the model is unavailable here
+  Mat6 K = Mat6::Zero();                 ///< base frame, about the reference point, SI
+  Mat6 C = Mat6::Zero();                 ///< K⁻¹
+};
+
+/// One point of a sweep.
+struct SweepPoint {
+  int index = -1;                   ///< into SweepSpec::points
+  bool placed = false;              ///< the pose was solved
+  std::string status;               ///< "ok", or why the mechanism cannot take the pose
+  Vec6 coordinates = Vec6::Zero();  ///< solved x y z [m] α β γ [rad]
+  Wrench load = Wrench::Zero();     ///< case wrench plus platform gravity, about the ref. point
+  std::array<SweepModelValue, 4> models{};  ///< by ModelKind
+
+  const SweepModelValue& model(ModelKind m) const { return models[index_of(m)]; }
+  SweepModelValue& model(ModelKind m) { return models[index_of(m)]; }
+};
+
+/// A sweep-level check's outcome.
+struct SweepCheckResult {
+  const SweepCheckSpec* spec = nullptr;
+  bool evaluated = false;  ///< false when too few points have the model (counts as failed)
+  double value = 0;        ///< the check's statistic
+  bool passed = false;
+  std::string detail;  ///< where the statistic was attained, in words
+};
+
+/// A sweep of one case (or one shard of it).
+struct SweepRun {
+  const Case* c = nullptr;
+  const SweepSpec* spec = nullptr;
+  std::array<bool, 4> models{};    ///< requested, by ModelKind
+  int shard = 0, n_shards = 1;     ///< this run holds the points with index % n_shards == shard
+  std::vector<SweepPoint> points;  ///< in index order
+  std::vector<SweepCheckResult> checks;  ///< empty for a shard (checks need the whole map)
+  double seconds = 0;                    ///< wall time of the evaluation
+  int n_threads = 1;
+
+  /// True when every point of the sweep is present (unsharded or merged).
+  bool complete() const { return points.size() == spec->points.size(); }
+};
+
+/// One named output column of a point and model.
+struct SweepColumn {
+  std::string name;  ///< e.g. "K11", "invC11", "eig_min", "ksi", "d1"
+  std::string unit;
+};
+
+/// The index columns every model has at every point (names and SI units).
+const std::vector<SweepColumn>& sweep_columns();
+
+/// The values of sweep_columns() for a model at a point (NaN where unavailable or where an index
+/// is undefined).
+std::vector<double> sweep_values(const SweepPoint& p, ModelKind m);
+
+/// Value of a case-file quantity for a model at a point (NaN where unavailable).
+double sweep_quantity(const Quantity& q, const SweepPoint& p, ModelKind m);
+
+/// Gu 2020 eqs 41–42 and the averages of the other indices over a sweep, for one model: over a
+/// trajectory the path average in arc length of the platform point (analytic::path_average),
+/// over a grid or a design sweep the mean over the points. NaN when no point has the model.
+struct SweepIntegrals {
+  int n_points = 0;  ///< points where the model is available
+  double asi = 0, csi = 0, tlsi = 0, tasi = 0, ksi = 0;
+  std::string how;  ///< "path average (arc length)" or "mean over points"
+};
+
+/// The integrals of one model over a complete sweep.
+SweepIntegrals sweep_integrals(const SweepRun& r, ModelKind m);
+
+}  // namespace stiffx::crossval

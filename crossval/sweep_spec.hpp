@@ -1,0 +1,100 @@
+#pragma once
+/// \file
+/// A case's `sweep:` block (docs/case-format.md, "Sweeps"): a grid over pose coordinates, a
+/// trajectory, or a design parameter, resolved by the loader into a flat list of points (each a
+/// PoseSpec and, for a design sweep, the changed case), plus the sweep-level checks of a paper's
+/// claims about a map. Plain data, SI.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+#include "crossval/model_kind.hpp"
+#include "crossval/quantity.hpp"
+
+namespace stiffx::crossval {
+
+struct Case;
+struct PoseSpec;
+struct SourceRef;
+
+/// One axis of a sweep: the coordinate it varies and its values.
+struct SweepAxis {
+  /// Pose coordinate (x y z alpha beta gamma), "t" (a parametric trajectory's parameter),
+  /// "point" (a listed trajectory) or the design parameter's label.
+  std::string name;
+  std::vector<double> values;  ///< SI (m, rad) for pose coordinates; as written otherwise
+  std::vector<double> shown;   ///< the same in the case file's units (axis labels, CSV)
+  std::string unit;            ///< unit of `shown` ("deg", "mm", "m", "-", ...)
+};
+
+/// A sweep-level check of a claim about a map (docs/case-format.md, "Sweep checks"). Each kind
+/// reduces the map to one statistic; the check passes when it is ≤ tolerance, or, for a known
+/// contradiction, inside [deviation_low, deviation_high].
+struct SweepCheckSpec {
+  enum class Kind {
+    /// max_p |q(p) − q(mirror p)| / max |q| with mirror p = p with `axis` negated (grid points
+    /// whose mirror is not on the grid are skipped).
+    symmetric,
+    /// distance (in the axes' SI units, Euclidean over the grid axes) from the point where q is
+    /// largest (extreme: max) or smallest (min) to the claimed location `at`.
+    extreme_at,
+    /// largest step against the trend along `axis`, relative to max |q| (0 = monotone).
+    monotonic,
+    /// max_p |q_model(p) − q_ref(p)| / |q_ref(p)| over the points where both are available.
+    max_deviation,
+    /// max_p |q(p) − q2(p)| / max |q|: two quantities of one model equal over the map (a
+    /// symmetry between directions, e.g. k_x against k_y).
+    equal_quantities,
+  };
+  std::string name;
+  Kind kind = Kind::symmetric;
+  std::string claim;  ///< the paper's claim in words
+  std::string why;    ///< justification of the tolerance or band
+  ModelKind model = ModelKind::analytic;
+  std::string quantity;  ///< as written
+  Quantity q;
+  std::string quantity2;  ///< equal_quantities: the other quantity
+  Quantity q2;
+  std::optional<ModelKind> ref_model;  ///< max_deviation
+  std::string axis;                    ///< symmetric, monotonic
+  int direction = 1;                   ///< monotonic: +1 increasing, −1 decreasing
+  bool maximum = true;                 ///< extreme_at: max (true) or min
+  std::vector<double> at;              ///< extreme_at: one value per axis, SI
+  double tolerance = 0;
+  bool expected_deviation = false;
+  double deviation_low = 0, deviation_high = 0;
+  std::string src_file;
+  int src_line = 0;
+  std::string src_field;
+};
+
+/// One point of a sweep.
+struct SweepPointSpec {
+  std::vector<int> grid;  ///< its index along each axis
+  std::shared_ptr<const PoseSpec> pose;
+  int design = -1;  ///< index into SweepSpec::design_cases, −1: the case itself
+};
+
+/// A sweep of a case.
+struct SweepSpec {
+  enum class Kind { grid, trajectory, design };
+  std::string name;  ///< output folder <case>_sweep_<name>
+  std::string title;
+  Kind kind = Kind::grid;
+  std::vector<SweepAxis> axes;  ///< grid: 1 or 2 axes; trajectory and design: 1
+  std::vector<SweepPointSpec> points;
+  /// Design sweeps: the case with the parameter set to each value (parsed like a variant).
+  std::vector<std::shared_ptr<const Case>> design_cases;
+  std::string design_parameter;  ///< what is changed, in words
+  std::vector<SweepCheckSpec> checks;
+};
+
+/// Name of a sweep kind ("grid", "trajectory", "design").
+std::string to_string(SweepSpec::Kind k);
+
+/// Name of a sweep-check kind.
+std::string to_string(SweepCheckSpec::Kind k);
+
+}  // namespace stiffx::crossval
