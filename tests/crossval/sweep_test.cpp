@@ -1,0 +1,225 @@
+// Sweeps: a point of a sweep is a single run at that pose; threads, workspace reuse and shards
+// do not change a single bit; unreachable poses are recorded and the sweep goes on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "crossval/case.hpp"
+#include "crossval/output/sweep_outputs.hpp"
+#include "crossval/run.hpp"
+#include "crossval/stages/sweep.hpp"
+
+using namespace stiffx;
+using namespace stiffx::crossval;
+
+namespace {
+const std::string kCases = std::string(STIFFX_SOURCE_DIR) + "/cases/";
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The Zhang case with a small grid of its own (5 × 5 over ±40°), so the tests do not depend on
+// the sizes the case file chooses for the paper's figures.
+Case zhang_with_grid(int n) {
+  std::string text = read(kCases + "zhang2018_2rpu2spr_home.yaml");
+  text = text.substr(0, text.find("\nsweep:"));
+  text += "\nsweep:\n  - name: t\n    grid:\n      alpha: [-40, 40, " + std::to_string(n) +
+          "]\n      beta: [-40, 40, " + std::to_string(n) + "]\n";
+  return load_case_from_string(text, kCases + "zhang2018_2rpu2spr_home.yaml");
+}
+
+SweepOptions three_models(int threads) {
+  SweepOptions o;
+  o.models = {false, false, false, false};
+  o.models[index_of(ModelKind::analytic)] = true;
+  o.models[index_of(ModelKind::paper_method)] = true;
+  o.models[index_of(ModelKind::beam)] = true;
+  o.n_threads = threads;
+  return o;
+}
+
+void expect_identical(const SweepRun& a, const SweepRun& b) {
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    const SweepPoint &p = a.points[i], &q = b.points[i];
+    EXPECT_EQ(p.index, q.index);
+    EXPECT_EQ(p.status, q.status);
+    EXPECT_TRUE((p.coordinates.array() == q.coordinates.array()).all());
+    for (ModelKind m : kModelKinds) {
+      EXPECT_EQ(p.model(m).status, q.model(m).status);
+      // Bit for bit: == on every entry, not a tolerance.
+      EXPECT_TRUE((p.model(m).K.array() == q.model(m).K.array()).all())
+          << "point " << i << " model " << to_string(m);
+      EXPECT_TRUE((p.model(m).C.array() == q.model(m).C.array()).all());
+    }
+  }
+}
+}  // namespace
+
+TEST(Sweep, GridPointEqualsSingleRunAtThatPose) {
+  // The sweep reuses one solver workspace per worker and evaluates the pose from the sweep's
+  // PoseSpec; a single `stiffx run` builds everything fresh from Case::poses. Both solve the same
+  // pose and the same SPD systems: agreement to 1e-12 of |K| (round-off of a reused symbolic
+  // analysis would be the only difference, and there is none expected).
+  const Case c = zhang_with_grid(5);
+  const SweepSpec& s = c.sweeps.at(0);
+  const SweepRun r = run_sweep(c, s, three_models(1));
+  for (int idx : {0, 7, 12, 24}) {  // corners, an off-axis point, the centre
+    Case single = c;
+    single.poses = {*s.points[static_cast<std::size_t>(idx)].pose};
+    single.variants.clear();
+    single.checks.clear();
+    RunOptions ro;
+    ro.models = three_models(1).models;
+    ro.attribution = false;
+    const CaseRun run = run_case(single, ro);
+    for (ModelKind m : {ModelKind::analytic, ModelKind::paper_method, ModelKind::beam}) {
+      const Mat6& Ks = r.points[static_cast<std::size_t>(idx)].model(m).K;
+      const Mat6& K1 = run.first().model(m).K;
+      ASSERT_TRUE(run.first().model(m).available) << to_string(m);
+      EXPECT_LE((Ks - K1).cwiseAbs().maxCoeff(), 1e-12 * K1.cwiseAbs().maxCoeff())
+          << "point " << idx << " model " << to_string(m);
+    }
+  }
+}
+
+TEST(Sweep, CentreOfTheGridIsTheHomePoseOfTheCase) {
+  // alpha = beta = 0 at z = 853 mm is the case's own home pose: its beam K33 equals the one the
+  // single-pose baseline pins (the same solve, 1e-12).
+  const Case c = zhang_with_grid(5);
+  const SweepRun r = run_sweep(c, c.sweeps[0], three_models(1));
+  RunOptions ro;
+  ro.models = {true, true, false, true};
+  const CaseRun run = run_case(c, ro);
+  const Mat6& K = r.points[12].model(ModelKind::beam).K;
+  EXPECT_NEAR(K(2, 2), run.first().model(ModelKind::beam).K(2, 2), 1e-12 * K(2, 2));
+}
+
+TEST(Sweep, ParallelResultsAreBitIdenticalToSerial) {
+  const Case c = zhang_with_grid(7);
+  const SweepRun serial = run_sweep(c, c.sweeps[0], three_models(1));
+  const SweepRun parallel = run_sweep(c, c.sweeps[0], three_models(2));
+  EXPECT_EQ(parallel.n_threads, 2);
+  expect_identical(serial, parallel);
+  EXPECT_EQ(sweep_json(serial), sweep_json(parallel));
+}
+
+TEST(Sweep, WorkspaceReuseIsBitIdenticalToFreshAnalysis) {
+  const Case c = zhang_with_grid(5);
+  SweepOptions fresh = three_models(1);
+  fresh.reuse_workspace = false;
+  expect_identical(run_sweep(c, c.sweeps[0], three_models(1)), run_sweep(c, c.sweeps[0], fresh));
+}
+
+TEST(Sweep, ShardsMergedEqualTheUnshardedSweepByteForByte) {
+  // Each shard is written to JSON and read back, as `--shard` and `--merge` do through files.
+  const Case c = zhang_with_grid(5);
+  const SweepRun whole = run_sweep(c, c.sweeps[0], three_models(2));
+  std::vector<SweepRun> parts;
+  for (int i : {2, 0, 1}) {  // out of order on purpose
+    SweepOptions o = three_models(1);
+    o.shard = i;
+    o.n_shards = 3;
+    const SweepRun part = run_sweep(c, c.sweeps[0], o);
+    EXPECT_TRUE(part.checks.empty());
+    parts.push_back(read_sweep_json(sweep_json(part), c, "part.json"));
+  }
+  const SweepRun merged = merge_sweeps(parts);
+  expect_identical(whole, merged);
+  EXPECT_EQ(sweep_json(whole), sweep_json(merged));
+  EXPECT_EQ(sweep_csv(whole), sweep_csv(merged));
+  EXPECT_EQ(sweep_vts(whole), sweep_vts(merged));
+}
+
+TEST(Sweep, MergeRefusesAMissingOrRepeatedShard) {
+  const Case c = zhang_with_grid(3);
+  SweepOptions o = three_models(1);
+  o.n_shards = 2;
+  const SweepRun p0 = run_sweep(c, c.sweeps[0], o);
+  EXPECT_THROW(merge_sweeps({p0}), InputError);
+  EXPECT_THROW(merge_sweeps({p0, p0}), InputError);
+}
+
+TEST(Sweep, UnreachablePoseIsRecordedAndTheSweepGoesOn) {
+  // Gu type I: legs of fixed length (0.39-0.48 m) on vertical rails; a platform 5 m to the side
+  // of the rails is out of reach of every leg, the trajectory's own points are reachable.
+  std::string text = read(kCases + "gu2020_type1_4_2prr.yaml");
+  text +=
+      "\nsweep:\n  - name: reach\n    trajectory:\n      points: [{x: 0, y: -1.3377}, {x: 5, y: "
+      "-1.3}, {x: 0.05, y: -1.3}]\n";
+  const Case c = load_case_from_string(text, kCases + "gu2020_type1_4_2prr.yaml");
+  const SweepRun r = run_sweep(c, c.sweeps[0], three_models(1));
+  ASSERT_EQ(r.points.size(), 3u);
+  EXPECT_TRUE(r.points[0].placed);
+  EXPECT_FALSE(r.points[1].placed);
+  EXPECT_NE(r.points[1].status.find("unreachable"), std::string::npos) << r.points[1].status;
+  EXPECT_FALSE(r.points[1].model(ModelKind::beam).available);
+  EXPECT_TRUE(r.points[2].placed);
+  EXPECT_TRUE(r.points[2].model(ModelKind::beam).available);
+  EXPECT_NE(sweep_csv(r).find("unreachable"), std::string::npos);
+}
+
+TEST(Sweep, TrajectoryOfGuEq39MatchesTheCasePoseAtTEqualsOne) {
+  // x = -0.15 + 0.15 t, y = 1.338 sin(0.3957 t - 1.9897): at t = 1, x = 0 and y = 1.338
+  // sin(-1.594) (the case's own pose rounds it to -1.3377 m); the pose solve meets the given
+  // coordinates to its closure tolerance (1e-12 m here is far above its residual).
+  std::string text = read(kCases + "gu2020_type1_4_2prr.yaml");
+  text +=
+      "\nsweep:\n  - name: eq39\n    trajectory:\n      t: [0, 2, 3]\n      x: {offset: -0.15, "
+      "slope: 0.15}\n      y: {amplitude: 1.338, frequency: 0.3957, phase: -1.9897}\n";
+  const Case c = load_case_from_string(text, kCases + "gu2020_type1_4_2prr.yaml");
+  const SweepRun r = run_sweep(c, c.sweeps[0], three_models(1));
+  ASSERT_TRUE(r.points[1].placed);
+  EXPECT_NEAR(r.points[1].coordinates[0], 0.0, 1e-12);
+  EXPECT_NEAR(r.points[1].coordinates[1], 1.338 * std::sin(0.3957 - 1.9897), 1e-12);
+  const SweepIntegrals g = sweep_integrals(r, ModelKind::beam);
+  EXPECT_EQ(g.n_points, 3);
+  EXPECT_GT(g.asi, 0);
+}
+
+TEST(Sweep, DesignSweepChangesTheSectionAndScalesAxialStiffness) {
+  // K33 of the Zhang home pose is 4 EA/l (z/l)²: with the rod diameter doubled, A and K33 grow
+  // 4× exactly (shear does not enter K33), independently of everything else in the model.
+  std::string text = read(kCases + "zhang2018_2rpu2spr_home.yaml");
+  text = text.substr(0, text.find("\nsweep:"));
+  text += "\nsweep:\n  - name: d\n    design: {sections: [rod30], field: d, values: [30, 60]}\n";
+  const Case c = load_case_from_string(text, kCases + "zhang2018_2rpu2spr_home.yaml");
+  const SweepRun r = run_sweep(c, c.sweeps[0], three_models(1));
+  for (ModelKind m : {ModelKind::analytic, ModelKind::beam}) {
+    const double k1 = r.points[0].model(m).K(2, 2), k2 = r.points[1].model(m).K(2, 2);
+    EXPECT_NEAR(k2 / k1, 4.0, 1e-9) << to_string(m);
+  }
+}
+
+TEST(Sweep, LoaderRefusesABandThatContainsZero) {
+  std::string text = read(kCases + "zhang2018_2rpu2spr_home.yaml");
+  text = text.substr(0, text.find("\nsweep:"));
+  text +=
+      "\nsweep:\n  - name: s\n    grid: {alpha: [-10, 10, 3]}\n    checks:\n      - {name: c, "
+      "kind: symmetric, axis: alpha, model: beam, quantity: \"K[1,1]\", claim: x, why: "
+      "\"a band around zero\", expect_deviation: [-0.1, 0.1]}\n";
+  EXPECT_THROW(load_case_from_string(text, "t.yaml"), InputError);
+}
+
+TEST(Sweep, SymmetryCheckFindsTheMirrorOfAnAxis) {
+  // Zhang's mechanism is symmetric under y → −y (chains 2 and 4 mirror each other, 1 and 3 lie
+  // in the xz plane), so K11 at (α, β) equals K11 at (−α, β); the check's statistic is round-off.
+  std::string text = read(kCases + "zhang2018_2rpu2spr_home.yaml");
+  text = text.substr(0, text.find("\nsweep:"));
+  text +=
+      "\nsweep:\n  - name: s\n    grid: {alpha: [-20, 20, 5], beta: [-20, 20, 3]}\n    "
+      "checks:\n      - {name: c, kind: symmetric, axis: alpha, model: analytic, quantity: "
+      "\"K[1,1]\", claim: x, why: \"mirror symmetry of the mechanism\", tolerance: 1e-9}\n";
+  const Case c = load_case_from_string(text, "t.yaml");
+  const SweepRun r = run_sweep(c, c.sweeps[0], three_models(1));
+  ASSERT_EQ(r.checks.size(), 1u);
+  EXPECT_TRUE(r.checks[0].evaluated) << r.checks[0].detail;
+  EXPECT_TRUE(r.checks[0].passed) << r.checks[0].value << " " << r.checks[0].detail;
+}
