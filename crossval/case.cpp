@@ -937,6 +937,7 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
   else if (kind == "monotonic") k.kind = SweepCheckSpec::Kind::monotonic;
   else if (kind == "max_deviation") k.kind = SweepCheckSpec::Kind::max_deviation;
   else if (kind == "equal_quantities") k.kind = SweepCheckSpec::Kind::equal_quantities;
+  else if (kind == "less_than") k.kind = SweepCheckSpec::Kind::less_than;
   else
     f["kind"].fail("unknown sweep check kind '" + kind +
                    "' (expected symmetric, extreme_at, monotonic, max_deviation, "
@@ -945,8 +946,16 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
   k.why = f["why"].str();
   if (k.why.size() < 8) f["why"].fail("justify the tolerance in a sentence");
   k.model = model_kind(f["model"]);
-  k.quantity = f["quantity"].str();
-  k.q = quantity(f["quantity"]);
+  // An index column of the sweep outputs (crossval/sweep_results.hpp), or a quantity.
+  static const std::set<std::string> indices = {
+      "eig_min", "eig_max", "eig_t_min", "eig_t_max", "eig_r_min", "eig_r_max", "ksi", "tlsi",
+      "tasi",    "asi_integrand", "csi_integrand"};
+  auto read_quantity = [&](const Field& q, Quantity& out, bool& is_index) {
+    is_index = indices.count(q.str()) > 0;
+    if (!is_index) out = quantity(q);
+    return q.str();
+  };
+  k.quantity = read_quantity(f["quantity"], k.q, k.is_index);
   auto axis_index = [&](const Field& a) {
     const std::string name = a.str();
     for (std::size_t i = 0; i < s.axes.size(); ++i)
@@ -976,10 +985,8 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
     r.keys({"model"});
     k.ref_model = model_kind(r["model"]);
   }
-  if (k.kind == K::equal_quantities) {
-    k.quantity2 = f["quantity2"].str();
-    k.q2 = quantity(f["quantity2"]);
-  }
+  if (k.kind == K::equal_quantities || k.kind == K::less_than)
+    k.quantity2 = read_quantity(f["quantity2"], k.q2, k.is_index2);
   if (f.has("tolerance") == f.has("expect_deviation"))
     f.fail("give exactly one of tolerance (the claim holds) and expect_deviation (stiffx "
            "contradicts it by a measured amount)");
@@ -1004,10 +1011,12 @@ std::shared_ptr<const Case> design_case(const Field& f, const YAML::Node& doc,
                                         const std::string& file, const std::string& name,
                                         const std::vector<std::string>& sections,
                                         const std::vector<std::string>& joints,
-                                        const std::string& field, double value) {
+                                        const std::string& field, double value,
+                                        const Field* loads = nullptr) {
   YAML::Node copy = YAML::Clone(doc);
   for (const char* k : {"variants", "checks", "compare", "sweep", "paper"}) copy.remove(k);
   copy["name"] = name;
+  if (loads) copy["loads"] = loads->node();
   if (copy["poses"].IsSequence() && copy["poses"].size() > 1) {
     YAML::Node only(YAML::NodeType::Sequence);
     only.push_back(copy["poses"][0]);
@@ -1027,7 +1036,7 @@ std::shared_ptr<const Case> design_case(const Field& f, const YAML::Node& doc,
 
 SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& file,
                       const Case& c, const SweepUnits& su) {
-  f.keys({"name", "title", "grid", "trajectory", "design", "fixed", "checks"});
+  f.keys({"name", "title", "grid", "trajectory", "design", "fixed", "loads", "checks"});
   SweepSpec s;
   s.name = file_name(f["name"], "the sweep's output folder");
   if (f.has("title")) s.title = f["title"].str();
@@ -1035,6 +1044,18 @@ SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& 
   if (n_kinds != 1) f.fail("give exactly one of grid, trajectory, design");
   std::map<std::string, double> fixed;
   if (f.has("fixed")) fixed = parse_fixed(f["fixed"], su);
+  // `loads:` replaces the case's loads for this sweep (a gravity map of a case whose single-pose
+  // checks use a unit wrench): the points then use the case re-parsed with those loads.
+  std::unique_ptr<Field> loads;
+  if (f.has("loads")) loads = std::make_unique<Field>(f["loads"]);
+  const Case* pose_case = &c;
+  if (loads && !f.has("design")) {
+    s.design_cases.push_back(
+        design_case(f, doc, file, c.name + "-" + s.name, {}, {}, "", 0, loads.get()));
+    s.design_parameter.clear();
+    pose_case = s.design_cases.back().get();
+  }
+  const int load_case_index = loads && !f.has("design") ? 0 : -1;
   auto point_name = [&](std::size_t i) { return s.name + "#" + std::to_string(i); };
   if (f.has("grid")) {
     s.kind = SweepSpec::Kind::grid;
@@ -1063,7 +1084,8 @@ SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& 
           given[s.axes[1].name] = s.axes[1].values[j];
           p.grid.push_back(static_cast<int>(j));
         }
-        p.pose = sweep_pose(c, given, point_name(s.points.size()));
+        p.pose = sweep_pose(*pose_case, given, point_name(s.points.size()));
+        p.design = load_case_index;
         s.points.push_back(p);
       }
   } else if (f.has("trajectory")) {
@@ -1082,7 +1104,8 @@ SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& 
         ax.shown.push_back(static_cast<double>(i));
         SweepPointSpec p;
         p.grid = {static_cast<int>(i)};
-        p.pose = sweep_pose(c, given, point_name(i));
+        p.pose = sweep_pose(*pose_case, given, point_name(i));
+        p.design = load_case_index;
         s.points.push_back(p);
       }
     } else {
@@ -1121,7 +1144,8 @@ SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& 
                           su.factor(term.k);
         SweepPointSpec p;
         p.grid = {static_cast<int>(i)};
-        p.pose = sweep_pose(c, given, point_name(i));
+        p.pose = sweep_pose(*pose_case, given, point_name(i));
+        p.design = load_case_index;
         s.points.push_back(p);
       }
     }
@@ -1160,7 +1184,8 @@ SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& 
     for (std::size_t i = 0; i < ax.shown.size(); ++i) {
       s.design_cases.push_back(design_case(d, doc, file, c.name + "-" + s.name + "-" +
                                                              std::to_string(i),
-                                           sections, joints, field, ax.shown[i]));
+                                           sections, joints, field, ax.shown[i],
+                                           loads.get()));
       SweepPointSpec p;
       p.grid = {static_cast<int>(i)};
       p.design = static_cast<int>(i);
@@ -1220,6 +1245,8 @@ std::string to_string(SweepCheckSpec::Kind k) {
       return "max_deviation";
     case SweepCheckSpec::Kind::equal_quantities:
       return "equal_quantities";
+    case SweepCheckSpec::Kind::less_than:
+      return "less_than";
   }
   return "?";
 }

@@ -73,6 +73,13 @@ double sweep_quantity(const Quantity& q, const SweepPoint& p, ModelKind m) {
   return evaluate(q, r.K, r.C, p.load, p.coordinates);
 }
 
+double sweep_index(const std::string& name, const SweepPoint& p, ModelKind m) {
+  const auto& cols = sweep_columns();
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    if (cols[i].name == name) return sweep_values(p, m)[i];
+  throw InputError("unknown sweep index column '" + name + "'", "", 0, "");
+}
+
 SweepIntegrals sweep_integrals(const SweepRun& r, ModelKind m) {
   SweepIntegrals s;
   std::vector<Mat6> Ks;

@@ -75,6 +75,10 @@ std::vector<double> sweep_values(const SweepPoint& p, ModelKind m);
 /// Value of a case-file quantity for a model at a point (NaN where unavailable).
 double sweep_quantity(const Quantity& q, const SweepPoint& p, ModelKind m);
 
+/// Value of the index column `name` (sweep_columns()) for a model at a point (NaN where
+/// unavailable). \throws InputError for an unknown column.
+double sweep_index(const std::string& name, const SweepPoint& p, ModelKind m);
+
 /// Gu 2020 eqs 41–42 and the averages of the other indices over a sweep, for one model: over a
 /// trajectory the path average in arc length of the platform point (analytic::path_average),
 /// over a grid or a design sweep the mean over the points. NaN when no point has the model.

@@ -47,16 +47,22 @@ struct SweepCheckSpec {
     /// max_p |q(p) − q2(p)| / max |q|: two quantities of one model equal over the map (a
     /// symmetry between directions, e.g. k_x against k_y).
     equal_quantities,
+    /// max_p q(p) / q2(p): q below q2 everywhere when < 1 (k_x below k_z over the map).
+    less_than,
   };
   std::string name;
   Kind kind = Kind::symmetric;
   std::string claim;  ///< the paper's claim in words
   std::string why;    ///< justification of the tolerance or band
   ModelKind model = ModelKind::analytic;
-  std::string quantity;  ///< as written
+  /// As written: a case-file quantity ("K[1,1]", "d[2]", ...) or the name of an index column
+  /// of the sweep outputs (eig_min, eig_max, ksi, tlsi, tasi, ...), then `q` is unused.
+  std::string quantity;
   Quantity q;
-  std::string quantity2;  ///< equal_quantities: the other quantity
+  bool is_index = false;  ///< `quantity` names an index column
+  std::string quantity2;  ///< equal_quantities, less_than: the other quantity
   Quantity q2;
+  bool is_index2 = false;
   std::optional<ModelKind> ref_model;  ///< max_deviation
   std::string axis;                    ///< symmetric, monotonic
   int direction = 1;                   ///< monotonic: +1 increasing, −1 decreasing

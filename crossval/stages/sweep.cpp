@@ -196,6 +196,14 @@ int mirror_index(const SweepAxis& ax, int i) {
   return -1;
 }
 
+// The check's first (second) quantity of model m at point p.
+double first_of(const SweepCheckSpec& k, const SweepPoint& p, ModelKind m) {
+  return k.is_index ? sweep_index(k.quantity, p, m) : sweep_quantity(k.q, p, m);
+}
+double second_of(const SweepCheckSpec& k, const SweepPoint& p, ModelKind m) {
+  return k.is_index2 ? sweep_index(k.quantity2, p, m) : sweep_quantity(k.q2, p, m);
+}
+
 void evaluate_check(const SweepRun& r, SweepCheckResult& out) {
   const SweepCheckSpec& k = *out.spec;
   const SweepSpec& s = *r.spec;
@@ -204,7 +212,7 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out) {
   double scale = 0;
   int n_ok = 0;
   for (std::size_t i = 0; i < r.points.size(); ++i) {
-    q[i] = sweep_quantity(k.q, r.points[i], k.model);
+    q[i] = first_of(k, r.points[i], k.model);
     if (std::isfinite(q[i])) {
       scale = std::max(scale, std::abs(q[i]));
       ++n_ok;
@@ -284,7 +292,7 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out) {
       int n = 0;
       std::size_t worst = 0;
       for (std::size_t i = 0; i < r.points.size(); ++i) {
-        const double ref = sweep_quantity(k.q, r.points[i], *k.ref_model);
+        const double ref = first_of(k, r.points[i], *k.ref_model);
         if (!std::isfinite(q[i]) || !std::isfinite(ref)) continue;
         ++n;
         const double d = relative_deviation(q[i], ref);
@@ -303,7 +311,7 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out) {
     case K::equal_quantities: {
       std::size_t worst = 0;
       for (std::size_t i = 0; i < r.points.size(); ++i) {
-        const double q2 = sweep_quantity(k.q2, r.points[i], k.model);
+        const double q2 = second_of(k, r.points[i], k.model);
         if (!std::isfinite(q[i]) || !std::isfinite(q2)) continue;
         const double d = std::abs(q[i] - q2) / scale;
         if (d >= stat) {
@@ -312,6 +320,27 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out) {
         }
       }
       detail << "largest difference at " << describe(s, s.points[worst].grid);
+      break;
+    }
+    case K::less_than: {
+      std::size_t worst = 0;
+      bool any = false;
+      for (std::size_t i = 0; i < r.points.size(); ++i) {
+        const double q2 = second_of(k, r.points[i], k.model);
+        if (!std::isfinite(q[i]) || !std::isfinite(q2) || q2 == 0) continue;
+        const double ratio = q[i] / q2;
+        if (!any || ratio > stat) {
+          stat = ratio;
+          worst = i;
+        }
+        any = true;
+      }
+      if (!any) {
+        out.detail = "no point has both quantities";
+        return;
+      }
+      detail << "largest ratio " << k.quantity << " / " << k.quantity2 << " at "
+             << describe(s, s.points[worst].grid);
       break;
     }
   }

@@ -1,0 +1,144 @@
+// stiffx_bench_sweep — poses per second of a stiffness map, in one run (docs/outputs.md, "Sweeps").
+//
+// Description: the Zhang 2018 2RPU-2SPR case over an N × N grid of alpha, beta in [-40, 40] deg
+// at z = 853 mm (issue #11: 41 × 41), evaluated by stiffx's sweep stage with
+//   1. the analytic models (exact screw model + the paper's method), 1 thread;
+//   2. the beam FE alone, 1 thread, a fresh solver workspace per pose (symbolic analysis every
+//      pose) against one workspace kept across poses (symbolic analysis once, numeric refactor);
+//   3. the beam FE alone with the workspace kept, on 2 threads;
+// and checks that the 2-thread map equals the 1-thread map bit for bit.
+// Sample run:   stiffx_bench_sweep [N=41] [REPEATS=3]
+// Expected result: a table of poses/s and the ratios; the best of REPEATS runs of each is taken.
+// Take figures only on a quiet machine: the load average is printed before and after.
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "crossval/beam_builder.hpp"
+#include "crossval/case.hpp"
+#include "crossval/stages/models.hpp"
+#include "crossval/stages/sweep.hpp"
+
+using namespace stiffx;
+using namespace stiffx::crossval;
+
+namespace {
+
+std::string loadavg() {
+  std::ifstream in("/proc/loadavg");
+  std::string a, b, c;
+  in >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+SweepOptions only(std::initializer_list<ModelKind> ms, int threads, bool reuse) {
+  SweepOptions o;
+  o.models = {false, false, false, false};
+  for (ModelKind m : ms) o.models[index_of(m)] = true;
+  o.n_threads = threads;
+  o.reuse_workspace = reuse;
+  return o;
+}
+
+// Best poses/s of `repeats` runs; the last run's map in `last`.
+double rate(const Case& c, const SweepOptions& o, int repeats, SweepRun* last = nullptr) {
+  double best = 0;
+  for (int k = 0; k < repeats; ++k) {
+    SweepRun r = run_sweep(c, c.sweeps[0], o);
+    for (const auto& p : r.points)
+      for (ModelKind m : kModelKinds)
+        if (o.models[index_of(m)] && !p.model(m).available) {
+          std::fprintf(stderr, "point %d: %s unavailable: %s\n", p.index, to_string(m),
+                       p.model(m).status.c_str());
+          std::exit(1);
+        }
+    best = std::max(best, static_cast<double>(r.points.size()) / r.seconds);
+    if (last) *last = std::move(r);
+  }
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 41;
+  const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+  const std::string file = std::string(STIFFX_SOURCE_DIR) + "/cases/zhang2018_2rpu2spr_home.yaml";
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  text = text.substr(0, text.find("\nsweep:"));
+  text += "\nsweep:\n  - name: bench\n    grid:\n      alpha: [-40, 40, " + std::to_string(n) +
+          "]\n      beta: [-40, 40, " + std::to_string(n) + "]\n";
+  const Case c = load_case_from_string(text, file);
+  std::printf("stiffx_bench_sweep: Zhang 2018 2RPU-2SPR, %d x %d grid (%zu poses), best of %d\n",
+              n, n, c.sweeps[0].points.size(), repeats);
+  std::printf("load average before: %s\n", loadavg().c_str());
+  const double analytic =
+      rate(c, only({ModelKind::analytic, ModelKind::paper_method}, 1, true), repeats);
+  const double fresh = rate(c, only({ModelKind::beam}, 1, false), repeats);
+  SweepRun serial, parallel;
+  const double reuse = rate(c, only({ModelKind::beam}, 1, true), repeats, &serial);
+  const double two = rate(c, only({ModelKind::beam}, 2, true), repeats, &parallel);
+  bool identical = serial.points.size() == parallel.points.size();
+  for (std::size_t i = 0; identical && i < serial.points.size(); ++i)
+    identical = (serial.points[i].model(ModelKind::beam).K.array() ==
+                 parallel.points[i].model(ModelKind::beam).K.array())
+                    .all();
+  std::printf("%-58s %12s\n", "stage", "poses/s");
+  std::printf("%-58s %12.1f\n", "analytic (exact screw model + paper's method), 1 thread",
+              analytic);
+  std::printf("%-58s %12.1f\n", "beam FE, fresh analysis per pose, 1 thread", fresh);
+  std::printf("%-58s %12.1f\n", "beam FE, symbolic analysis reused, 1 thread", reuse);
+  std::printf("%-58s %12.1f\n", "beam FE, symbolic analysis reused, 2 threads", two);
+  std::printf("ratio reuse / fresh (1 thread): %.3f\n", reuse / fresh);
+  std::printf("ratio 2 threads / 1 thread (reuse): %.3f\n", two / reuse);
+  std::printf("2-thread map equals 1-thread map bit for bit: %s\n", identical ? "yes" : "NO");
+  // Where a beam pose's time goes (the home pose, one workspace, 200 solves).
+  {
+    const Placement pl = solve_pose(c, c.poses[0]);
+    fem::PlatformStiffnessData d;
+    if (std::getenv("STIFFX_BENCH_NO_BLAS_SWITCH")) {
+      fem::CholmodSolver::Options so;
+      so.single_thread_below_flops = 0;
+      d.solver.set_options(so);
+      d.solver_inner.set_options(so);
+    }
+    fem::PlatformStiffnessTimings acc;
+    double build = 0, place = 0;
+    const int reps = 200;
+    for (int i = 0; i < reps; ++i) {
+      const double t0 = wall_seconds();
+      const Placement p2 = solve_pose(c, c.poses[0]);
+      const double t1 = wall_seconds();
+      const BeamModel bm = build_beam_model(c, p2);
+      const double t2 = wall_seconds();
+      solve_beam(bm, d);
+      place += t1 - t0;
+      build += t2 - t1;
+      const auto& t = d.seconds;
+      acc.diagnose += t.diagnose;
+      acc.constraints += t.constraints;
+      acc.pattern += t.pattern;
+      acc.assemble += t.assemble;
+      acc.analyze += t.analyze;
+      acc.factorize += t.factorize;
+      acc.solve += t.solve;
+      acc.twist_path += t.twist_path;
+      acc.total += t.total;
+    }
+    (void)pl;
+    const double k = 1e3 / reps;
+    std::printf("beam pose breakdown [ms] (%d full, %d reduced dofs): pose solve %.3f, build "
+                "%.3f, mechanism diagnosis %.3f, constraints %.3f, pattern %.3f, assemble %.3f, "
+                "analyze %.3f, factorize %.3f, solve %.3f, twist path %.3f, platform total %.3f\n",
+                d.n_full_dofs, d.n_reduced_dofs, place * k, build * k, acc.diagnose * k,
+                acc.constraints * k, acc.pattern * k, acc.assemble * k, acc.analyze * k,
+                acc.factorize * k, acc.solve * k, acc.twist_path * k, acc.total * k);
+  }
+  std::printf("load average after: %s\n", loadavg().c_str());
+  return identical ? 0 : 1;
+}
