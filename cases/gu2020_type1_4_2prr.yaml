@@ -141,3 +141,49 @@ compare:
     claim: "Gu 2020 Section 6: type I deforms less than type II in every direction except y, where the two are close (read here as a ratio between 0.8 and 1.25)."
     expect: {x: less, y: close, z: less, rx: less, ry: less, rz: less}
     close_band: [0.8, 1.25]
+sweep:
+  - name: fig9_10_gravity_deflection
+    title: "Gu 2020 Figs 9-10: the six deflections of type I over x in (-0.17, 0.17) m, y in (-1.4, -1.2) m, under the platform's weight"
+    grid:
+      x: [-0.17, 0.17, 9]
+      y: [-1.4, -1.2, 5]
+    # Only the platform's weight (m_M = 284 kg, Table A3) at P: stiffx loads the platform, so the
+    # sliders' and legs' weights of eq 36 are not applied (the maps are of the platform load).
+    loads:
+      gravity: [0, -9.8, 0]
+      platform_mass: 284
+    checks:
+      - name: fig9_d_x_symmetric_about_x
+        kind: symmetric
+        axis: x
+        model: beam
+        quantity: "|dt|"
+        claim: "Gu 2020 Section 6: the linear deformation is symmetric about x = 0"
+        expect_deviation: [0.06, 0.07]
+        why: "KNOWN CONTRADICTION, measured 6.44% (largest at x = +-0.17 m, y = -1.4 m): the case's geometry (the reconstruction of analytic/gu2020.hpp with Table A3's leg lengths, 0.392 and 0.443 m on the left against 0.482 and 0.4 m on the right) is not mirror symmetric, so |dt| at x and -x differ; the paper's figures may come from a symmetric layout. Band +-0.5 points"
+      - name: fig9_max_deflection_at_the_boundary
+        kind: extreme_at
+        extreme: max
+        at: {x: -0.17, y: -1.3}
+        model: beam
+        quantity: "|dt|"
+        claim: "Gu 2020 Section 6: the maximum deformation lies at the boundary of the workspace"
+        expect_deviation: [0.04, 0.045]
+        why: "KNOWN CONTRADICTION (by one grid step): stiffx's largest |dt| = 8.63e-5 m lies at x = -0.1275 m, y = -1.3 m, one step (0.0425 m) inside the boundary x = -0.17 m; the statistic is its distance to (-0.17, -1.3). A finer grid may move it; the band fails if it reaches the boundary"
+      - name: fig9_min_deflection_near_x0
+        kind: extreme_at
+        extreme: min
+        at: {x: 0, y: -1.3}
+        model: beam
+        quantity: "|dt|"
+        claim: "Gu 2020 Section 6: the minimum deformation lies near x = 0"
+        tolerance: 0.101
+        why: "the claim fixes x only: every y of the grid lies within 0.1 m of (0, -1.3) and one x step is 0.0425 m, so 0.101 passes a minimum at x = 0 and any y; measured 0.05 (the minimum 3.02e-5 m at x = 0, y = -1.35 m)"
+      - name: deviation_beam_vs_exact_d_y
+        kind: max_deviation
+        model: beam
+        quantity: "d[2]"
+        reference: {model: analytic}
+        claim: "the exact screw model against beam FE over the sub-workspace"
+        tolerance: 1.0e-9
+        why: "d_y of this planar mechanism is carried by the actuators, guideways and the legs' axial stiffness, the same mechanics in both models (the single-pose check beam_planar_deflection_equals_analytic holds it at 1e-8); measured 4.8e-13 over the map"
