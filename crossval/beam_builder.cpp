@@ -138,8 +138,12 @@ BeamResult fe_result_from(const fem::PlatformStiffnessData& data) {
 }
 
 BeamResult solve_beam(const BeamModel& bm, fem::PlatformStiffnessData& data) {
-  fem::PlatformStiffnessOptions o;
-  fem::compute_platform_stiffness(bm.model, bm.reference_node, o, data);
+  return solve_beam(bm, data, fem::PlatformStiffnessOptions{});
+}
+
+BeamResult solve_beam(const BeamModel& bm, fem::PlatformStiffnessData& data,
+                      const fem::PlatformStiffnessOptions& options) {
+  fem::compute_platform_stiffness(bm.model, bm.reference_node, options, data);
   return fe_result_from(data);
 }
 

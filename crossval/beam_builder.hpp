@@ -39,4 +39,8 @@ FeResult fe_result_from(const fem::PlatformStiffnessData& data);
 /// \throws SingularStiffness naming the joints when the case is a mechanism.
 BeamResult solve_beam(const BeamModel& bm, fem::PlatformStiffnessData& data);
 
+/// As above with the solver's options (a sweep turns the unit-twist self-check off).
+BeamResult solve_beam(const BeamModel& bm, fem::PlatformStiffnessData& data,
+                      const fem::PlatformStiffnessOptions& options);
+
 }  // namespace stiffx::crossval

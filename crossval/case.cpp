@@ -796,9 +796,11 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   c.file = file;
   const Field root(doc, "", &c.file);
   if (!doc.IsMap()) root.fail("a case file is a YAML mapping");
+  // clang-format off
   root.keys({"name", "title", "description", "citation", "notes", "units", "materials", "sections",
              "base", "platform", "limbs", "poses", "loads", "mesh", "analytic", "paper", "checks",
              "compare", "variants", "sweep"});
+  // clang-format on
   c.name = file_name(root["name"], "the output folder");
   if (root.has("title")) c.title = root["title"].str();
   if (root.has("description")) c.description = root["description"].str();
@@ -863,7 +865,9 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
 
 namespace {
 
-bool is_length_coordinate(const std::string& k) { return k == "x" || k == "y" || k == "z"; }
+bool is_length_coordinate(const std::string& k) {
+  return k == "x" || k == "y" || k == "z";
+}
 bool is_angle_coordinate(const std::string& k) {
   return k == "alpha" || k == "beta" || k == "gamma";
 }
@@ -906,7 +910,8 @@ std::string coordinate_key(const Field& f, const std::string& k) {
 
 // The pose of a sweep point: the case's first pose with `given` overriding its coordinates (and
 // the guess of each overridden coordinate, so a solve starts at the point).
-std::shared_ptr<const PoseSpec> sweep_pose(const Case& c, const std::map<std::string, double>& given,
+std::shared_ptr<const PoseSpec> sweep_pose(const Case& c,
+                                           const std::map<std::string, double>& given,
                                            const std::string& name) {
   auto p = std::make_shared<PoseSpec>(c.poses.front());
   p->name = name;
@@ -932,12 +937,18 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
   k.src_field = f.path();
   k.name = file_name(f["name"], "the check in reports and JUnit", ".");
   const std::string kind = f["kind"].str();
-  if (kind == "symmetric") k.kind = SweepCheckSpec::Kind::symmetric;
-  else if (kind == "extreme_at") k.kind = SweepCheckSpec::Kind::extreme_at;
-  else if (kind == "monotonic") k.kind = SweepCheckSpec::Kind::monotonic;
-  else if (kind == "max_deviation") k.kind = SweepCheckSpec::Kind::max_deviation;
-  else if (kind == "equal_quantities") k.kind = SweepCheckSpec::Kind::equal_quantities;
-  else if (kind == "less_than") k.kind = SweepCheckSpec::Kind::less_than;
+  if (kind == "symmetric")
+    k.kind = SweepCheckSpec::Kind::symmetric;
+  else if (kind == "extreme_at")
+    k.kind = SweepCheckSpec::Kind::extreme_at;
+  else if (kind == "monotonic")
+    k.kind = SweepCheckSpec::Kind::monotonic;
+  else if (kind == "max_deviation")
+    k.kind = SweepCheckSpec::Kind::max_deviation;
+  else if (kind == "equal_quantities")
+    k.kind = SweepCheckSpec::Kind::equal_quantities;
+  else if (kind == "less_than")
+    k.kind = SweepCheckSpec::Kind::less_than;
   else
     f["kind"].fail("unknown sweep check kind '" + kind +
                    "' (expected symmetric, extreme_at, monotonic, max_deviation, "
@@ -948,8 +959,8 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
   k.model = model_kind(f["model"]);
   // An index column of the sweep outputs (crossval/sweep_results.hpp), or a quantity.
   static const std::set<std::string> indices = {
-      "eig_min", "eig_max", "eig_t_min", "eig_t_max", "eig_r_min", "eig_r_max", "ksi", "tlsi",
-      "tasi",    "asi_integrand", "csi_integrand"};
+      "eig_min", "eig_max", "eig_t_min", "eig_t_max",     "eig_r_min",    "eig_r_max",
+      "ksi",     "tlsi",    "tasi",      "asi_integrand", "csi_integrand"};
   auto read_quantity = [&](const Field& q, Quantity& out, bool& is_index) {
     is_index = indices.count(q.str()) > 0;
     if (!is_index) out = quantity(q);
@@ -988,8 +999,9 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
   if (k.kind == K::equal_quantities || k.kind == K::less_than)
     k.quantity2 = read_quantity(f["quantity2"], k.q2, k.is_index2);
   if (f.has("tolerance") == f.has("expect_deviation"))
-    f.fail("give exactly one of tolerance (the claim holds) and expect_deviation (stiffx "
-           "contradicts it by a measured amount)");
+    f.fail(
+        "give exactly one of tolerance (the claim holds) and expect_deviation (stiffx "
+        "contradicts it by a measured amount)");
   if (f.has("tolerance")) {
     k.tolerance = f["tolerance"].num();
     if (!(k.tolerance >= 0)) f["tolerance"].fail("expected a number >= 0");
@@ -1034,8 +1046,8 @@ std::shared_ptr<const Case> design_case(const Field& f, const YAML::Node& doc,
   return std::make_shared<const Case>(parse_case(copy, file));
 }
 
-SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& file,
-                      const Case& c, const SweepUnits& su) {
+SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& file, const Case& c,
+                      const SweepUnits& su) {
   f.keys({"name", "title", "grid", "trajectory", "design", "fixed", "loads", "checks"});
   SweepSpec s;
   s.name = file_name(f["name"], "the sweep's output folder");
@@ -1182,10 +1194,9 @@ SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& 
     for (const auto& n : joints) what += (what.empty() ? "" : ", ") + ("joint " + n);
     s.design_parameter = field + " of " + what;
     for (std::size_t i = 0; i < ax.shown.size(); ++i) {
-      s.design_cases.push_back(design_case(d, doc, file, c.name + "-" + s.name + "-" +
-                                                             std::to_string(i),
-                                           sections, joints, field, ax.shown[i],
-                                           loads.get()));
+      s.design_cases.push_back(design_case(d, doc, file,
+                                           c.name + "-" + s.name + "-" + std::to_string(i),
+                                           sections, joints, field, ax.shown[i], loads.get()));
       SweepPointSpec p;
       p.grid = {static_cast<int>(i)};
       p.design = static_cast<int>(i);
@@ -1196,7 +1207,8 @@ SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& 
   }
   if (f.has("checks")) {
     const Field ch = f["checks"];
-    for (std::size_t i = 0; i < ch.size(); ++i) s.checks.push_back(parse_sweep_check(ch.at(i), s, su));
+    for (std::size_t i = 0; i < ch.size(); ++i)
+      s.checks.push_back(parse_sweep_check(ch.at(i), s, su));
   }
   return s;
 }

@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
   text += "\nsweep:\n  - name: bench\n    grid:\n      alpha: [-40, 40, " + std::to_string(n) +
           "]\n      beta: [-40, 40, " + std::to_string(n) + "]\n";
   const Case c = load_case_from_string(text, file);
-  std::printf("stiffx_bench_sweep: Zhang 2018 2RPU-2SPR, %d x %d grid (%zu poses), best of %d\n",
-              n, n, c.sweeps[0].points.size(), repeats);
+  std::printf("stiffx_bench_sweep: Zhang 2018 2RPU-2SPR, %d x %d grid (%zu poses), best of %d\n", n,
+              n, c.sweeps[0].points.size(), repeats);
   std::printf("load average before: %s\n", loadavg().c_str());
   const double analytic =
       rate(c, only({ModelKind::analytic, ModelKind::paper_method}, 1, true), repeats);
@@ -132,12 +132,13 @@ int main(int argc, char** argv) {
     }
     (void)pl;
     const double k = 1e3 / reps;
-    std::printf("beam pose breakdown [ms] (%d full, %d reduced dofs): pose solve %.3f, build "
-                "%.3f, mechanism diagnosis %.3f, constraints %.3f, pattern %.3f, assemble %.3f, "
-                "analyze %.3f, factorize %.3f, solve %.3f, twist path %.3f, platform total %.3f\n",
-                d.n_full_dofs, d.n_reduced_dofs, place * k, build * k, acc.diagnose * k,
-                acc.constraints * k, acc.pattern * k, acc.assemble * k, acc.analyze * k,
-                acc.factorize * k, acc.solve * k, acc.twist_path * k, acc.total * k);
+    std::printf(
+        "beam pose breakdown [ms] (%d full, %d reduced dofs): pose solve %.3f, build "
+        "%.3f, mechanism diagnosis %.3f, constraints %.3f, pattern %.3f, assemble %.3f, "
+        "analyze %.3f, factorize %.3f, solve %.3f, twist path %.3f, platform total %.3f\n",
+        d.n_full_dofs, d.n_reduced_dofs, place * k, build * k, acc.diagnose * k,
+        acc.constraints * k, acc.pattern * k, acc.assemble * k, acc.analyze * k, acc.factorize * k,
+        acc.solve * k, acc.twist_path * k, acc.total * k);
   }
   std::printf("load average after: %s\n", loadavg().c_str());
   return identical ? 0 : 1;

@@ -384,5 +384,9 @@ int main(int argc, char** argv) {
   }
   opt.convergence_levels = convergence_levels;
   opt.convergence_ratio = convergence_ratio;
-  return cmd_run(*run ? run_cases : default_cases(), opt, out_dir);
+  if (*run) return cmd_run(run_cases, opt, out_dir);
+  // The main job: every case, then every case's sweeps (modest grids, docs/case-format.md).
+  const std::vector<std::string> all = default_cases();
+  const int rc = cmd_run(all, opt, out_dir);
+  return std::max(rc, run_case_sweeps(all, out_dir));
 }

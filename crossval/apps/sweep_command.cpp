@@ -204,4 +204,21 @@ int run_sweep_command(const SweepCommand& cmd) {
   }
 }
 
+int run_case_sweeps(const std::vector<std::string>& case_files, const std::string& out) {
+  int rc = 0;
+  for (const std::string& f : case_files) {
+    try {
+      if (load_case(f).sweeps.empty()) continue;
+    } catch (const stiffx::Error&) {
+      continue;  // the case run has reported it already
+    }
+    SweepCommand cmd;
+    cmd.case_file = f;
+    cmd.out = out;
+    std::cout << "\n";
+    rc = std::max(rc, run_sweep_command(cmd));
+  }
+  return rc;
+}
+
 }  // namespace stiffx::crossval

@@ -26,6 +26,11 @@ struct SweepCommand {
 /// Adds the `sweep` subcommand to `app`, parsing into `cmd`.
 CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommand& cmd);
 
+/// Runs every sweep of every case file that has a `sweep:` block into `out` (the main job's
+/// `stiffx` without arguments); cases without one are skipped. 0 ok, 1 a check failed or a
+/// sweep could not be run.
+int run_case_sweeps(const std::vector<std::string>& case_files, const std::string& out);
+
 /// Runs it: 0 ok, 1 a check failed or a sweep could not be run, 2 bad command line.
 int run_sweep_command(const SweepCommand& cmd);
 

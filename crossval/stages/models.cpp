@@ -106,13 +106,15 @@ void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
 }
 
 void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose,
-                        fem::PlatformStiffnessData& data) {
+                        fem::PlatformStiffnessData& data, bool twist_path) {
   opt.report("beam FE model");
   const double t = wall_seconds();
   BeamOptions bo;
   bo.elements_per_segment = beam_elements_per_segment(c.mesh, opt.mesh_level);
   auto bm = std::make_shared<BeamModel>(build_beam_model(c, pose.placement, bo));
-  auto r = std::make_shared<FeResult>(solve_beam(*bm, data));
+  fem::PlatformStiffnessOptions so;
+  so.twist_path = twist_path;
+  auto r = std::make_shared<FeResult>(solve_beam(*bm, data, so));
   ModelResult& m = pose.model(ModelKind::beam);
   fill_fe_result(m, *r, t,
                  std::to_string(bo.elements_per_segment) + " Timoshenko elements per segment, " +

@@ -22,9 +22,11 @@ void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose);
 /// As above with a caller-owned solver workspace, kept from pose to pose (a sweep): CHOLMOD's
 /// symbolic analysis is reused while the sparsity pattern is unchanged, and only the numeric
 /// factorization is redone (docs/architecture.md, "Factor once, solve many"). The results are
-/// those of a fresh workspace (tests/crossval/sweep_test.cpp).
+/// those of a fresh workspace (tests/crossval/sweep_test.cpp). `twist_path` false skips the
+/// unit-twist self-check (a second factorization; K comes from the unit-wrench path either way,
+/// so K and C are unchanged); the other self-checks still apply.
 void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose,
-                        fem::PlatformStiffnessData& workspace);
+                        fem::PlatformStiffnessData& workspace, bool twist_path = true);
 
 /// The solid FE model at the pose: fills pose.model(solid), pose.solid_model and pose.solid.
 /// A failure to mesh or solve (stiffx::Error) leaves the model unavailable with the reason in

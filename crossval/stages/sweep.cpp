@@ -82,10 +82,10 @@ SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const
   if (ro.wants(ModelKind::beam))
     guarded(pose, ModelKind::beam, [&] {
       if (o.reuse_workspace) {
-        compute_beam_model(c, ro, pose, ws);
+        compute_beam_model(c, ro, pose, ws, o.twist_path_check);
       } else {
         fem::PlatformStiffnessData fresh;
-        compute_beam_model(c, ro, pose, fresh);
+        compute_beam_model(c, ro, pose, fresh, o.twist_path_check);
       }
     });
   if (ro.wants(ModelKind::solid))

@@ -23,6 +23,9 @@ struct SweepOptions {
   /// Keep one solver workspace per worker across poses (false: a fresh one per pose, the
   /// benchmark's reference).
   bool reuse_workspace = true;
+  /// The beam model's unit-twist self-check (a second factorization per point, ~15% of a beam
+  /// point). Off by default in sweeps: K and C come from the unit-wrench path either way.
+  bool twist_path_check = false;
   /// Called after each finished point with (points done, points of this shard); from a worker
   /// thread, serialized. May be empty. The library never prints.
   std::function<void(int, int)> progress;

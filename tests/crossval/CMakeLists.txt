@@ -24,6 +24,17 @@ foreach(_case ${_cases})
   set_tests_properties(case_check.${_name} PROPERTIES TIMEOUT 300 LABELS case)
 endforeach()
 
+# Every case with a sweep: block runs its sweeps and their checks of the papers' claims.
+foreach(_case ${_cases})
+  file(STRINGS ${_case} _sweep_lines REGEX "^sweep:")
+  if(_sweep_lines)
+    get_filename_component(_name ${_case} NAME_WE)
+    add_test(NAME sweep_check.${_name}
+             COMMAND stiffx sweep ${_case} --out ${CMAKE_CURRENT_BINARY_DIR}/sweeps)
+    set_tests_properties(sweep_check.${_name} PROPERTIES TIMEOUT 300 LABELS case)
+  endif()
+endforeach()
+
 # report.html renders in headless Chromium without console errors (skipped if chromium is absent
 # only when STIFFX_SKIP_HEAVY is set; otherwise a missing chromium fails the test).
 add_test(NAME report_html_renders_in_headless_chromium

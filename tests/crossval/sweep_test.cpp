@@ -2,7 +2,10 @@
 // do not change a single bit; unreachable poses are recorded and the sweep goes on.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -151,6 +154,7 @@ TEST(Sweep, UnreachablePoseIsRecordedAndTheSweepGoesOn) {
   // Gu type I: legs of fixed length (0.39-0.48 m) on vertical rails; a platform 5 m to the side
   // of the rails is out of reach of every leg, the trajectory's own points are reachable.
   std::string text = read(kCases + "gu2020_type1_4_2prr.yaml");
+  text = text.substr(0, text.find("\nsweep:"));  // the case's own sweeps are not under test
   text +=
       "\nsweep:\n  - name: reach\n    trajectory:\n      points: [{x: 0, y: -1.3377}, {x: 5, y: "
       "-1.3}, {x: 0.05, y: -1.3}]\n";
@@ -171,6 +175,7 @@ TEST(Sweep, TrajectoryOfGuEq39MatchesTheCasePoseAtTEqualsOne) {
   // sin(-1.594) (the case's own pose rounds it to -1.3377 m); the pose solve meets the given
   // coordinates to its closure tolerance (1e-12 m here is far above its residual).
   std::string text = read(kCases + "gu2020_type1_4_2prr.yaml");
+  text = text.substr(0, text.find("\nsweep:"));  // the case's own sweeps are not under test
   text +=
       "\nsweep:\n  - name: eq39\n    trajectory:\n      t: [0, 2, 3]\n      x: {offset: -0.15, "
       "slope: 0.15}\n      y: {amplitude: 1.338, frequency: 0.3957, phase: -1.9897}\n";
@@ -222,4 +227,35 @@ TEST(Sweep, SymmetryCheckFindsTheMirrorOfAnAxis) {
   ASSERT_EQ(r.checks.size(), 1u);
   EXPECT_TRUE(r.checks[0].evaluated) << r.checks[0].detail;
   EXPECT_TRUE(r.checks[0].passed) << r.checks[0].value << " " << r.checks[0].detail;
+}
+
+TEST(SweepCli, ShardsThenMergeWriteTheSameFilesAsOneRun) {
+  // End to end through the command line and the file system, as an array job would do it.
+  const std::string dir = ::testing::TempDir() + "stiffx_sweep_cli";
+  const std::string bin = STIFFX_BIN;
+  const std::string cs = kCases + "zhang2018_2rpu2spr_home.yaml";
+  const std::string sw = " --sweep fig6_7_eigenvalues_vs_height ";
+  ASSERT_EQ(std::system(("rm -rf " + dir).c_str()), 0);
+  ASSERT_EQ(std::system((bin + " sweep " + cs + sw + "--out " + dir + "/whole >/dev/null").c_str()),
+            0);
+  for (int i = 0; i < 2; ++i)
+    ASSERT_EQ(std::system((bin + " sweep " + cs + sw + "--threads 1 --shard " + std::to_string(i) +
+                           "/2 --out " + dir + "/parts >/dev/null")
+                              .c_str()),
+              0);
+  const std::string name = "zhang2018_2rpu2spr_home_sweep_fig6_7_eigenvalues_vs_height";
+  ASSERT_EQ(std::system((bin + " sweep --merge " + dir + "/parts/" + name + "_part1of2 " + dir +
+                         "/parts/" + name + "_part0of2 --out " + dir + "/merged >/dev/null")
+                            .c_str()),
+            0);
+  for (const char* f : {"sweep.json", "sweep.csv", "sweep.vts", "report.html"})
+    EXPECT_EQ(read(dir + "/whole/" + name + "/" + f), read(dir + "/merged/" + name + "/" + f)) << f;
+  EXPECT_FALSE(read(dir + "/whole/" + name + "/sweep.csv").empty());
+}
+
+TEST(SweepCli, BadShardIsACommandLineError) {
+  const std::string cmd = std::string(STIFFX_BIN) + " sweep " + kCases +
+                          "zhang2018_2rpu2spr_home.yaml --shard 3/3 --out /tmp >/dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 2);
 }
