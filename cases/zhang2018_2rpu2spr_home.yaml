@@ -240,7 +240,7 @@ checks:
     why: "KNOWN DEVIATION, measured -40.76% (quick) and -41.06% (default): as beam_k_w_vs_paper_fea; the solid model changes K66 by under 1% with the mesh"
 sweep:
   - name: fig4_alpha_beta
-    title: "Zhang 2018 Fig 4: k_x, k_y, k_z, k_w over alpha, beta in [-40, 40] deg at z = 853 mm (9 x 9 here; stiffx sweep --help for finer maps)"
+    title: "Zhang 2018 Fig 4: k_x, k_y, k_z, k_w over alpha, beta in [-40, 40] deg at z = 853 mm (9 x 9 here; raise the counts for finer maps)"
     grid:
       alpha: [-40, 40, 9]
       beta: [-40, 40, 9]

@@ -81,3 +81,35 @@ checks:
     reference: {model: analytic}
     tolerance: 1.0e-5
     why: "K11 comes from the SPR actuation line and the RPU constraint forces (bending); the beam adds only Timoshenko shear of slender rods (L/d = 30): measured 2.9e-6, 1e-5 bounds it"
+sweep:
+  - name: fig8_alpha_beta
+    title: "Zhang 2018 Fig 8: the non-redundant 2RPU-SPR against the redundant 2RPU-2SPR over alpha, beta in [-40, 40] deg at z = 853 mm (the 2RPU-2SPR's fig4_alpha_beta grid)"
+    grid:
+      alpha: [-40, 40, 9]
+      beta: [-40, 40, 9]
+    fixed: {z: 853}
+    checks:
+      - name: fig8_eig_max_below_redundant
+        kind: less_than_other
+        other: {case: zhang2018_2rpu2spr_home.yaml, sweep: fig4_alpha_beta}
+        model: beam
+        quantity: eig_max
+        claim: "Fig 8: the 2RPU-2SPR has higher stiffness than the 2RPU-SPR at the same poses (maximum eigenvalue)"
+        tolerance: 1.0
+        why: "the claim is a strict inequality at every pose (ratio < 1); measured max 0.821 at alpha = -40, beta = 40 deg: removing chain 3 lowers the largest eigenvalue by at least 18% everywhere on the grid"
+      - name: fig8_eig_min_below_redundant
+        kind: less_than_other
+        other: {case: zhang2018_2rpu2spr_home.yaml, sweep: fig4_alpha_beta}
+        model: beam
+        quantity: eig_min
+        claim: "Fig 8: the 2RPU-2SPR has higher stiffness than the 2RPU-SPR at the same poses"
+        tolerance: 1.0
+        why: "as for eig_max; measured max 0.661 at home: the smallest eigenvalue drops by at least a third everywhere"
+      - name: fig8_k_z_below_redundant
+        kind: less_than_other
+        other: {case: zhang2018_2rpu2spr_home.yaml, sweep: fig4_alpha_beta}
+        model: analytic
+        quantity: "K[3,3]"
+        claim: "Fig 8: the 2RPU-2SPR has higher stiffness than the 2RPU-SPR at the same poses"
+        tolerance: 1.0
+        why: "as for eig_max, by the exact screw model; measured max 0.818 at alpha = beta = 40 deg (at home 3 of 4 legs carry z: 0.75 of the axial K33)"

@@ -930,7 +930,7 @@ std::map<std::string, double> parse_fixed(const Field& f, const SweepUnits& su) 
 
 SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const SweepUnits& su) {
   f.keys({"name", "kind", "claim", "why", "model", "quantity", "quantity2", "reference", "axis",
-          "direction", "extreme", "at", "tolerance", "expect_deviation"});
+          "direction", "extreme", "at", "tolerance", "expect_deviation", "other"});
   SweepCheckSpec k;
   k.src_file = f.src().file;
   k.src_line = f.line();
@@ -949,10 +949,12 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
     k.kind = SweepCheckSpec::Kind::equal_quantities;
   else if (kind == "less_than")
     k.kind = SweepCheckSpec::Kind::less_than;
+  else if (kind == "less_than_other")
+    k.kind = SweepCheckSpec::Kind::less_than_other;
   else
     f["kind"].fail("unknown sweep check kind '" + kind +
                    "' (expected symmetric, extreme_at, monotonic, max_deviation, "
-                   "equal_quantities)");
+                   "equal_quantities, less_than, less_than_other)");
   k.claim = f["claim"].str();
   k.why = f["why"].str();
   if (k.why.size() < 8) f["why"].fail("justify the tolerance in a sentence");
@@ -995,6 +997,16 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
     const Field r = f["reference"];
     r.keys({"model"});
     k.ref_model = model_kind(r["model"]);
+  }
+  if (k.kind == K::less_than_other) {
+    const Field o = f["other"];
+    o.keys({"case", "sweep"});
+    const std::string with = o["case"].str();
+    const std::string dir = k.src_file.find('/') == std::string::npos
+                                ? std::string(".")
+                                : k.src_file.substr(0, k.src_file.rfind('/'));
+    k.other_file = with.empty() || with[0] == '/' ? with : dir + "/" + with;
+    k.other_sweep = o["sweep"].str();
   }
   if (k.kind == K::equal_quantities || k.kind == K::less_than)
     k.quantity2 = read_quantity(f["quantity2"], k.q2, k.is_index2);
@@ -1259,6 +1271,8 @@ std::string to_string(SweepCheckSpec::Kind k) {
       return "equal_quantities";
     case SweepCheckSpec::Kind::less_than:
       return "less_than";
+    case SweepCheckSpec::Kind::less_than_other:
+      return "less_than_other";
   }
   return "?";
 }

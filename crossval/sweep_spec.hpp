@@ -49,6 +49,9 @@ struct SweepCheckSpec {
     equal_quantities,
     /// max_p q(p) / q2(p): q below q2 everywhere when < 1 (k_x below k_z over the map).
     less_than,
+    /// max_p q(p) / q_other(p): this case's q below the same quantity of the same model in a
+    /// sweep of another case over the same points (Zhang Fig 8: one mechanism against another).
+    less_than_other,
   };
   std::string name;
   Kind kind = Kind::symmetric;
@@ -64,10 +67,12 @@ struct SweepCheckSpec {
   Quantity q2;
   bool is_index2 = false;
   std::optional<ModelKind> ref_model;  ///< max_deviation
-  std::string axis;                    ///< symmetric, monotonic
-  int direction = 1;                   ///< monotonic: +1 increasing, −1 decreasing
-  bool maximum = true;                 ///< extreme_at: max (true) or min
-  std::vector<double> at;              ///< extreme_at: one value per axis, SI
+  std::string other_file;   ///< less_than_other: the other case file (resolved against this one)
+  std::string other_sweep;  ///< less_than_other: the sweep of the other case
+  std::string axis;         ///< symmetric, monotonic
+  int direction = 1;        ///< monotonic: +1 increasing, −1 decreasing
+  bool maximum = true;      ///< extreme_at: max (true) or min
+  std::vector<double> at;   ///< extreme_at: one value per axis, SI
   double tolerance = 0;
   bool expected_deviation = false;
   double deviation_low = 0, deviation_high = 0;

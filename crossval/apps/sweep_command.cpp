@@ -64,6 +64,32 @@ std::function<void(int, int)> progress_line(const std::string& tag) {
   };
 }
 
+// The other cases' sweeps that r's checks compare with, run with the same options (kept alive in
+// `cases` and `runs`), then r's checks re-evaluated with them.
+void run_other_sweeps(SweepRun& r, const SweepOptions& opt,
+                      std::vector<std::unique_ptr<Case>>& cases,
+                      std::vector<std::unique_ptr<SweepRun>>& runs) {
+  std::vector<const SweepRun*> others;
+  for (const SweepCheckSpec& k : r.spec->checks) {
+    if (k.kind != SweepCheckSpec::Kind::less_than_other) continue;
+    cases.push_back(std::make_unique<Case>(load_case(k.other_file)));
+    const Case& oc = *cases.back();
+    const SweepSpec* os = nullptr;
+    for (const auto& s : oc.sweeps)
+      if (s.name == k.other_sweep) os = &s;
+    if (!os)
+      throw InputError("check '" + k.name + "': the case has no sweep '" + k.other_sweep + "'",
+                       k.other_file, 0, "sweep");
+    SweepOptions o = opt;
+    o.shard = 0;
+    o.n_shards = 1;
+    o.progress = progress_line(oc.name + " sweep " + os->name + " (for " + k.name + ")");
+    runs.push_back(std::make_unique<SweepRun>(run_sweep(oc, *os, o)));
+    others.push_back(runs.back().get());
+  }
+  if (!others.empty()) evaluate_sweep_checks(r, others);
+}
+
 // Prints the checks; returns true when all pass.
 bool print_checks(const SweepRun& r) {
   bool ok = true;
@@ -113,7 +139,14 @@ int merge(const SweepCommand& cmd) {
     if (!c) c = std::make_unique<Case>(load_case(sweep_json_case_file(text, file)));
     parts.push_back(read_sweep_json(text, *c, file));
   }
-  const SweepRun r = merge_sweeps(std::move(parts));
+  SweepRun r = merge_sweeps(std::move(parts));
+  std::vector<std::unique_ptr<Case>> oc;
+  std::vector<std::unique_ptr<SweepRun>> orun;
+  SweepOptions opt;
+  opt.models = r.models;
+  opt.n_threads = cmd.threads;
+  opt.mesh_level = *parse_mesh_level(cmd.mesh);
+  run_other_sweeps(r, opt, oc, orun);
   const std::string dir = write_sweep_outputs(r, cmd.out);
   print_summary(r, dir);
   return print_checks(r) ? 0 : 1;
@@ -185,7 +218,10 @@ int run_sweep_command(const SweepCommand& cmd) {
         continue;
       ++n_run;
       opt.progress = progress_line(c.name + " sweep " + s.name);
-      const SweepRun r = run_sweep(c, s, opt);
+      SweepRun r = run_sweep(c, s, opt);
+      std::vector<std::unique_ptr<Case>> oc;
+      std::vector<std::unique_ptr<SweepRun>> orun;
+      if (r.complete()) run_other_sweeps(r, opt, oc, orun);
       const std::string dir = write_sweep_outputs(r, cmd.out);
       print_summary(r, dir);
       ok = print_checks(r) && ok;

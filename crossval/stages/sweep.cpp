@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -162,6 +163,13 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
 
 namespace {
 
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code e1, e2;
+  const auto ca = std::filesystem::weakly_canonical(a, e1);
+  const auto cb = std::filesystem::weakly_canonical(b, e2);
+  return e1 || e2 ? a == b : ca == cb;
+}
+
 // Position of a point on the axes (SI), from its grid indices.
 std::vector<double> location(const SweepSpec& s, const SweepPointSpec& p) {
   std::vector<double> x;
@@ -204,7 +212,8 @@ double second_of(const SweepCheckSpec& k, const SweepPoint& p, ModelKind m) {
   return k.is_index2 ? sweep_index(k.quantity2, p, m) : sweep_quantity(k.q2, p, m);
 }
 
-void evaluate_check(const SweepRun& r, SweepCheckResult& out) {
+void evaluate_check(const SweepRun& r, SweepCheckResult& out,
+                    const std::vector<const SweepRun*>& others) {
   const SweepCheckSpec& k = *out.spec;
   const SweepSpec& s = *r.spec;
   using K = SweepCheckSpec::Kind;
@@ -322,6 +331,38 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out) {
       detail << "largest difference at " << describe(s, s.points[worst].grid);
       break;
     }
+    case K::less_than_other: {
+      const SweepRun* o = nullptr;
+      for (const SweepRun* x : others)
+        if (x->spec->name == k.other_sweep && same_file(x->c->file, k.other_file)) o = x;
+      if (!o) {
+        out.detail = "sweep '" + k.other_sweep + "' of " + k.other_file + " was not run";
+        return;
+      }
+      if (!o->complete() || o->points.size() != r.points.size()) {
+        out.detail = "the other sweep has " + std::to_string(o->points.size()) + " points, not " +
+                     std::to_string(r.points.size());
+        return;
+      }
+      std::size_t worst = 0;
+      bool any = false;
+      for (std::size_t i = 0; i < r.points.size(); ++i) {
+        const double q2 = first_of(k, o->points[i], k.model);
+        if (!std::isfinite(q[i]) || !std::isfinite(q2) || q2 == 0) continue;
+        const double ratio = q[i] / q2;
+        if (!any || ratio > stat) {
+          stat = ratio;
+          worst = i;
+        }
+        any = true;
+      }
+      if (!any) {
+        out.detail = "no point has the model in both sweeps";
+        return;
+      }
+      detail << "largest ratio to " << o->c->name << " at " << describe(s, s.points[worst].grid);
+      break;
+    }
     case K::less_than: {
       std::size_t worst = 0;
       bool any = false;
@@ -353,12 +394,12 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out) {
 
 }  // namespace
 
-void evaluate_sweep_checks(SweepRun& r) {
+void evaluate_sweep_checks(SweepRun& r, const std::vector<const SweepRun*>& others) {
   r.checks.clear();
   for (const SweepCheckSpec& k : r.spec->checks) {
     SweepCheckResult out;
     out.spec = &k;
-    evaluate_check(r, out);
+    evaluate_check(r, out, others);
     r.checks.push_back(out);
   }
 }

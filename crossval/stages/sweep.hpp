@@ -39,8 +39,10 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt);
 SweepPoint evaluate_sweep_point(const Case& c, const SweepSpec& s, int index,
                                 const SweepOptions& opt);
 
-/// Evaluates the sweep-level checks of a complete run into r.checks.
-void evaluate_sweep_checks(SweepRun& r);
+/// Evaluates the sweep-level checks of a complete run into r.checks. A `less_than_other` check
+/// reads the other case's sweep from `others` (matched by case file and sweep name); without it
+/// the check is not evaluated (and fails), with the reason.
+void evaluate_sweep_checks(SweepRun& r, const std::vector<const SweepRun*>& others = {});
 
 /// Joins shards of one sweep (same case, sweep, models, shard count; each shard once) into the
 /// complete run, points in index order, and evaluates its checks.
