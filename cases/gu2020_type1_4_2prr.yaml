@@ -121,26 +121,6 @@ loads:
 mesh:
   beam_elements_per_segment: 8
 analytic: {model: generic}
-checks:
-  - name: beam_k_y_equals_analytic
-    model: beam
-    quantity: "K[2,2]"
-    reference: {model: analytic}
-    tolerance: 1.0e-8
-    why: "in-plane y stiffness is carried by the actuation lines (axial compliance, identical in both models; shear does not enter): the models agree to round-off, measured 4.5e-15"
-  - name: beam_planar_deflection_equals_analytic
-    model: beam
-    quantity: "d[1]"
-    reference: {model: analytic}
-    tolerance: 1.0e-8
-    why: "the x deflection under the unit wrench is carried by rows in which the legs work axially, so link shear does not enter and the models agree to round-off of the condensed 6x6 (measured 6.9e-14)"
-compare:
-  - name: gu2020_type1_vs_type2
-    title: "Gu 2020: type I 4-(2PRR) against type II 4-(2RPR)"
-    with: gu2020_type2_4_2rpr.yaml
-    claim: "Gu 2020 Section 6: type I deforms less than type II in every direction except y, where the two are close (read here as a ratio between 0.8 and 1.25)."
-    expect: {x: less, y: close, z: less, rx: less, ry: less, rz: less}
-    close_band: [0.8, 1.25]
 sweep:
   - name: fig9_10_gravity_deflection
     title: "Gu 2020 Figs 9-10: the six deflections of type I over x in (-0.17, 0.17) m, y in (-1.4, -1.2) m, under the platform's weight"
@@ -187,3 +167,23 @@ sweep:
         claim: "the exact screw model against beam FE over the sub-workspace"
         tolerance: 1.0e-9
         why: "d_y of this planar mechanism is carried by the actuators, guideways and the legs' axial stiffness, the same mechanics in both models (the single-pose check beam_planar_deflection_equals_analytic holds it at 1e-8); measured 4.8e-13 over the map"
+checks:
+  - name: beam_k_y_equals_analytic
+    model: beam
+    quantity: "K[2,2]"
+    reference: {model: analytic}
+    tolerance: 1.0e-8
+    why: "in-plane y stiffness is carried by the actuation lines (axial compliance, identical in both models; shear does not enter): the models agree to round-off, measured 4.5e-15"
+  - name: beam_planar_deflection_equals_analytic
+    model: beam
+    quantity: "d[1]"
+    reference: {model: analytic}
+    tolerance: 1.0e-8
+    why: "the x deflection under the unit wrench is carried by rows in which the legs work axially, so link shear does not enter and the models agree to round-off of the condensed 6x6 (measured 6.9e-14)"
+compare:
+  - name: gu2020_type1_vs_type2
+    title: "Gu 2020: type I 4-(2PRR) against type II 4-(2RPR)"
+    with: gu2020_type2_4_2rpr.yaml
+    claim: "Gu 2020 Section 6: type I deforms less than type II in every direction except y, where the two are close (read here as a ratio between 0.8 and 1.25)."
+    expect: {x: less, y: close, z: less, rx: less, ry: less, rz: less}
+    close_band: [0.8, 1.25]

@@ -107,6 +107,130 @@ variants:
     joints:
       chain1.S: {type: U, axis: [0.947778, 0, 0.318889]}
       chain3.S: {type: U, axis: [0.947778, 0, -0.318889]}
+sweep:
+  - name: fig4_alpha_beta
+    title: "Zhang 2018 Fig 4: k_x, k_y, k_z, k_w over alpha, beta in [-40, 40] deg at z = 853 mm (9 x 9 here; raise the counts for finer maps)"
+    grid:
+      alpha: [-40, 40, 9]
+      beta: [-40, 40, 9]
+    fixed: {z: 853}
+    checks:
+      - name: fig4_k_x_symmetric_about_alpha
+        kind: symmetric
+        axis: alpha
+        model: analytic
+        quantity: "K[1,1]"
+        claim: "Fig 4a: k_x is distributed axis-symmetrically"
+        tolerance: 1.0e-9
+        why: "the mechanism is its own mirror image in the xz plane (chains 2 and 4 mirror each other), so k_x(alpha, beta) = k_x(-alpha, beta) exactly; 1e-9 is round-off of 6x6 products with entries spanning 1e4-1e8"
+      - name: fig4_k_x_symmetric_about_beta
+        kind: symmetric
+        axis: beta
+        model: analytic
+        quantity: "K[1,1]"
+        claim: "Fig 4a: k_x is distributed axis-symmetrically"
+        tolerance: 1.0e-9
+        why: "the yz-plane mirror maps chain 1 onto chain 3 (both SPR), so k_x(alpha, beta) = k_x(alpha, -beta); round-off as above"
+      - name: fig4_k_y_symmetric_about_alpha
+        kind: symmetric
+        axis: alpha
+        model: beam
+        quantity: "K[2,2]"
+        claim: "Fig 4b: k_y is distributed axis-symmetrically"
+        tolerance: 1.0e-9
+        why: "as for k_x, by the beam FE model: the same mirror symmetry holds for any correct model; measured at round-off"
+      - name: fig4_k_x_and_k_y_very_approximate
+        kind: equal_quantities
+        model: analytic
+        quantity: "K[1,1]"
+        quantity2: "K[2,2]"
+        claim: "Fig 4a-b: the magnitudes of k_x and k_y are very approximate"
+        expect_deviation: [3.1, 3.3]
+        why: "KNOWN CONTRADICTION over the map (they agree at home, 3.298e7 against 3.297e7 N/m): at alpha = +-40 deg, beta = 0, k_y reaches 1.92e8 while k_x falls to 1.58e7 N/m; the statistic max |k_x - k_y| / max |k_x| measures 3.20 on the 9 x 9 grid (k_x ranges 1.58e7-5.50e7, k_y 3.30e7-1.92e8). The paper's Fig 4 is not legible in the text; its words say the two are close. The band (+-3%) catches a change of either map"
+      - name: fig4_k_z_above_k_x
+        kind: less_than
+        model: analytic
+        quantity: "K[1,1]"
+        quantity2: "K[3,3]"
+        claim: "Fig 4: the linear stiffness in z is larger than in x and y"
+        tolerance: 1.0
+        why: "the claim is a strict inequality at every pose: max k_x / k_z < 1"
+      - name: fig4_k_z_above_k_y
+        kind: less_than
+        model: analytic
+        quantity: "K[2,2]"
+        quantity2: "K[3,3]"
+        claim: "Fig 4: the linear stiffness in z is larger than in x and y"
+        tolerance: 1.0
+        why: "as for k_x: max k_y / k_z < 1 at every pose"
+      - name: fig4c_k_z_largest_at_home
+        kind: extreme_at
+        extreme: max
+        at: {alpha: 0, beta: 0}
+        model: beam
+        quantity: "K[3,3]"
+        claim: "Fig 4c: k_z decreases as the orientation leaves the home pose"
+        tolerance: 1.0e-12
+        why: "the largest k_z must lie on the grid point alpha = beta = 0 itself (distance 0)"
+      - name: fig4d_k_w_smallest_at_home
+        kind: extreme_at
+        extreme: min
+        at: {alpha: 0, beta: 0}
+        model: beam
+        quantity: "K[6,6]"
+        claim: "Fig 4d: the variation of k_w is contrary to that of k_z (k_z is largest at home, so k_w smallest)"
+        tolerance: 1.0e-12
+        why: "the smallest k_w must lie on the grid point alpha = beta = 0 (distance 0)"
+      - name: deviation_beam_vs_exact_k_x
+        kind: max_deviation
+        model: beam
+        quantity: "K[1,1]"
+        reference: {model: analytic}
+        claim: "the exact screw model (Euler-Bernoulli links, as in the paper) against beam FE (Timoshenko) over the map"
+        tolerance: 1.0e-5
+        why: "the two differ only by the links' shear compliance, which the exact model neglects as the paper does: for 30 mm rods of ~0.9 m it is of order (d/l)^2 of the bending compliance and enters k_x only through the legs' small bending share; measured 3.24e-6 at most (alpha = 40 deg, beta = 0), 1e-5 allows the finer grids"
+      - name: deviation_beam_vs_paper_method_k_w
+        kind: max_deviation
+        model: beam
+        quantity: "K[6,6]"
+        reference: {model: paper_method}
+        claim: "the paper's method (eqs 18-25) against beam FE over the map"
+        expect_deviation: [0.13, 0.142]
+        why: "KNOWN DEVIATION, measured max 13.6% at home (alpha = beta = 0): the paper's eqs 18-25 give k_w = 4.07e4 against the beam FE's 4.62e4 N*m/rad (the RPU couple with torsion and bending in series, see the single-pose check paper_method_k_w_vs_paper_analytic); away from home k_w grows to 7.6e6 through the legs' axial stiffness, where both models agree more closely. Band +-0.6 points"
+      - name: fig6_7_eig_min_highest_near_the_boundary
+        kind: extreme_at
+        extreme: max
+        at: {alpha: 0, beta: -40}
+        model: beam
+        quantity: eig_min
+        claim: "Figs 6-7: the highest value of the minimum eigenvalue occurs around the boundary of the workspace"
+        expect_deviation: [0.5, 1.0]
+        why: "KNOWN CONTRADICTION: stiffx puts the largest smallest eigenvalue (4.563e4 N/m by the beam FE) at alpha = 0, beta = -10 deg (or its mirror image +10 deg, equal to round-off), i.e. 30 (50) deg = 0.52 (0.87) rad from the nearest boundary point (0, -40 deg), not at the boundary; the band holds both mirror images and fails if the extreme moves to the boundary"
+  - name: fig6_7_eigenvalues_vs_height
+    title: "Zhang 2018 Figs 6-7: largest and smallest eigenvalue of K over alpha in [-40, 40] deg at heights z = 753-953 mm (beta = 0)"
+    grid:
+      alpha: [-40, 40, 9]
+      z: [753, 953, 5]
+    fixed: {beta: 0}
+    checks:
+      - name: fig6_eig_max_decreases_with_z
+        kind: monotonic
+        axis: z
+        direction: decreasing
+        model: beam
+        quantity: eig_max
+        claim: "Figs 6-7: the maximum eigenvalue of K decreases as z increases"
+        tolerance: 0
+        why: "the claim is a strict trend: no step against it on any alpha column of the 9 x 5 grid (statistic 0 measured; any rise fails)"
+      - name: fig7_eig_min_decreases_with_z
+        kind: monotonic
+        axis: z
+        direction: decreasing
+        model: beam
+        quantity: eig_min
+        claim: "Figs 6-7: the minimum eigenvalue of K decreases as z increases"
+        tolerance: 0
+        why: "as for the maximum eigenvalue: no step against the trend (statistic 0 measured)"
 checks:
   # --- stiffx's exact screw model against the paper's analytic values (Table II, eq 27) ---
   - name: analytic_k_x_vs_paper_analytic
@@ -238,127 +362,3 @@ checks:
     reference: {paper: k_w.fea}
     expect_deviation: [-0.415, -0.404]
     why: "KNOWN DEVIATION, measured -40.76% (quick) and -41.06% (default): as beam_k_w_vs_paper_fea; the solid model changes K66 by under 1% with the mesh"
-sweep:
-  - name: fig4_alpha_beta
-    title: "Zhang 2018 Fig 4: k_x, k_y, k_z, k_w over alpha, beta in [-40, 40] deg at z = 853 mm (9 x 9 here; raise the counts for finer maps)"
-    grid:
-      alpha: [-40, 40, 9]
-      beta: [-40, 40, 9]
-    fixed: {z: 853}
-    checks:
-      - name: fig4_k_x_symmetric_about_alpha
-        kind: symmetric
-        axis: alpha
-        model: analytic
-        quantity: "K[1,1]"
-        claim: "Fig 4a: k_x is distributed axis-symmetrically"
-        tolerance: 1.0e-9
-        why: "the mechanism is its own mirror image in the xz plane (chains 2 and 4 mirror each other), so k_x(alpha, beta) = k_x(-alpha, beta) exactly; 1e-9 is round-off of 6x6 products with entries spanning 1e4-1e8"
-      - name: fig4_k_x_symmetric_about_beta
-        kind: symmetric
-        axis: beta
-        model: analytic
-        quantity: "K[1,1]"
-        claim: "Fig 4a: k_x is distributed axis-symmetrically"
-        tolerance: 1.0e-9
-        why: "the yz-plane mirror maps chain 1 onto chain 3 (both SPR), so k_x(alpha, beta) = k_x(alpha, -beta); round-off as above"
-      - name: fig4_k_y_symmetric_about_alpha
-        kind: symmetric
-        axis: alpha
-        model: beam
-        quantity: "K[2,2]"
-        claim: "Fig 4b: k_y is distributed axis-symmetrically"
-        tolerance: 1.0e-9
-        why: "as for k_x, by the beam FE model: the same mirror symmetry holds for any correct model; measured at round-off"
-      - name: fig4_k_x_and_k_y_very_approximate
-        kind: equal_quantities
-        model: analytic
-        quantity: "K[1,1]"
-        quantity2: "K[2,2]"
-        claim: "Fig 4a-b: the magnitudes of k_x and k_y are very approximate"
-        expect_deviation: [3.1, 3.3]
-        why: "KNOWN CONTRADICTION over the map (they agree at home, 3.298e7 against 3.297e7 N/m): at alpha = +-40 deg, beta = 0, k_y reaches 1.92e8 while k_x falls to 1.58e7 N/m; the statistic max |k_x - k_y| / max |k_x| measures 3.20 on the 9 x 9 grid (k_x ranges 1.58e7-5.50e7, k_y 3.30e7-1.92e8). The paper's Fig 4 is not legible in the text; its words say the two are close. The band (+-3%) catches a change of either map"
-      - name: fig4_k_z_above_k_x
-        kind: less_than
-        model: analytic
-        quantity: "K[1,1]"
-        quantity2: "K[3,3]"
-        claim: "Fig 4: the linear stiffness in z is larger than in x and y"
-        tolerance: 1.0
-        why: "the claim is a strict inequality at every pose: max k_x / k_z < 1"
-      - name: fig4_k_z_above_k_y
-        kind: less_than
-        model: analytic
-        quantity: "K[2,2]"
-        quantity2: "K[3,3]"
-        claim: "Fig 4: the linear stiffness in z is larger than in x and y"
-        tolerance: 1.0
-        why: "as for k_x: max k_y / k_z < 1 at every pose"
-      - name: fig4c_k_z_largest_at_home
-        kind: extreme_at
-        extreme: max
-        at: {alpha: 0, beta: 0}
-        model: beam
-        quantity: "K[3,3]"
-        claim: "Fig 4c: k_z decreases as the orientation leaves the home pose"
-        tolerance: 1.0e-12
-        why: "the largest k_z must lie on the grid point alpha = beta = 0 itself (distance 0)"
-      - name: fig4d_k_w_smallest_at_home
-        kind: extreme_at
-        extreme: min
-        at: {alpha: 0, beta: 0}
-        model: beam
-        quantity: "K[6,6]"
-        claim: "Fig 4d: the variation of k_w is contrary to that of k_z (k_z is largest at home, so k_w smallest)"
-        tolerance: 1.0e-12
-        why: "the smallest k_w must lie on the grid point alpha = beta = 0 (distance 0)"
-      - name: deviation_beam_vs_exact_k_x
-        kind: max_deviation
-        model: beam
-        quantity: "K[1,1]"
-        reference: {model: analytic}
-        claim: "the exact screw model (Euler-Bernoulli links, as in the paper) against beam FE (Timoshenko) over the map"
-        tolerance: 1.0e-5
-        why: "the two differ only by the links' shear compliance, which the exact model neglects as the paper does: for 30 mm rods of ~0.9 m it is of order (d/l)^2 of the bending compliance and enters k_x only through the legs' small bending share; measured 3.24e-6 at most (alpha = 40 deg, beta = 0), 1e-5 allows the finer grids"
-      - name: deviation_beam_vs_paper_method_k_w
-        kind: max_deviation
-        model: beam
-        quantity: "K[6,6]"
-        reference: {model: paper_method}
-        claim: "the paper's method (eqs 18-25) against beam FE over the map"
-        expect_deviation: [0.13, 0.142]
-        why: "KNOWN DEVIATION, measured max 13.6% at home (alpha = beta = 0): the paper's eqs 18-25 give k_w = 4.07e4 against the beam FE's 4.62e4 N*m/rad (the RPU couple with torsion and bending in series, see the single-pose check paper_method_k_w_vs_paper_analytic); away from home k_w grows to 7.6e6 through the legs' axial stiffness, where both models agree more closely. Band +-0.6 points"
-      - name: fig6_7_eig_min_highest_near_the_boundary
-        kind: extreme_at
-        extreme: max
-        at: {alpha: 0, beta: -40}
-        model: beam
-        quantity: eig_min
-        claim: "Figs 6-7: the highest value of the minimum eigenvalue occurs around the boundary of the workspace"
-        expect_deviation: [0.5, 1.0]
-        why: "KNOWN CONTRADICTION: stiffx puts the largest smallest eigenvalue (4.563e4 N/m by the beam FE) at alpha = 0, beta = -10 deg (or its mirror image +10 deg, equal to round-off), i.e. 30 (50) deg = 0.52 (0.87) rad from the nearest boundary point (0, -40 deg), not at the boundary; the band holds both mirror images and fails if the extreme moves to the boundary"
-  - name: fig6_7_eigenvalues_vs_height
-    title: "Zhang 2018 Figs 6-7: largest and smallest eigenvalue of K over alpha in [-40, 40] deg at heights z = 753-953 mm (beta = 0)"
-    grid:
-      alpha: [-40, 40, 9]
-      z: [753, 953, 5]
-    fixed: {beta: 0}
-    checks:
-      - name: fig6_eig_max_decreases_with_z
-        kind: monotonic
-        axis: z
-        direction: decreasing
-        model: beam
-        quantity: eig_max
-        claim: "Figs 6-7: the maximum eigenvalue of K decreases as z increases"
-        tolerance: 0
-        why: "the claim is a strict trend: no step against it on any alpha column of the 9 x 5 grid (statistic 0 measured; any rise fails)"
-      - name: fig7_eig_min_decreases_with_z
-        kind: monotonic
-        axis: z
-        direction: decreasing
-        model: beam
-        quantity: eig_min
-        claim: "Figs 6-7: the minimum eigenvalue of K decreases as z increases"
-        tolerance: 0
-        why: "as for the maximum eigenvalue: no step against the trend (statistic 0 measured)"

@@ -68,19 +68,6 @@ poses:
 mesh:
   beam_elements_per_segment: 8
 analytic: {model: generic, paper_method: zhang2018}
-checks:
-  - name: beam_K33_equals_analytic
-    model: beam
-    quantity: "K[3,3]"
-    reference: {model: analytic}
-    tolerance: 1.0e-8
-    why: "axial stiffness of three legs; shear does not enter K33, so beam FE and screw model are the same mechanics and agree to solver round-off (measured 6.1e-13)"
-  - name: beam_K11_equals_analytic
-    model: beam
-    quantity: "K[1,1]"
-    reference: {model: analytic}
-    tolerance: 1.0e-5
-    why: "K11 comes from the SPR actuation line and the RPU constraint forces (bending); the beam adds only Timoshenko shear of slender rods (L/d = 30): measured 2.9e-6, 1e-5 bounds it"
 sweep:
   - name: fig8_alpha_beta
     title: "Zhang 2018 Fig 8: the non-redundant 2RPU-SPR against the redundant 2RPU-2SPR over alpha, beta in [-40, 40] deg at z = 853 mm (the 2RPU-2SPR's fig4_alpha_beta grid)"
@@ -113,3 +100,16 @@ sweep:
         claim: "Fig 8: the 2RPU-2SPR has higher stiffness than the 2RPU-SPR at the same poses"
         tolerance: 1.0
         why: "as for eig_max, by the exact screw model; measured max 0.818 at alpha = beta = 40 deg (at home 3 of 4 legs carry z: 0.75 of the axial K33)"
+checks:
+  - name: beam_K33_equals_analytic
+    model: beam
+    quantity: "K[3,3]"
+    reference: {model: analytic}
+    tolerance: 1.0e-8
+    why: "axial stiffness of three legs; shear does not enter K33, so beam FE and screw model are the same mechanics and agree to solver round-off (measured 6.1e-13)"
+  - name: beam_K11_equals_analytic
+    model: beam
+    quantity: "K[1,1]"
+    reference: {model: analytic}
+    tolerance: 1.0e-5
+    why: "K11 comes from the SPR actuation line and the RPU constraint forces (bending); the beam adds only Timoshenko shear of slender rods (L/d = 30): measured 2.9e-6, 1e-5 bounds it"
