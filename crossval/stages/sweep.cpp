@@ -89,8 +89,13 @@ SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const
         compute_beam_model(c, ro, pose, fresh, o.twist_path_check);
       }
     });
-  if (ro.wants(ModelKind::solid))
+  if (ro.wants(ModelKind::solid)) {
+    // gmsh keeps global state and is not thread-safe: one solid model (mesh and solve) at a
+    // time; its CHOLMOD factorization uses the BLAS threads instead.
+    static std::mutex solid_mutex;
+    std::lock_guard<std::mutex> lock(solid_mutex);
     guarded(pose, ModelKind::solid, [&] { compute_solid_model(c, ro, pose); });
+  }
   for (ModelKind m : kModelKinds)
     if (o.models[index_of(m)]) p.model(m) = value_of(pose.model(m));
   return p;
