@@ -167,6 +167,22 @@ sweep:
         claim: "the exact screw model against beam FE over the sub-workspace"
         tolerance: 1.0e-9
         why: "d_y of this planar mechanism is carried by the actuators, guideways and the legs' axial stiffness, the same mechanics in both models (the single-pose check beam_planar_deflection_equals_analytic holds it at 1e-8); measured 4.8e-13 over the map"
+      - name: type_I_translation_less_affected_than_type_II
+        kind: less_than_other
+        other: {case: gu2020_type2_4_2rpr.yaml, sweep: fig9_10_gravity_deflection}
+        model: beam
+        quantity: "|dt|"
+        claim: "Gu 2020 Section 6: type I is less affected (deforms less) than type II"
+        expect_deviation: [1.6, 1.8]
+        why: "KNOWN CONTRADICTION over the map under the platform's weight: type I's |dt| exceeds type II's at 40 of the 45 points (ratio 0.84-1.70), most at x = 0.1275 m, y = -1.2 m (8.60e-5 against 5.06e-5 m), by the beam FE on the case files' reconstructed geometry (the single-pose compare block finds the x deflection under the unit wrench contradicted too). Band +-6%"
+      - name: type_I_rotation_less_affected_than_type_II
+        kind: less_than_other
+        other: {case: gu2020_type2_4_2rpr.yaml, sweep: fig9_10_gravity_deflection}
+        model: beam
+        quantity: "|dr|"
+        claim: "Gu 2020 Section 6: type I is less affected (deforms less) than type II"
+        expect_deviation: [30, 40]
+        why: "KNOWN CONTRADICTION: type I's platform rotation under the weight exceeds type II's at all 45 points (ratio 1.17-34.7); the largest ratio is at x = 0, y = -1.4 m where type II barely rotates (2.1e-8 rad against 7.2e-7 rad), so the band is wide: it fails if the worst ratio leaves [30, 40], e.g. if type I stops rotating more than type II there"
 checks:
   - name: beam_k_y_equals_analytic
     model: beam

@@ -122,6 +122,16 @@ loads:
 mesh:
   beam_elements_per_segment: 8
 analytic: {model: generic}
+sweep:
+  - name: fig9_10_gravity_deflection
+    title: "Gu 2020 Figs 9-10: the six deflections of type II over x in (-0.17, 0.17) m, y in (-1.4, -1.2) m, under the platform's weight (the type I case's grid)"
+    grid:
+      x: [-0.17, 0.17, 9]
+      y: [-1.4, -1.2, 5]
+    # Only the platform's weight (m_M = 284 kg, Table A3) at P, as in the type I case.
+    loads:
+      gravity: [0, -9.8, 0]
+      platform_mass: 284
 checks:
   - name: beam_k_y_equals_analytic
     model: beam
