@@ -5,6 +5,8 @@
 //              [--convergence N] [--convergence-ratio R]
 //   stiffx check CASE... [--mesh LEVEL] [--junit FILE] [--out DIR]   exit 1 if a check fails
 //   stiffx export CASE --format vtu|inp|msh [--out DIR] [--mesh LEVEL]
+//   stiffx sweep CASE [--models ...] [--out DIR] [--shard i/N]   stiffness maps (sweep_command)
+//   stiffx sweep --merge PARTS... [--out DIR]
 //
 // Exit status: 0 success, 1 a check failed or a case could not be run, 2 bad command line.
 // The CLI is the only place that prints (docs/architecture.md, "Layers").
@@ -26,6 +28,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "crossval/apps/sweep_command.hpp"
 #include "crossval/case.hpp"
 #include "crossval/output/case_outputs.hpp"
 #include "crossval/output/check_text.hpp"
@@ -468,6 +471,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"vtu", "inp", "msh"}));
   exp->add_option("--out", export_out, "output directory (writes <out>/<case>_export/)");
   exp->add_option("--mesh", export_mesh, "solid mesh level")->check(CLI::IsMember(levels));
+  SweepCommand sweep_cmd;
+  auto* sweep = add_sweep_subcommand(app, sweep_cmd);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -506,6 +511,7 @@ int main(int argc, char** argv) {
   if (*check)
     return cmd_check(check_cases, *parse_mesh_level(check_mesh), junit, check_out, allow_no_checks,
                      max_memory);
+  if (*sweep) return run_sweep_command(sweep_cmd);
   if (*exp) return cmd_export(export_case, format, *parse_mesh_level(export_mesh), export_out);
 
   // `stiffx run ...` or `stiffx` alone (every case into out/).
@@ -529,5 +535,9 @@ int main(int argc, char** argv) {
   opt.convergence_ratio = convergence_ratio;
   opt.max_solid_memory_bytes = max_memory;
   opt.modes = modes;
-  return cmd_run(*run ? run_cases : default_cases(), opt, out_dir);
+  if (*run) return cmd_run(run_cases, opt, out_dir);
+  // The main job: every case, then every case's sweeps (modest grids, docs/case-format.md).
+  const std::vector<std::string> all = default_cases();
+  const int rc = cmd_run(all, opt, out_dir);
+  return std::max(rc, run_case_sweeps(all, out_dir));
 }
