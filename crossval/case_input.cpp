@@ -41,11 +41,16 @@ std::string kind_of(const YAML::Node& n) {
   }
 }
 
+// Walks the tree once. The field path is one buffer extended and truncated in place (no string
+// per node: a 2^20-node walk stays in milliseconds, also under ASan).
 struct Walker {
   const std::string& file;
+  std::string path;
   std::size_t visited = 0;
 
-  void walk(const YAML::Node& n, const std::string& path, int depth) {
+  std::string key_path() const { return path.empty() ? "<key>" : path + ".<key>"; }
+
+  void walk(const YAML::Node& n, int depth) {
     if (++visited > kMaxYamlNodes)
       throw InputError("expected at most " + std::to_string(kMaxYamlNodes) +
                            " YAML nodes (aliases expanded), found more",
@@ -54,10 +59,16 @@ struct Walker {
       throw InputError("expected mappings and lists nested at most " +
                            std::to_string(kMaxYamlDepth) + " deep, found deeper",
                        file, line_of(n), path);
+    const std::size_t mark = path.size();
     if (n.IsSequence()) {
       std::size_t i = 0;
-      for (auto it = n.begin(); it != n.end(); ++it, ++i)
-        walk(*it, path + "[" + std::to_string(i) + "]", depth + 1);
+      for (auto it = n.begin(); it != n.end(); ++it, ++i) {
+        path += '[';
+        path += std::to_string(i);
+        path += ']';
+        walk(*it, depth + 1);
+        path.resize(mark);
+      }
     } else if (n.IsMap()) {
       std::map<std::string, int> seen;  // key -> its first line
       for (auto it = n.begin(); it != n.end(); ++it) {
@@ -65,19 +76,21 @@ struct Walker {
         const YAML::Node v = it->second;
         if (!k.IsScalar())
           throw InputError("expected a string key, found " + kind_of(k), file, line_of(k),
-                           path.empty() ? "<key>" : path + ".<key>");
-        const std::string key = k.Scalar();
-        const std::string sub = path.empty() ? key : path + "." + key;
+                           key_path());
+        const std::string& key = k.Scalar();
         if (!valid_utf8(key))
           throw InputError("expected a key in valid UTF-8, found invalid bytes", file, line_of(k),
-                           path.empty() ? "<key>" : path + ".<key>");
+                           key_path());
+        if (!path.empty()) path += '.';
+        path += key;
         const auto [pos, fresh] = seen.emplace(key, line_of(k));
         if (!fresh)
           throw InputError("expected each key once in a mapping, found '" + key +
                                "' again (first at line " + std::to_string(pos->second) +
                                "; YAML forbids duplicate keys and yaml-cpp would keep the first)",
-                           file, line_of(k), sub);
-        walk(v, sub, depth + 1);
+                           file, line_of(k), path);
+        walk(v, depth + 1);
+        path.resize(mark);
       }
     }
   }
@@ -128,8 +141,8 @@ std::string read_case_text(const std::string& path) {
 }
 
 void check_yaml_tree(const YAML::Node& doc, const std::string& file) {
-  Walker w{file};
-  w.walk(doc, "", 0);
+  Walker w{file, {}, 0};
+  w.walk(doc, 0);
 }
 
 bool valid_utf8(const std::string& s) {

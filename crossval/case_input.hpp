@@ -23,10 +23,11 @@ constexpr std::size_t kMaxCaseFileBytes = 4u << 20;
 /// of the loader shallow.
 constexpr int kMaxYamlDepth = 64;
 
-/// Most YAML nodes visited when walking a document, aliases expanded. A 4 MiB file has fewer
-/// than 2^21 scalars; anchors and aliases can multiply that exponentially (a "billion laughs"),
-/// so the walk stops at 2^22 nodes and the file is refused.
-constexpr std::size_t kMaxYamlNodes = std::size_t{1} << 22;
+/// Most YAML nodes visited when walking a document, aliases expanded. The largest case in
+/// cases/ has about 2,000 nodes; 2^20 is 500 times that. Anchors and aliases can multiply a
+/// small file's nodes exponentially (a "billion laughs"): the walk stops at 2^20 nodes and the
+/// file is refused, in milliseconds.
+constexpr std::size_t kMaxYamlNodes = std::size_t{1} << 20;
 
 /// The text of the case file `path`.
 /// \throws InputError when the path is not a regular file (a directory, FIFO, device or socket:

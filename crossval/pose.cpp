@@ -306,9 +306,14 @@ Placement solve_pose(const Case& c, const PoseSpec& p) {
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jm);
     const auto& s = svd.singularValues();
     if (m < 6 || s[5] < 1e-8 * s[0]) {
+      // The rank (singular values above 1e-8 of the largest, the bound of the test above), not
+      // the number of conditions m: several conditions can constrain the same motion.
+      int rank = 0;
+      for (int i = 0; i < s.size(); ++i) rank += s[i] >= 1e-8 * s[0] && s[0] > 0 ? 1 : 0;
       std::ostringstream os;
-      os << "pose '" << p.name << "' is under-determined (" << m
-         << " independent conditions found, 6 needed): give more coordinates or leg lengths";
+      os << "pose '" << p.name << "' is under-determined (" << rank
+         << " independent conditions found among " << m
+         << ", 6 needed): give more coordinates or leg lengths";
       fail_at(p.src, os.str());
     }
   }

@@ -11,12 +11,22 @@ std::vector<double> vec(const Vec6& v) {
   return {v.data(), v.data() + 6};
 }
 
+// The backward error rounded up to one significant digit (1.04e-16 -> 2e-16). It is an
+// order-of-magnitude diagnostic checked against 1e-8; its last bits depend on how many threads
+// the BLAS used in CHOLMOD's solve (measured 1.0e-16 vs 1.5e-16, Stewart solid model), and
+// results.json must not (docs/outputs.md).
+double one_digit_up(double v) {
+  if (!(v > 0) || !std::isfinite(v)) return v;
+  const double p = std::pow(10.0, std::floor(std::log10(v)));
+  return std::ceil(v / p * (1 - 1e-12)) * p;
+}
+
 json self_checks_json(const SelfChecks& s) {
   auto value = [](double v) { return std::isnan(v) ? json(nullptr) : json(v); };
   return {{"twist_path_deviation", value(s.twist_path)},
           {"asymmetry", s.asymmetry},
           {"inverse_error", s.inverse},
-          {"backward_error", value(s.backward_error)},
+          {"backward_error", value(one_digit_up(s.backward_error))},
           {"bounds",
            {{"twist_path_deviation", SelfChecks::kBoundTwistPath},
             {"asymmetry", SelfChecks::kBoundAsymmetry},

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -80,6 +81,18 @@ namespace {
 // (SelfChecks::kBoundBackwardError), and such entries (zero by the mechanism's symmetry) were
 // measured to differ at 4e-16 of the diagonal between 1 and 2 BLAS threads; flushing them makes
 // results.json byte-identical across thread counts. sqrt(K_ii K_jj) carries K_ij's unit.
+// CHOLMOD options that run every factorization's BLAS on one thread. The RBE3 model's dense
+// coupling rows make supernodes large enough for OpenBLAS to split them over threads, and the
+// split changes the summation order: its K differed at 2e-13 of sqrt(K_ii K_jj) between 1 and 2
+// threads (all six cases). On one thread the row is the same on every machine; the cost is small
+// (this mesh is the run's coarsened by convergence_ratio; below 2e11 flops one thread is faster
+// anyway, fem::CholmodSolver::Options).
+fem::CholmodSolver::Options one_blas_thread() {
+  fem::CholmodSolver::Options o;
+  o.single_thread_below_flops = std::numeric_limits<double>::infinity();
+  return o;
+}
+
 void flush_round_off(Mat6& K) {
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
@@ -107,12 +120,14 @@ void compute_coupling_attribution(const Case& c, const RunOptions& opt, PoseRun&
       opt.report("attribution: solid model with RBE2 end faces, coarser mesh");
       const SolidModel sm2 = build_solid_model(c, pose.placement, s3);
       fem::PlatformStiffnessData d2;
+      d2.solver.set_options(one_blas_thread());
       row.K_on = solve_solid(sm2, d2).K;
     }
     opt.report("attribution: solid model with RBE3 end faces");
     s3.coupling = FaceCoupling::distributing;
     const SolidModel sm3 = build_solid_model(c, pose.placement, s3);
     fem::PlatformStiffnessData d3;
+    d3.solver.set_options(one_blas_thread());
     row.K = solve_solid(sm3, d3).K;
     flush_round_off(row.K);
     flush_round_off(row.K_on);

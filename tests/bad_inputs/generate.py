@@ -231,7 +231,7 @@ raw("comment_only", "# nothing here\n", 0, "-", "a case file is a YAML mapping")
 bomb = ["bomb0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
 for i in range(1, 9):
     bomb.append("bomb%d: &a%d [%s]" % (i, i, ", ".join(["*a%d" % (i - 1)] * 10)))
-raw("alias_bomb", "\n".join(bomb) + "\nname: bomb\n", 1, "bomb6[2][6][6][3][7][6][0]", "YAML nodes (aliases expanded)")
+raw("alias_bomb", "\n".join(bomb) + "\nname: bomb\n", 1, "bomb5[8][3][2][6][0][5]", "YAML nodes (aliases expanded)")
 deep = "name: deep\nx: " + "[" * 70 + "1" + "]" * 70 + "\n"
 raw("nesting_70_deep", deep, 2, "-", "nested at most 64 deep")
 
