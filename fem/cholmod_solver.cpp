@@ -322,6 +322,10 @@ MatX CholmodSolver::solve(const MatX& B) {
   b.x = const_cast<double*>(B.data());  // CHOLMOD reads B only
   b.xtype = CHOLMOD_REAL;
   b.dtype = CHOLMOD_DOUBLE;
+  // The solve of a factorization that ran on one BLAS thread runs on one too: with the default
+  // threads its triangular solves changed the RBE3 attribution's K at 2e-13 between 1 and 2
+  // threads, and a one-thread factorization is small enough that one thread costs nothing.
+  const BlasThreads blas(s.stats.flops < s.options.single_thread_below_flops ? 1 : 0);
   cholmod_dense* x = cholmod_l_solve(CHOLMOD_A, s.L, &b, &s.common);
   STIFFX_CHECK(x != nullptr, SolverError,
                "CHOLMOD solve failed (status " << s.common.status << ")");
