@@ -98,6 +98,8 @@ class Tokens {
   [[noreturn]] void fail(const std::string& msg) const {
     throw InputError(msg, path_, line_at(i_));
   }
+  /// Bytes of the file (every counted item takes at least two: a digit and a separator).
+  std::size_t size() const { return s_.size(); }
   int line_at(std::size_t pos) const {
     return 1 +
            static_cast<int>(std::count(s_.begin(), s_.begin() + std::min(pos, s_.size()), '\n'));
@@ -180,6 +182,10 @@ MshFile read_msh(const std::string& path) {
       t.integer();
       t.integer();
       if (n_nodes < 0 || n_blocks < 0) t.fail("negative node count");
+      // A count is bounded by the file's size before anything is reserved for it (found by
+      // fuzz_msh_reader: a huge count made reserve() throw std::length_error, not an InputError).
+      if (n_nodes > static_cast<long>(t.size() / 2))
+        t.fail("$Nodes announces " + std::to_string(n_nodes) + " nodes, more than the file holds");
       f.nodes.reserve(n_nodes);
       f.node_tags.reserve(n_nodes);
       for (long b = 0; b < n_blocks; ++b) {
@@ -220,6 +226,9 @@ MshFile read_msh(const std::string& path) {
         blk.n_nodes_per_element = nodes_of_type(blk.element_type);
         if (blk.n_nodes_per_element < 0)
           t.fail("unsupported gmsh element type " + std::to_string(blk.element_type));
+        if (n < 0 || n > static_cast<long>(t.size() / 2))
+          t.fail("element block announces " + std::to_string(n) +
+                 " elements, more than the file holds (or negative)");
         blk.element_tags.reserve(n);
         blk.node_tags.reserve(n * blk.n_nodes_per_element);
         for (long k = 0; k < n; ++k) {
