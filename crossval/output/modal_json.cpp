@@ -10,7 +10,6 @@ void add_modal_json(const PoseModal& pm, nlohmann::json& models) {
     json modal{{"available", mm.available},
                {"status", mm.status},
                {"total_mass", mm.total_mass},
-               {"seconds", mm.seconds},
                {"n_modes_asked", k == ModelKind::analytic ? 6 : pm.n_modes},
                {"mass_source", pm.mass_source},
                {"condensed", mm.condensed}};

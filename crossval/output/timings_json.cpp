@@ -12,6 +12,15 @@ json model_seconds(const PoseRun& pose) {
   return m;
 }
 
+// The modal analysis's wall time per model (first pose only), apart from its results.
+json modal_seconds(const PoseRun& pose) {
+  json m = json::object();
+  if (!pose.modal) return m;
+  for (ModelKind k : kModelKinds)
+    if (pose.modal->model(k).available) m[to_string(k)] = pose.modal->model(k).seconds;
+  return m;
+}
+
 }  // namespace
 
 json timings_json(const CaseRun& run) {
@@ -24,6 +33,7 @@ json timings_json(const CaseRun& run) {
     for (const auto& l : p.convergence.levels) levels.push_back(l.seconds);
     poses.push_back({{"pose", p.placement.pose_name},
                      {"models", model_seconds(p)},
+                     {"modal", modal_seconds(p)},
                      {"convergence_levels", levels}});
   }
   j["poses"] = poses;
