@@ -1035,10 +1035,10 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   c.file = file;
   const Field root(doc, "", &c.file);
   if (!doc.IsMap()) root.fail("a case file is a YAML mapping");
-  root.keys({"name",     "title", "description", "citation", "notes",    "units",       "materials",
-             "sections", "base",  "platform",    "limbs",    "poses",    "loads",       "mesh",
-             "analytic", "paper", "checks",      "compare",  "variants", "paper_matrix", "modal",
-             "sweep"});
+  root.keys({"name",      "title",        "description", "citation", "notes",  "units",
+             "materials", "sections",     "base",        "platform", "limbs",  "poses",
+             "loads",     "mesh",         "analytic",    "paper",    "checks", "compare",
+             "variants",  "paper_matrix", "modal",       "sweep"});
   c.name = file_name(root["name"], "the output folder");
   if (root.has("title")) c.title = root["title"].str();
   if (root.has("description")) c.description = root["description"].str();
@@ -1133,11 +1133,20 @@ struct SweepUnits {
 };
 
 // [lo, hi, n]: n ≥ 1 values from lo to hi inclusive (n = 1: lo), in file units.
+// Points of one sweep at most: a 500 × 500 map, about 15 min of beam FE on two cores at the
+// measured ~300 poses/s per core; the points are held in memory (~0.5 kB each) before any is
+// solved. A larger map is several sweeps (or a finer one over a smaller region).
+constexpr std::size_t kMaxSweepPoints = 250000;
+// Values of a design sweep at most: each value is the case re-parsed (~1 ms) and kept whole.
+constexpr std::size_t kMaxDesignValues = 1000;
+
 std::vector<double> parse_range(const Field& f) {
   if (f.size() != 3) f.fail("expected [first, last, count]");
   const double lo = f.at(0).num(), hi = f.at(1).num();
   const int n = f.at(2).integer();
-  if (n < 1 || n > 1000000) f.at(2).fail("expected a count between 1 and 1000000");
+  if (n < 1 || static_cast<std::size_t>(n) > kMaxSweepPoints)
+    f.at(2).fail("expected a count between 1 and " + std::to_string(kMaxSweepPoints) +
+                 " (the points of one sweep at most), found " + std::to_string(n));
   std::vector<double> v(static_cast<std::size_t>(n));
   // Each value from its index (not by accumulation), so a point is reproducible on its own.
   for (int i = 0; i < n; ++i) v[i] = n == 1 ? lo : lo + (hi - lo) * i / (n - 1);
@@ -1341,6 +1350,10 @@ SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& 
     // Row-major: the first axis varies slowest.
     const std::size_t n0 = s.axes[0].values.size();
     const std::size_t n1 = s.axes.size() > 1 ? s.axes[1].values.size() : 1;
+    if (n0 * n1 > kMaxSweepPoints)
+      g.fail("a grid of " + std::to_string(n0) + " x " + std::to_string(n1) +
+             " points: expected at most " + std::to_string(kMaxSweepPoints) +
+             " points in one sweep");
     for (std::size_t i = 0; i < n0; ++i)
       for (std::size_t j = 0; j < n1; ++j) {
         std::map<std::string, double> given = fixed;
@@ -1443,6 +1456,10 @@ SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& 
       ax.shown = parse_range(d["range"]);
     }
     if (ax.shown.empty()) d.fail("a design sweep needs at least one value");
+    if (ax.shown.size() > kMaxDesignValues)
+      d.fail("expected at most " + std::to_string(kMaxDesignValues) +
+             " values in a design sweep (each is the case re-parsed), found " +
+             std::to_string(ax.shown.size()));
     ax.values = ax.shown;
     std::string what;
     for (const auto& n : sections) what += (what.empty() ? "" : ", ") + ("section " + n);
@@ -1478,8 +1495,19 @@ void parse_sweeps(const Field& f, const YAML::Node& doc, const std::string& file
   su.u = parse_units(root["units"]);
   if (root["units"].has("length")) su.length = root["units"]["length"].str();
   if (root["units"].has("angle")) su.angle = root["units"]["angle"].str();
+  // Sweeps of one case at most, so that the points held before solving stay bounded too
+  // (kMaxSweepPoints each): the papers' maps need 1-4 per case.
+  constexpr std::size_t kMaxSweeps = 20;
+  if (f.size() > kMaxSweeps)
+    f.fail("expected at most " + std::to_string(kMaxSweeps) + " sweeps, found " +
+           std::to_string(f.size()));
+  std::size_t total = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
     c.sweeps.push_back(parse_sweep(f.at(i), doc, file, c, su));
+    total += c.sweeps.back().points.size();
+    if (total > kMaxSweepPoints)
+      f.at(i).fail("the case's sweeps hold " + std::to_string(total) +
+                   " points: expected at most " + std::to_string(kMaxSweepPoints) + " in all");
     for (std::size_t k = 0; k + 1 < c.sweeps.size(); ++k)
       if (c.sweeps[k].name == c.sweeps.back().name)
         f.at(i)["name"].fail("duplicate sweep name '" + c.sweeps.back().name + "'");

@@ -47,10 +47,10 @@ struct ModelModes {
 
 /// The modal analysis of one pose.
 struct PoseModal {
-  int n_modes = 0;                     ///< modes asked of each FE model
+  int n_modes = 0;                                   ///< modes asked of each FE model
   std::array<ModelModes, kModelKindCount> models{};  ///< by ModelKind (papers' models: never)
-  Mat6 platform_mass = Mat6::Zero();   ///< the platform's rigid mass about the ref. point, base
-  std::string mass_source;             ///< where the mass values come from (case `source`)
+  Mat6 platform_mass = Mat6::Zero();  ///< the platform's rigid mass about the ref. point, base
+  std::string mass_source;            ///< where the mass values come from (case `source`)
   /// MAC of the platform twists (mass-weighted by platform_mass): mac[m](i, j) between FE model
   /// m's mode i and analytic mode j.
   std::array<MatX, kModelKindCount> mac_with_analytic{};

@@ -101,10 +101,10 @@ struct ModelResult {
   /// The model does not apply to this case or pose (no paper method named, no printed matrix,
   /// a matrix printed for another pose): unavailable, but not a failure of the run.
   bool not_applicable = false;
-  Mat6 K = Mat6::Zero();                 ///< [N/m, N/rad, N·m/rad] blocks, maps (v; ω) to (f; m)
-  Mat6 C = Mat6::Zero();                 ///< C = K⁻¹
-  int n_dofs = 0;                        ///< FE full dofs (0 for analytic)
-  double seconds = 0;                    ///< wall time to build and solve
+  Mat6 K = Mat6::Zero();           ///< [N/m, N/rad, N·m/rad] blocks, maps (v; ω) to (f; m)
+  Mat6 C = Mat6::Zero();           ///< C = K⁻¹
+  int n_dofs = 0;                  ///< FE full dofs (0 for analytic)
+  double seconds = 0;              ///< wall time to build and solve
   std::string mesh;                ///< discretisation ("8 Timoshenko elements per segment, ...")
   std::vector<std::string> notes;  ///< e.g. suppressed idle modes
   SelfChecks self_checks;          ///< run-time checks of K and C

@@ -48,7 +48,7 @@ struct SweepCheckResult {
 struct SweepRun {
   const Case* c = nullptr;
   const SweepSpec* spec = nullptr;
-  std::array<bool, kModelKindCount> models{};    ///< requested, by ModelKind
+  std::array<bool, kModelKindCount> models{};  ///< requested, by ModelKind
   int shard = 0, n_shards = 1;     ///< this run holds the points with index % n_shards == shard
   std::vector<SweepPoint> points;  ///< in index order
   std::vector<SweepCheckResult> checks;  ///< empty for a shard (checks need the whole map)

@@ -69,8 +69,8 @@ std::vector<std::string> model_failures(const CaseRun& run, const std::string& w
     for (ModelKind m : kModelKinds) {
       const ModelResult& r = p.model(m);
       if (r.available || r.status == "not requested" || r.not_applicable) continue;
-      out.push_back(std::string(to_string(m)) + " model at pose '" + p.placement.pose_name + "'" + where + ": " +
-                    r.status);
+      out.push_back(std::string(to_string(m)) + " model at pose '" + p.placement.pose_name + "'" +
+                    where + ": " + r.status);
     }
   for (const auto& v : run.variants)
     for (const auto& f : model_failures(*v.run, " of variant '" + v.spec->name + "'"))
