@@ -1137,8 +1137,10 @@ struct SweepUnits {
 // measured ~300 poses/s per core; the points are held in memory (~0.5 kB each) before any is
 // solved. A larger map is several sweeps (or a finer one over a smaller region).
 constexpr std::size_t kMaxSweepPoints = 250000;
-// Values of a design sweep at most: each value is the case re-parsed (~1 ms) and kept whole.
-constexpr std::size_t kMaxDesignValues = 1000;
+// Re-parsed cases of a case's sweeps at most (a design sweep re-parses the case per value, a
+// sweep with its own loads once): each is a whole Case kept in memory and costs one parse
+// (~1 ms, ~20 ms under the sanitizers); the papers' design sweeps need tens of values.
+constexpr std::size_t kMaxDesignValues = 100;
 
 std::vector<double> parse_range(const Field& f) {
   if (f.size() != 3) f.fail("expected [first, last, count]");
@@ -1501,10 +1503,15 @@ void parse_sweeps(const Field& f, const YAML::Node& doc, const std::string& file
   if (f.size() > kMaxSweeps)
     f.fail("expected at most " + std::to_string(kMaxSweeps) + " sweeps, found " +
            std::to_string(f.size()));
-  std::size_t total = 0;
+  std::size_t total = 0, reparsed = 0;
   for (std::size_t i = 0; i < f.size(); ++i) {
     c.sweeps.push_back(parse_sweep(f.at(i), doc, file, c, su));
     total += c.sweeps.back().points.size();
+    reparsed += c.sweeps.back().design_cases.size();
+    if (reparsed > kMaxDesignValues)
+      f.at(i).fail("the case's sweeps re-parse the case " + std::to_string(reparsed) +
+                   " times: expected at most " + std::to_string(kMaxDesignValues) +
+                   " design values (and sweeps with their own loads) in all");
     if (total > kMaxSweepPoints)
       f.at(i).fail("the case's sweeps hold " + std::to_string(total) +
                    " points: expected at most " + std::to_string(kMaxSweepPoints) + " in all");
