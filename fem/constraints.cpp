@@ -294,4 +294,20 @@ SparseMatrix reduce_matrix(const Reduction& r, const SparseMatrix& K_full) {
   return Kr;
 }
 
+std::vector<int> node_groups(const DofMap& dofs, const Reduction& r) {
+  std::vector<int> group(r.n_reduced, 0);
+  int n_groups = 0;
+  for (std::size_t node = 0; node < dofs.first_dof.size(); ++node) {
+    bool any = false;
+    for (int k = 0; k < dofs.n_node_dofs[node]; ++k) {
+      const int q = r.reduced_of_full[dofs.first_dof[node] + k];
+      if (q < 0) continue;
+      group[q] = n_groups;
+      any = true;
+    }
+    n_groups += any ? 1 : 0;
+  }
+  return group;
+}
+
 }  // namespace stiffx::fem

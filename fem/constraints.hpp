@@ -125,4 +125,8 @@ Reduction build_reduction(const ConstraintSet& set);
 /// Reduced matrix Tᵀ K T (K: n_full × n_full symmetric).
 SparseMatrix reduce_matrix(const Reduction& r, const SparseMatrix& K_full);
 
+/// Per reduced dof: its node (the group METIS orders together, for the static and the modal
+/// factorization alike), numbered over the nodes that keep at least one reduced dof.
+std::vector<int> node_groups(const DofMap& dofs, const Reduction& r);
+
 }  // namespace stiffx::fem

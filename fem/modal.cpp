@@ -52,8 +52,10 @@ class FactorSolveOp {
   Eigen::Index rows() const { return n_; }
   Eigen::Index cols() const { return n_; }
   void set_shift(double sigma) {
-    STIFFX_ASSERT(sigma == sigma_);
-    (void)sigma;
+    // Checked in every build: a factor of K − σ'M used for another shift σ would give wrong modes.
+    STIFFX_CHECK(sigma == sigma_, SolverError,
+                 "shift-invert asked for shift " << sigma << ", the factor is of K - " << sigma_
+                                                 << " M");
   }
   void perform_op(const double* x_in, double* y_out) const {
     MatX b = Eigen::Map<const VecX>(x_in, n_);
@@ -83,22 +85,6 @@ class MassProductOp {
  private:
   const SparseMatrix& M_;
 };
-
-std::vector<int> node_groups(const DofMap& dofs, const Reduction& r) {
-  std::vector<int> group(r.n_reduced, 0);
-  int n_groups = 0;
-  for (std::size_t node = 0; node < dofs.first_dof.size(); ++node) {
-    bool any = false;
-    for (int k = 0; k < dofs.n_node_dofs[node]; ++k) {
-      const int q = r.reduced_of_full[dofs.first_dof[node] + k];
-      if (q < 0) continue;
-      group[q] = n_groups;
-      any = true;
-    }
-    n_groups += any ? 1 : 0;
-  }
-  return group;
-}
 
 double inf_norm(const SparseMatrix& A) {
   VecX row = VecX::Zero(A.rows());

@@ -15,24 +15,6 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/// Per reduced dof: its node (the group METIS orders together), numbered over the nodes that keep
-/// at least one reduced dof.
-std::vector<int> node_groups(const DofMap& dofs, const Reduction& r) {
-  std::vector<int> group(r.n_reduced, 0);
-  int n_groups = 0;
-  for (std::size_t node = 0; node < dofs.first_dof.size(); ++node) {
-    bool any = false;
-    for (int k = 0; k < dofs.n_node_dofs[node]; ++k) {
-      const int q = r.reduced_of_full[dofs.first_dof[node] + k];
-      if (q < 0) continue;
-      group[q] = n_groups;
-      any = true;
-    }
-    n_groups += any ? 1 : 0;
-  }
-  return group;
-}
-
 /// Diagnosis, constraints, assembly and factorization shared by both entry points. Returns the
 /// reduced stiffness (upper triangle, held in data.assembly).
 const UpperMatrix& prepare(const Model& model, const PlatformStiffnessOptions& options,

@@ -4,8 +4,10 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -238,6 +240,22 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out,
   }
   std::ostringstream detail;
   double stat = 0;
+  // The largest q[i] / other(i) over the points where both are finite and other(i) ≠ 0, into
+  // stat; its point, or nothing when no point has both.
+  const auto largest_ratio =
+      [&](const std::function<double(std::size_t)>& other) -> std::optional<std::size_t> {
+    std::optional<std::size_t> worst;
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+      const double q2 = other(i);
+      if (!std::isfinite(q[i]) || !std::isfinite(q2) || q2 == 0) continue;
+      const double ratio = q[i] / q2;
+      if (!worst || ratio > stat) {
+        stat = ratio;
+        worst = i;
+      }
+    }
+    return worst;
+  };
   switch (k.kind) {
     case K::symmetric: {
       std::size_t a = 0;
@@ -349,44 +367,24 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out,
                      std::to_string(r.points.size());
         return;
       }
-      std::size_t worst = 0;
-      bool any = false;
-      for (std::size_t i = 0; i < r.points.size(); ++i) {
-        const double q2 = first_of(k, o->points[i], k.model);
-        if (!std::isfinite(q[i]) || !std::isfinite(q2) || q2 == 0) continue;
-        const double ratio = q[i] / q2;
-        if (!any || ratio > stat) {
-          stat = ratio;
-          worst = i;
-        }
-        any = true;
-      }
-      if (!any) {
+      const auto worst =
+          largest_ratio([&](std::size_t i) { return first_of(k, o->points[i], k.model); });
+      if (!worst) {
         out.detail = "no point has the model in both sweeps";
         return;
       }
-      detail << "largest ratio to " << o->c->name << " at " << describe(s, s.points[worst].grid);
+      detail << "largest ratio to " << o->c->name << " at " << describe(s, s.points[*worst].grid);
       break;
     }
     case K::less_than: {
-      std::size_t worst = 0;
-      bool any = false;
-      for (std::size_t i = 0; i < r.points.size(); ++i) {
-        const double q2 = second_of(k, r.points[i], k.model);
-        if (!std::isfinite(q[i]) || !std::isfinite(q2) || q2 == 0) continue;
-        const double ratio = q[i] / q2;
-        if (!any || ratio > stat) {
-          stat = ratio;
-          worst = i;
-        }
-        any = true;
-      }
-      if (!any) {
+      const auto worst =
+          largest_ratio([&](std::size_t i) { return second_of(k, r.points[i], k.model); });
+      if (!worst) {
         out.detail = "no point has both quantities";
         return;
       }
       detail << "largest ratio " << k.quantity << " / " << k.quantity2 << " at "
-             << describe(s, s.points[worst].grid);
+             << describe(s, s.points[*worst].grid);
       break;
     }
   }
