@@ -53,9 +53,9 @@ class FactorSolveOp {
   Eigen::Index cols() const { return n_; }
   void set_shift(double sigma) {
     // Checked in every build: a factor of K − σ'M used for another shift σ would give wrong modes.
-    STIFFX_CHECK(sigma == sigma_, SolverError,
-                 "shift-invert asked for shift " << sigma << ", the factor is of K - " << sigma_
-                                                 << " M");
+    STIFFX_CHECK(
+        sigma == sigma_, SolverError,
+        "shift-invert asked for shift " << sigma << ", the factor is of K - " << sigma_ << " M");
   }
   void perform_op(const double* x_in, double* y_out) const {
     MatX b = Eigen::Map<const VecX>(x_in, n_);

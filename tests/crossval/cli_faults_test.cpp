@@ -193,13 +193,14 @@ TEST(CliFaults, SigintAtEveryStageLeavesNothingBehindAndKeepsThePreviousOutput) 
 }
 
 // A full disk while writing: the run exits 1 and the previous output stays. A 2 MiB tmpfs
-// (root only; skipped otherwise) holds the previous output and a filler leaving 64 kB free.
+// (root, as the README's commands run) holds the previous output and a filler leaving 64 kB free.
 TEST(CliFaults, DiskFullWhileWritingExitsOneAndKeepsThePreviousOutput) {
   const fs::path d = scratch("diskfull");
   const fs::path mnt = d / "mnt";
   fs::create_directories(mnt);
-  if (::geteuid() != 0 || ::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=2m") != 0)
-    GTEST_SKIP() << "needs root and tmpfs to make a full disk";
+  // The README's commands run as root, so the full disk is always made; a skip could never fail.
+  ASSERT_EQ(::geteuid(), 0u) << "needs root (the README's test command runs as root)";
+  ASSERT_EQ(::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=2m"), 0) << "cannot mount a tmpfs";
   std::string out;
   const std::string args =
       "run '" + kSmall + "' --out mnt/out --models analytic,beam --mesh quick --convergence 0";
