@@ -6,6 +6,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -39,11 +40,15 @@ void set_active_staging(const std::string& path) {
 }
 
 // Removes the flat staging directory with async-signal-safe calls only (open, getdents64,
-// unlinkat, rmdir): OutputDir writes files, never subdirectories, into it.
+// unlinkat, rmdir): OutputDir writes files, never subdirectories, into it. The handler may run
+// on another thread (OpenBLAS, TBB and OpenMP keep threads that do not block the signals) while
+// the main thread is still writing a file into the folder, so the removal is repeated until
+// rmdir succeeds: a file created after the listing makes rmdir fail with ENOTEMPTY once more.
 void remove_staging_from_handler() {
   if (!g_have_staging) return;
-  const int fd = ::open(g_staging, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    const int fd = ::open(g_staging, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return;  // gone (or never made)
     alignas(8) char buf[8192];
     for (;;) {
       const long n = ::syscall(SYS_getdents64, fd, buf, sizeof buf);
@@ -59,31 +64,65 @@ void remove_staging_from_handler() {
       }
     }
     ::close(fd);
+    if (::rmdir(g_staging) == 0 || errno != ENOTEMPTY) return;
   }
-  ::rmdir(g_staging);
+}
+
+// Process-wide state of the output swap, shared by every thread and the signal handler.
+// sigprocmask only masks the calling thread, and a process-directed SIGINT may be delivered to
+// any thread that does not block it, so the swap is guarded by this state instead:
+//   0: no output is being swapped; a signal cleans up and ends the process at once;
+//   1: the main thread is in a critical section (making the staging folder and registering it,
+//      swapping it into place, removing it); a signal is recorded and acted on when it ends;
+//   2: a handler is cleaning up and ends the process; nobody else may touch the folders.
+std::atomic<int> g_state{0};
+volatile sig_atomic_t g_pending = 0;
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free int");
+
+[[noreturn]] void clean_up_and_die(int sig) {
+  remove_staging_from_handler();
+  ::signal(sig, SIG_DFL);
+  // In a handler the signal is blocked on this thread until the handler returns, which it never
+  // does: unblock it (sigprocmask is async-signal-safe), so raise() takes the default action now.
+  sigset_t s;
+  sigemptyset(&s);
+  sigaddset(&s, sig);
+  ::sigprocmask(SIG_UNBLOCK, &s, nullptr);
+  ::raise(sig);
+  for (;;) ::pause();
 }
 
 void cleanup_handler(int sig) {
-  remove_staging_from_handler();
-  ::signal(sig, SIG_DFL);
-  ::raise(sig);
+  int expected = 0;
+  if (g_state.compare_exchange_strong(expected, 2)) clean_up_and_die(sig);
+  if (expected == 1) g_pending = sig;  // the critical section acts on it when it ends
+  // expected == 2: another thread is already cleaning up and will end the process.
 }
 
-// Blocks SIGINT, SIGTERM and SIGHUP for its lifetime (the swap of commit()).
-class BlockSignals {
+// A critical section of the output swap (state 1) for its lifetime: a signal that arrives in it,
+// on any thread, takes effect when it ends, so the previous output is never lost half-way.
+// Not nested, and used by one thread at a time (the writers run on the calling thread).
+class SwapGuard {
  public:
-  BlockSignals() {
-    sigset_t s;
-    sigemptyset(&s);
-    sigaddset(&s, SIGINT);
-    sigaddset(&s, SIGTERM);
-    sigaddset(&s, SIGHUP);
-    ::sigprocmask(SIG_BLOCK, &s, &old_);
+  SwapGuard() {
+    int expected = 0;
+    while (!g_state.compare_exchange_weak(expected, 1)) {
+      if (expected == 2)
+        for (;;) ::pause();  // a handler is ending the process
+      expected = 0;
+    }
   }
-  ~BlockSignals() { ::sigprocmask(SIG_SETMASK, &old_, nullptr); }
-
- private:
-  sigset_t old_;
+  ~SwapGuard() {
+    g_state.store(0);
+    const int sig = g_pending;
+    if (sig == 0) return;
+    g_pending = 0;
+    int expected = 0;
+    if (g_state.compare_exchange_strong(expected, 2)) clean_up_and_die(sig);
+    for (;;) ::pause();  // another thread's handler got there first and ends the process
+  }
+  SwapGuard(const SwapGuard&) = delete;
+  SwapGuard& operator=(const SwapGuard&) = delete;
 };
 
 bool process_alive(long pid) {
@@ -138,9 +177,9 @@ OutputDir::OutputDir(const std::string& parent, const std::string& name)
   std::error_code ec;
   fs::create_directories(parent, ec);
   if (ec) throw Error("cannot create output directory " + parent + ": " + ec.message());
-  // Created and registered for the signal handler with the signals blocked: a SIGINT between
+  // Created and registered for the signal handler in one critical section: a SIGINT between
   // the two would leave the folder behind (measured: 1 of 12 interrupted writes before).
-  BlockSignals block;
+  SwapGuard guard;
   fs::remove_all(staging_, ec);
   fs::create_directories(staging_, ec);
   if (ec) throw Error("cannot create " + staging_ + ": " + ec.message());
@@ -149,7 +188,7 @@ OutputDir::OutputDir(const std::string& parent, const std::string& name)
 
 OutputDir::~OutputDir() {
   if (committed_) return;
-  BlockSignals block;  // the handler must not walk a directory being removed
+  SwapGuard guard;  // the handler must not walk a directory being removed
   set_active_staging("");
   std::error_code ec;
   fs::remove_all(staging_, ec);
@@ -166,7 +205,7 @@ void OutputDir::write(const std::string& file, const std::string& text) const {
 std::string OutputDir::commit() {
   // No signal between moving the previous output aside and moving the new one in: an
   // interrupted swap would leave neither at <parent>/<name>.
-  BlockSignals block;
+  SwapGuard guard;
   const fs::path old = fs::path(parent_) / ("." + name_ + ".old." + std::to_string(::getpid()));
   std::error_code ec;
   fs::remove_all(old, ec);
@@ -189,6 +228,7 @@ std::string OutputDir::commit() {
 
 void write_file_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  SwapGuard guard;  // a signal between writing and renaming would leave the temporary behind
   try {
     write_text(tmp, text);
   } catch (...) {

@@ -43,8 +43,9 @@ class OutputDir {
 std::vector<std::string> sweep_stale_outputs(const std::string& parent);
 
 /// Installs SIGINT, SIGTERM and SIGHUP handlers that remove the staging directory of the
-/// OutputDir being written (if any), then terminate the process by the same signal. Commit()
-/// blocks these signals while it swaps directories, so the previous output is never lost.
+/// OutputDir being written (if any), then terminate the process by the same signal. A signal
+/// that arrives, on any thread, while a staging folder is made, swapped into place or removed
+/// takes effect when that step ends, so the previous output is never lost.
 void install_output_signal_cleanup();
 
 /// Writes `text` to `path` atomically (temp file in the same directory + rename).

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mount.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -190,6 +191,69 @@ TEST(CliFaults, SigintAtEveryStageLeavesNothingBehindAndKeepsThePreviousOutput) 
   EXPECT_GE(n_signalled_writing, 1);
   std::cout << "[sigint] " << n_signalled << " of 6 runs interrupted, " << n_signalled_writing
             << " of 3 while writing\n";
+}
+
+// A process-directed SIGINT may be delivered to any thread that does not block it; stiffx has
+// OpenBLAS, TBB and OpenMP threads besides the main one. Here the signal goes to a thread other
+// than the main one, as soon as the staging folder exists, while the main thread goes on writing
+// and swapping: the output swap must still be all or nothing, with nothing left behind.
+TEST(CliFaults, SigintOnAWorkerThreadWhileWritingLeavesNothingBehindAndKeepsThePreviousOutput) {
+  const fs::path d = scratch("sigint_thread");
+  const std::string case_file = kCases + "stewart_6sps.yaml";
+  std::string out;
+  ASSERT_EQ(stiffx("run '" + case_file +
+                       "' --out out --models analytic,beam --mesh quick "
+                       "--convergence 0",
+                   d, &out),
+            0)
+      << out;
+  const fs::path prev = d / "out" / "stewart_6sps" / "results.json";
+  const std::string before = read(prev);
+  ASSERT_FALSE(before.empty());
+  int n_on_worker = 0;
+  for (int run = 0; run < 5; ++run) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::chdir(d.c_str());
+      const int fd = ::open("/dev/null", O_WRONLY);
+      ::dup2(fd, 1);
+      ::dup2(fd, 2);
+      ::execl(STIFFX_BIN, STIFFX_BIN, "run", case_file.c_str(), "--out", "out", "--models",
+              "analytic,beam", "--mesh", "quick", "--convergence", "0", (char*)nullptr);
+      ::_exit(127);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const fs::path staging = d / "out" / (".stewart_6sps.tmp." + std::to_string(pid));
+    while (!fs::exists(staging) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    // The first thread of /proc/<pid>/task that is not the main thread (tid == pid).
+    pid_t worker = 0;
+    std::error_code ec;
+    for (fs::directory_iterator it("/proc/" + std::to_string(pid) + "/task", ec), end;
+         !ec && it != end; it.increment(ec)) {
+      const pid_t tid = static_cast<pid_t>(std::stol(it->path().filename().string()));
+      if (tid != pid) {
+        worker = tid;
+        break;
+      }
+    }
+    if (worker != 0 && ::syscall(SYS_tgkill, pid, worker, SIGINT) == 0)
+      ++n_on_worker;
+    else
+      ::kill(pid, SIGINT);  // the run already ended its threads: any delivery will do
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    const bool by_signal = WIFSIGNALED(status) && WTERMSIG(status) == SIGINT;
+    EXPECT_TRUE(by_signal || (WIFEXITED(status) && WEXITSTATUS(status) == 0))
+        << "run " << run << " status " << status;
+    EXPECT_TRUE(leftovers(d / "out").empty())
+        << "run " << run << ": " << ::testing::PrintToString(leftovers(d / "out"));
+    EXPECT_EQ(read(prev), before) << "run " << run;
+  }
+  // stiffx has several threads while it writes (measured: 5), so the signal reaches a worker.
+  EXPECT_GE(n_on_worker, 3);
+  std::cout << "[sigint-thread] " << n_on_worker << " of 5 signals sent to a worker thread\n";
 }
 
 // A full disk while writing: the run exits 1 and the previous output stays. A 2 MiB tmpfs
