@@ -874,7 +874,28 @@ void parse_platform(const Field& plat, const Units& u, Case& c) {
   }
 }
 
-// modal: default mode count, the platform's mass and inertia, point masses on the platform.
+// The limb joint a point mass sits on: `joint` is the joint's full name "<limb>.<joint>" (as in
+// every message), which must name exactly one joint.
+void resolve_mass_joint(const Field& f, const Case& c, PointMassSpec& s) {
+  std::string names;
+  for (std::size_t li = 0; li < c.limbs.size(); ++li)
+    for (std::size_t ji = 0; ji < c.limbs[li].joints.size(); ++ji) {
+      const std::string& n = c.limbs[li].joints[ji].name;
+      if (n != s.joint) {
+        if (names.size() < 200) names += (names.empty() ? "" : ", ") + n;
+        continue;
+      }
+      if (s.limb >= 0)
+        f.fail("two joints are named '" + s.joint +
+               "': give the joint a name of its own (joints: [{name: ...}])");
+      s.limb = static_cast<int>(li);
+      s.joint_index = static_cast<int>(ji);
+    }
+  if (s.limb < 0) f.fail("no limb joint named '" + s.joint + "' (joints: " + names + ")");
+}
+
+// modal: default mode count, the platform's mass and inertia, point masses on the platform or
+// on limb joints.
 ModalSpec parse_modal(const Field& f, const Units& u, const Case& c) {
   ModalSpec m;
   m.given = true;
@@ -901,13 +922,21 @@ ModalSpec parse_modal(const Field& f, const Units& u, const Case& c) {
     const Field pm = f["point_masses"];
     for (std::size_t i = 0; i < pm.size(); ++i) {
       const Field e = pm.at(i);
-      e.keys({"name", "at", "mass"});
+      e.keys({"name", "at", "joint", "mass"});
       PointMassSpec s;
       s.name = e["name"].str();
-      s.at = e["at"].str();
-      if (!c.platform_points.count(s.at))
-        e["at"].fail("no platform point named '" + s.at + "' (point masses ride on the platform)");
-      s.x = c.platform_points.at(s.at);
+      if (e.has("at") == e.has("joint"))
+        e.fail(
+            "a point mass needs exactly one of 'at' (a platform point) and 'joint' (a limb "
+            "joint, '<limb>.<joint>')");
+      if (e.has("at")) {
+        s.at = e["at"].str();
+        if (!c.platform_points.count(s.at)) e["at"].fail("no platform point named '" + s.at + "'");
+        s.x = c.platform_points.at(s.at);
+      } else {
+        s.joint = e["joint"].str();
+        resolve_mass_joint(e["joint"], c, s);
+      }
       s.mass = e["mass"].positive() * u.mass;
       s.src = e.src();
       m.point_masses.push_back(s);

@@ -248,13 +248,19 @@ struct PaperMatrixSpec {
   SourceRef src;
 };
 
-/// A point mass rigidly carried by the platform (`modal.point_masses`).
+/// A point mass (`modal.point_masses`): rigidly carried by the platform (`at`: a platform
+/// point), or sitting on a limb joint (`joint`: an actuator, a slider, a joint housing), where it
+/// moves with the joint's outboard body (the side toward the platform) at the joint's centre.
 struct PointMassSpec {
   std::string name;
-  std::string at;         ///< platform point name
-  Vec3 x = Vec3::Zero();  ///< the point, platform frame [m]
+  std::string at;         ///< platform point name (empty for a limb-joint mass)
+  Vec3 x = Vec3::Zero();  ///< the point, platform frame [m] (platform masses)
+  std::string joint;      ///< the joint's full name "<limb>.<joint>" (empty for a platform mass)
+  int limb = -1;          ///< index into Case::limbs (limb-joint masses)
+  int joint_index = -1;   ///< index into that limb's joints
   double mass = 0;        ///< [kg]
   SourceRef src;
+  bool on_limb() const { return limb >= 0; }
 };
 
 /// The modal analysis of a case (`modal:` block, docs/case-format.md): the mass the stiffness
@@ -265,7 +271,7 @@ struct ModalSpec {
   double platform_mass = 0;                 ///< [kg]
   Vec3 platform_com = Vec3::Zero();         ///< centre of mass, platform frame [m]
   Mat3 platform_inertia = Mat3::Zero();     ///< about the centre of mass, platform axes [kg·m²]
-  std::vector<PointMassSpec> point_masses;  ///< carried by the platform
+  std::vector<PointMassSpec> point_masses;  ///< on the platform or on limb joints
   std::string source;  ///< where the mass values come from (a paper, or a stated assumption)
   SourceRef src;
 };

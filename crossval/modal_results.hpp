@@ -51,6 +51,9 @@ struct PoseModal {
   std::array<ModelModes, kModelKindCount> models{};  ///< by ModelKind (papers' models: never)
   Mat6 platform_mass = Mat6::Zero();  ///< the platform's rigid mass about the ref. point, base
   std::string mass_source;            ///< where the mass values come from (case `source`)
+  /// Point masses on limb joints (FE models only), "name at joint: m kg" each.
+  std::vector<std::string> limb_point_masses;
+  double limb_point_mass = 0;  ///< their total [kg]
   /// MAC of the platform twists (mass-weighted by platform_mass): mac[m](i, j) between FE model
   /// m's mode i and analytic mode j.
   std::array<MatX, kModelKindCount> mac_with_analytic{};

@@ -12,6 +12,8 @@ void add_modal_json(const PoseModal& pm, nlohmann::json& models) {
                {"total_mass", mm.total_mass},
                {"n_modes_asked", k == ModelKind::analytic ? 6 : pm.n_modes},
                {"mass_source", pm.mass_source},
+               {"limb_point_masses", pm.limb_point_masses},
+               {"limb_point_mass_kg", pm.limb_point_mass},
                {"condensed", mm.condensed}};
     json modes = json::array();
     for (const ModeResult& m : mm.modes)

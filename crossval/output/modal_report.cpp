@@ -75,6 +75,14 @@ void modal_section(Document& d, const PoseRun& pose, int h) {
       "platform mass). Platform mass about the reference point: " +
       fmt(pm.platform_mass(0, 0), 5) +
       " kg; mass source: " + (pm.mass_source.empty() ? "not stated" : pm.mass_source) + ".");
+  if (!pm.limb_point_masses.empty()) {
+    std::string list;
+    for (const std::string& s : pm.limb_point_masses) list += (list.empty() ? "" : "; ") + s;
+    d.paragraph("Point masses on limb joints (" + fmt(pm.limb_point_mass, 5) +
+                " kg in all), in the FE models only, at each joint's outboard node (the side "
+                "toward the platform): " +
+                list + ". The analytic model's rigid platform does not carry them.");
+  }
   const ModelModes& an = pm.model(ModelKind::analytic);
   // Paired platform modes.
   Table t;

@@ -1,6 +1,8 @@
 #include "crossval/stages/modal.hpp"
 
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "analytic/rigid_platform_modes.hpp"
 #include "core/errors.hpp"
@@ -12,8 +14,24 @@
 namespace stiffx::crossval {
 namespace {
 
-/// The platform and its point masses as fem nodal masses at the reference node.
-void add_platform_masses(const Case& c, const Placement& pl, fem::Model& m, int ref) {
+/// The node a limb-joint point mass sits on: the outboard node (node_b, toward the platform) of
+/// the joint's connector. `joints` lists the placed joint of every connector of `m`.
+int joint_mass_node(const Case& c, const PointMassSpec& s, const fem::Model& m,
+                    const std::vector<const PlacedJoint*>& joints) {
+  STIFFX_CHECK(joints.size() == m.connectors.size(), Error,
+               "internal error: " << joints.size() << " placed joints for " << m.connectors.size()
+                                  << " connectors");
+  const JointSpec* target = &c.limbs[s.limb].joints[s.joint_index];
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    if (joints[i]->spec == target) return m.connectors[i].node_b;
+  throw Error("internal error: point mass '" + s.name + "': the joint " + s.joint +
+              " has no connector in the built model");
+}
+
+/// The platform and its point masses as fem nodal masses at the reference node; limb-joint point
+/// masses at their joints' outboard nodes.
+void add_point_masses(const Case& c, const Placement& pl, fem::Model& m, int ref,
+                      const std::vector<const PlacedJoint*>& joints) {
   const RigidTransform& T = pl.T_base_platform;
   const Vec3 x_ref = m.nodes[ref].x;
   fem::NodalMass p;
@@ -26,11 +44,21 @@ void add_platform_masses(const Case& c, const Placement& pl, fem::Model& m, int 
   for (const PointMassSpec& s : c.modal.point_masses) {
     fem::NodalMass q;
     q.name = s.name;
-    q.node = ref;
     q.m = s.mass;
-    q.c = T.apply(s.x) - x_ref;
+    if (s.on_limb()) {
+      q.node = joint_mass_node(c, s, m, joints);  // at the node itself: c = 0
+    } else {
+      q.node = ref;
+      q.c = T.apply(s.x) - x_ref;
+    }
     m.add_mass(q);
   }
+}
+
+std::string fmt_mass(double kg) {
+  std::ostringstream os;
+  os << std::setprecision(6) << kg << " kg";
+  return os.str();
 }
 
 double mac(const Vec6& a, const Vec6& b, const Mat6& W) {
@@ -39,12 +67,12 @@ double mac(const Vec6& a, const Vec6& b, const Mat6& W) {
 }
 
 ModelModes fe_modes(const Case& c, const Placement& pl, const fem::Model& built, int ref,
-                    const Mat6& Mp, int n_modes) {
+                    const std::vector<const PlacedJoint*>& joints, const Mat6& Mp, int n_modes) {
   ModelModes out;
   const double t0 = wall_seconds();
   try {
     fem::Model m = built;
-    add_platform_masses(c, pl, m, ref);
+    add_point_masses(c, pl, m, ref, joints);
     fem::ModalOptions o;
     o.n_modes = n_modes;
     o.mechanism.reference_node = ref;
@@ -89,8 +117,9 @@ Mat6 platform_mass_matrix(const Case& c, const Placement& pl) {
   Mat6 M = analytic::rigid_body_mass_about(c.modal.platform_mass, T.apply(c.modal.platform_com),
                                            T.R * c.modal.platform_inertia * T.R.transpose(),
                                            pl.reference_point);
-  for (const PointMassSpec& s : c.modal.point_masses)
-    M += analytic::rigid_body_mass_about(s.mass, T.apply(s.x), Mat3::Zero(), pl.reference_point);
+  for (const PointMassSpec& s : c.modal.point_masses)  // limb-joint masses: FE models only
+    if (!s.on_limb())
+      M += analytic::rigid_body_mass_about(s.mass, T.apply(s.x), Mat3::Zero(), pl.reference_point);
   return M;
 }
 
@@ -106,6 +135,11 @@ void compute_modal(const Case& c, const RunOptions& opt, PoseRun& pose) {
   pm->n_modes = n;
   pm->platform_mass = platform_mass_matrix(c, pose.placement);
   pm->mass_source = c.modal.source;
+  for (const PointMassSpec& s : c.modal.point_masses)
+    if (s.on_limb()) {
+      pm->limb_point_masses.push_back(s.name + " at " + s.joint + ": " + fmt_mass(s.mass));
+      pm->limb_point_mass += s.mass;
+    }
   const Mat6& Mp = pm->platform_mass;
 
   ModelModes& an = pm->model(ModelKind::analytic);
@@ -135,12 +169,14 @@ void compute_modal(const Case& c, const RunOptions& opt, PoseRun& pose) {
 
   if (pose.beam_model)
     pm->model(ModelKind::beam) =
-        fe_modes(c, pose.placement, pose.beam_model->model, pose.beam_model->reference_node, Mp, n);
+        fe_modes(c, pose.placement, pose.beam_model->model, pose.beam_model->reference_node,
+                 pose.beam_model->connector_joints, Mp, n);
   else
     pm->model(ModelKind::beam).status = "the beam model was not built";
   if (pose.solid_model)
-    pm->model(ModelKind::solid) = fe_modes(c, pose.placement, pose.solid_model->model,
-                                           pose.solid_model->reference_node, Mp, n);
+    pm->model(ModelKind::solid) =
+        fe_modes(c, pose.placement, pose.solid_model->model, pose.solid_model->reference_node,
+                 pose.solid_model->connector_joints, Mp, n);
   else
     pm->model(ModelKind::solid).status = "the solid model was not built";
   pm->model(ModelKind::paper_method).status = "a paper's method has no mass";

@@ -14,8 +14,8 @@ namespace stiffx::crossval {
 /// Number of modes the run asks for: options.modes if ≥ 0, else the case's modal.modes.
 int modal_mode_count(const Case& c, const RunOptions& opt);
 
-/// The platform's rigid mass (platform + point masses) about the reference point, base frame, at
-/// placement `pl`.
+/// The platform's rigid mass (platform + the point masses it carries; not those on limb joints)
+/// about the reference point, base frame, at placement `pl`.
 Mat6 platform_mass_matrix(const Case& c, const Placement& pl);
 
 /// Fills pose.modal for the models built at the pose (pose.analytic, pose.beam_model,

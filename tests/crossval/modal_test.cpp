@@ -167,3 +167,89 @@ TEST(Modal, CaseOutputsHoldTheModalReportSectionAndAModeShapePvdTimedByFrequency
   EXPECT_NE(ms.str().find("## Natural modes"), std::string::npos);
   EXPECT_NE(ms.str().find("MAC: beam mode"), std::string::npos);
 }
+
+namespace {
+/// The Stewart case with leg1's platform-side S named `top` and the modal block's point masses
+/// replaced by `masses` (YAML flow list).
+Case stewart_with_point_masses(const std::string& masses) {
+  std::ifstream in(kCases + "stewart_6sps.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string t = ss.str();
+  const std::string leg1_top = "      - {type: S, at: platform}";
+  const auto p = t.find(leg1_top);  // the first limb's (leg1's) platform joint
+  EXPECT_NE(p, std::string::npos);
+  t.replace(p, leg1_top.size(), "      - {type: S, name: top, at: platform}");
+  const std::string src = "  source: ";
+  const auto q = t.find(src, t.find("\nmodal:"));
+  EXPECT_NE(q, std::string::npos);
+  t.insert(q, "  point_masses: " + masses + "\n");
+  return load_case_from_string(t, kCases + "stewart_6sps.yaml");
+}
+
+PoseModal stewart_beam_modes(Case c, bool massless_legs) {
+  if (massless_legs)
+    for (auto& [name, m] : c.materials) m.density = 0;
+  RunOptions opt;
+  opt.models = {true, true, false, false};
+  opt.attribution = false;
+  opt.modes = 6;
+  return *run_case(c, opt).first().modal;
+}
+}  // namespace
+
+TEST(Modal, PointMassOnThePlatformSideJointEqualsTheSameMassCarriedByThePlatform) {
+  // leg1's platform-side S sits at A1 and its outboard node is tied rigidly to the platform, so
+  // 7 kg on that joint is 7 kg carried by the platform at A1: with massless legs both FE models
+  // are the same matrices (assembled through another node), and the platform-carried one is the
+  // rigid-platform eigenproblem exactly (MasslessLegBeam… above). 1e-8: two backward-stable
+  // factorizations of one eigenproblem (cond(K) ≤ 1e8 leaves ≥ 1e-8 of the 1e-16 round-off).
+  const PoseModal on_joint =
+      stewart_beam_modes(stewart_with_point_masses("[{name: m, joint: leg1.top, mass: 7}]"), true);
+  const PoseModal on_platform =
+      stewart_beam_modes(stewart_with_point_masses("[{name: m, at: A1, mass: 7}]"), true);
+  const ModelModes& bj = on_joint.model(ModelKind::beam);
+  const ModelModes& bp = on_platform.model(ModelKind::beam);
+  const ModelModes& ap = on_platform.model(ModelKind::analytic);
+  ASSERT_TRUE(bj.available) << bj.status;
+  ASSERT_TRUE(bp.available) << bp.status;
+  ASSERT_TRUE(ap.available) << ap.status;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(bj.modes[i].omega2, bp.modes[i].omega2, 1e-8 * bp.modes[i].omega2) << i;
+    EXPECT_NEAR(bj.modes[i].omega2, ap.modes[i].omega2, 1e-8 * ap.modes[i].omega2) << i;
+  }
+  // The analytic model carries platform masses only: on the joint, the 7 kg is not in it.
+  EXPECT_NEAR(on_joint.platform_mass(0, 0), 44.39, 1e-12 * 44.39);
+  EXPECT_NEAR(on_platform.platform_mass(0, 0), 44.39 + 7, 1e-12 * 51.39);
+  ASSERT_EQ(on_joint.limb_point_masses.size(), 1u);
+  EXPECT_EQ(on_joint.limb_point_masses[0], "m at leg1.top: 7 kg");
+}
+
+TEST(Modal, PointMassOnALimbJointAddsExactlyItsMassToTheFeRigidBodyMass) {
+  // 5 kg at leg1's actuator (the P between cylinder and rod), steel legs: the FE model's
+  // translational rigid-body mass (1ᵀ M 1 over x) grows by exactly 5 kg. 1e-12: a sum of ~1e2
+  // positive terms of ~1e1 kg each, round-off ~1e-15 relative.
+  const std::string p = "{type: P, at: 1, axis: leg, actuated: true, actuator_stiffness: 20000}";
+  std::ifstream in(kCases + "stewart_6sps.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string t = ss.str();
+  const auto at = t.find(p);
+  ASSERT_NE(at, std::string::npos);
+  t.replace(at, p.size(),
+            "{type: P, name: actuator, at: 1, axis: leg, actuated: true, "
+            "actuator_stiffness: 20000}");
+  const Case base = load_case_from_string(t, kCases + "stewart_6sps.yaml");
+  const std::string src = "  source: ";
+  t.insert(t.find(src, t.find("\nmodal:")),
+           "  point_masses: [{name: motor, joint: leg1.actuator, mass: 5}]\n");
+  const Case with = load_case_from_string(t, kCases + "stewart_6sps.yaml");
+  const ModelModes b0 = stewart_beam_modes(base, false).model(ModelKind::beam);
+  const PoseModal pm = stewart_beam_modes(with, false);
+  const ModelModes& b1 = pm.model(ModelKind::beam);
+  ASSERT_TRUE(b0.available && b1.available) << b0.status << b1.status;
+  EXPECT_NEAR(b1.total_mass - b0.total_mass, 5.0, 1e-12 * b1.total_mass);
+  EXPECT_NEAR(pm.limb_point_mass, 5.0, 0.0);
+  // A mass on the leg lowers the lowest frequency (Rayleigh: more kinetic energy, same strain).
+  EXPECT_LT(b1.modes[0].frequency_hz, b0.modes[0].frequency_hz);
+}
