@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -60,6 +61,243 @@ std::vector<CcxLoadCase> unit_wrench_load_cases(int node) {
   return cases;
 }
 
+namespace {
+
+/// A constraint of the deck: a dependent dof and its combination of independent dofs.
+using CcxEquation = std::pair<CcxDof, std::vector<std::pair<CcxDof, double>>>;
+
+/// The state shared by the sections of one deck (nodes, elements, springs, constraints, steps),
+/// each written by one member function in deck order.
+struct DeckWriter {
+  const Model& model;
+  const CcxDeckOptions& options;
+  const DofMap& dofs;
+  const ConstraintSet& set;
+  CcxDeckInfo& info;
+  std::ostream& os;
+  int next_node = 0;   ///< next free ccx node id (rotation and auxiliary nodes)
+  int element_id = 1;  ///< next ccx element id
+  std::vector<CcxEquation> spring_equations;  ///< ties of the auxiliary spring nodes
+  std::vector<CcxDof> spring_held;            ///< held dofs of the auxiliary spring nodes
+
+  /// Independent-dof terms of a combination (full dof → coefficient), dropping round-off terms.
+  std::vector<std::pair<CcxDof, double>> independent_terms(
+      const std::map<int, double>& comb) const {
+    double cmax = 0;
+    for (const auto& [d, v] : comb) cmax = std::max(cmax, std::abs(v));
+    std::vector<std::pair<CcxDof, double>> rhs;
+    for (const auto& [d, v] : comb)
+      if (std::abs(v) > 1e-15 * cmax) rhs.push_back({ccx_dof(dofs, info, d), v});
+    return rhs;
+  }
+
+  void nodes() {
+    const int n_nodes = static_cast<int>(model.nodes.size());
+    os << "*NODE, NSET=NALLMODEL\n";
+    for (int n = 0; n < n_nodes; ++n) {
+      const Vec3& x = model.nodes[n].x;
+      os << info.ccx_node[n] << ", " << x.x() << ", " << x.y() << ", " << x.z() << "\n";
+    }
+    for (int n = 0; n < n_nodes; ++n)
+      if (info.ccx_rot_node[n] > 0) {
+        const Vec3& x = model.nodes[n].x;
+        os << info.ccx_rot_node[n] << ", " << x.x() << ", " << x.y() << ", " << x.z() << "\n";
+      }
+  }
+
+  /// Elements grouped by (type, material), each group with its material and section.
+  void solids() {
+    for (std::size_t m = 0; m < model.materials.size(); ++m) {
+      for (SolidType type : {SolidType::Tet10, SolidType::Tet4}) {
+        bool header = false;
+        const std::string elset =
+            std::string(type == SolidType::Tet10 ? "ET10M" : "ET4M") + std::to_string(m);
+        for (const SolidElement& s : model.solids) {
+          if (s.type != type || s.material != static_cast<int>(m)) continue;
+          if (!header) {
+            os << "*ELEMENT, TYPE=" << (type == SolidType::Tet10 ? "C3D10" : "C3D4")
+               << ", ELSET=" << elset << "\n";
+            header = true;
+          }
+          // VTK order = C3D10 order: written as is. ccx accepts at most 16 entries per line.
+          os << element_id++;
+          for (int a = 0; a < n_solid_nodes(type); ++a) os << ", " << info.ccx_node[s.nodes[a]];
+          os << "\n";
+        }
+        if (header) {
+          const Material& mat = model.materials[m];
+          os << "*MATERIAL, NAME=MAT" << m << "\n*ELASTIC\n" << mat.E << ", " << mat.nu << "\n";
+          if (options.frequency_modes > 0) os << "*DENSITY\n" << mat.rho << "\n";
+          os << "*SOLID SECTION, ELSET=" << elset << ", MATERIAL=MAT" << m << "\n";
+        }
+      }
+    }
+  }
+
+  /// n·(u_b − u_a) (or of the rotations) of connector c in terms of independent dofs.
+  std::map<int, double> relative_motion(const Connector& c, const Vec3& n, bool rot) const {
+    std::map<int, double> comb;  // full dof → coefficient
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(n(k)) < 1e-15) continue;
+      for (int side = 0; side < 2; ++side) {
+        const int node = side == 0 ? c.node_a : c.node_b;
+        const double sgn = side == 0 ? -1.0 : 1.0;
+        STIFFX_CHECK(
+            dofs.n_node_dofs[node] == 6 || !rot, InputError,
+            "CalculiX export: rotational spring of joint '" << c.name << "' on a 3-DOF node");
+        for (const MpcTerm& t : set.resolve(dofs.first_dof[node] + (rot ? 3 : 0) + k))
+          comb[t.dof] += sgn * n(k) * t.coef;
+      }
+    }
+    return comb;
+  }
+
+  /// Connector springs. A component along a base axis is a SPRING2 between the corresponding
+  /// dofs of the two (rotation) nodes. Any other direction n (a rotated joint frame) gets an
+  /// auxiliary node X whose dof 1 is tied by *EQUATION to the relative motion,
+  /// u_X1 = n·(u_b − u_a) (translations) or n·(θ_b − θ_a) (rotations), with a SPRING1 of the
+  /// component's stiffness on it: energy ½ k (n·Δu)², the same as stiffx's connector spring.
+  /// X's dofs 2 and 3 are held. The equation is written in independent dofs only (no chains).
+  void springs() {
+    std::vector<std::pair<int, Vec3>> aux_nodes;  // (ccx id, position)
+    // Written after the auxiliary nodes, which are only known once every spring is seen.
+    std::ostringstream sp;
+    sp << std::scientific << std::setprecision(12);
+    int spring_id = 0;
+    for (const Connector& c : model.connectors) {
+      for (int i = 0; i < 6; ++i) {
+        if (c.components[i].kind != JointComponent::Kind::Spring) continue;
+        const Vec3 n = c.R_base_joint.col(i % 3);
+        int axis = -1;
+        for (int k = 0; k < 3; ++k)
+          if (std::abs(std::abs(n(k)) - 1.0) < 1e-12) axis = k;
+        const bool rot = i >= 3;
+        const std::string elset = "SPR" + std::to_string(spring_id++);
+        if (axis >= 0) {
+          const int na = rot ? info.ccx_rot_node[c.node_a] : info.ccx_node[c.node_a];
+          const int nb = rot ? info.ccx_rot_node[c.node_b] : info.ccx_node[c.node_b];
+          sp << "*ELEMENT, TYPE=SPRING2, ELSET=" << elset << "\n"
+             << element_id++ << ", " << na << ", " << nb << "\n";
+          sp << "*SPRING, ELSET=" << elset << "\n"
+             << axis + 1 << ", " << axis + 1 << "\n"
+             << c.components[i].stiffness << "\n";
+          continue;
+        }
+        const std::vector<std::pair<CcxDof, double>> rhs =
+            independent_terms(relative_motion(c, n, rot));
+        const int x = next_node++;
+        aux_nodes.push_back({x, model.nodes[c.node_a].x});
+        sp << "*ELEMENT, TYPE=SPRING1, ELSET=" << elset << "\n"
+           << element_id++ << ", " << x << "\n";
+        sp << "*SPRING, ELSET=" << elset << "\n1\n" << c.components[i].stiffness << "\n";
+        spring_held.push_back({x, 2});
+        spring_held.push_back({x, 3});
+        // With every dof of both ends held (rhs empty) the spring carries nothing: hold X too.
+        if (rhs.empty())
+          spring_held.push_back({x, 1});
+        else
+          spring_equations.push_back({{x, 1}, rhs});
+      }
+    }
+    if (!aux_nodes.empty()) {
+      os << "*NODE, NSET=NSPRINGAUX\n";
+      for (const auto& [id, p] : aux_nodes)
+        os << id << ", " << p.x() << ", " << p.y() << ", " << p.z() << "\n";
+    }
+    os << sp.str();
+    info.n_spring_aux_nodes = static_cast<int>(aux_nodes.size());
+  }
+
+  /// RBE2 as ccx rigid bodies (CcxRigidStyle::RigidBody).
+  void rigid_bodies() {
+    for (std::size_t k = 0; k < model.rigid_couplings.size(); ++k) {
+      const RigidCoupling& rc = model.rigid_couplings[k];
+      STIFFX_CHECK(info.ccx_rot_node[rc.reference_node] > 0, InputError,
+                   "rigid coupling '" << rc.name << "': reference node must have 6 dofs");
+      std::vector<int> ids;
+      for (int n : rc.nodes) {
+        STIFFX_CHECK(dofs.n_node_dofs[n] == 3, InputError,
+                     "CalculiX *RIGID BODY export: rigid coupling '"
+                         << rc.name << "' has a 6-DOF slave; use CcxRigidStyle::Equation");
+        ids.push_back(info.ccx_node[n]);
+      }
+      const std::string nset = "RB" + std::to_string(k);
+      os << "*NSET, NSET=" << nset << "\n";
+      write_id_list(os, ids);
+      os << "*RIGID BODY, NSET=" << nset << ", REF NODE=" << info.ccx_node[rc.reference_node]
+         << ", ROT NODE=" << info.ccx_rot_node[rc.reference_node] << "\n";
+    }
+  }
+
+  /// The remaining constraints: dofs held at zero → *BOUNDARY; the rest → *EQUATION in terms of
+  /// independent dofs only (with the springs' auxiliary ties and holds).
+  void constraints() {
+    std::vector<CcxEquation> equations;
+    std::vector<CcxDof> held;
+    for (const LinearConstraint& c : set.constraints()) {
+      const std::vector<MpcTerm> terms = set.resolve(c.slave_dof);
+      double cmax = 0;
+      for (const MpcTerm& t : terms) cmax = std::max(cmax, std::abs(t.coef));
+      std::vector<std::pair<CcxDof, double>> rhs;
+      for (const MpcTerm& t : terms)
+        if (std::abs(t.coef) > 1e-15 * cmax) rhs.push_back({ccx_dof(dofs, info, t.dof), t.coef});
+      if (rhs.empty())
+        held.push_back(ccx_dof(dofs, info, c.slave_dof));
+      else
+        equations.push_back({ccx_dof(dofs, info, c.slave_dof), rhs});
+    }
+    held.insert(held.end(), spring_held.begin(), spring_held.end());
+    equations.insert(equations.end(), spring_equations.begin(), spring_equations.end());
+    if (!held.empty()) {
+      os << "*BOUNDARY\n";
+      for (const CcxDof& d : held) os << d.node << ", " << d.dof << ", " << d.dof << "\n";
+    }
+    info.n_boundary_dofs = static_cast<int>(held.size());
+    for (const auto& [slave, rhs] : equations) {
+      os << "*EQUATION\n" << rhs.size() + 1 << "\n";
+      // Dependent term first; at most 4 terms (12 entries) per line.
+      os << slave.node << ", " << slave.dof << ", 1.";
+      int on_line = 1;
+      for (const auto& [d, coef] : rhs) {
+        os << (on_line == 4 ? "\n" : ", ");
+        if (on_line == 4) on_line = 0;
+        os << d.node << ", " << d.dof << ", " << -coef;
+        ++on_line;
+      }
+      os << "\n";
+    }
+    info.n_equations = static_cast<int>(equations.size());
+  }
+
+  /// One static step per load case, or the *FREQUENCY step.
+  void steps(const std::vector<CcxLoadCase>& load_cases) {
+    const int n_nodes = static_cast<int>(model.nodes.size());
+    for (const CcxLoadCase& lc : load_cases) {
+      os << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n";  // OP=NEW: earlier steps' loads do not carry over
+      for (const auto& [node, w] : lc.loads) {
+        STIFFX_CHECK(node >= 0 && node < n_nodes, InputError,
+                     "load case '" << lc.name << "': node " << node << " out of range");
+        for (int i = 0; i < 6; ++i) {
+          if (w(i) == 0.0) continue;
+          STIFFX_CHECK(i < 3 || info.ccx_rot_node[node] > 0, InputError,
+                       "load case '" << lc.name << "': moment on 3-DOF node " << node);
+          const int id = i < 3 ? info.ccx_node[node] : info.ccx_rot_node[node];
+          os << id << ", " << (i % 3) + 1 << ", " << w(i) << "\n";
+        }
+      }
+      os << "*NODE PRINT, NSET=NALLMODEL\nU\n*END STEP\n";
+    }
+    info.n_steps = static_cast<int>(load_cases.size());
+    if (options.frequency_modes > 0) {
+      // ccx's default shift-invert Lanczos (ARPACK) for the lowest modes; eigenvalues to .dat.
+      os << "*STEP\n*FREQUENCY\n" << options.frequency_modes << "\n*END STEP\n";
+      info.n_steps = 1;
+    }
+  }
+};
+
+}  // namespace
+
 CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& load_cases,
                            const std::string& path, const CcxDeckOptions& options) {
   STIFFX_CHECK(model.beams.empty(), InputError,
@@ -100,194 +338,13 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
   // notation (≤ 19 characters) keep the geometry to 1e-13 relative.
   os << std::scientific << std::setprecision(12);
   os << "*HEADING\n" << options.heading << "\n";
-  os << "*NODE, NSET=NALLMODEL\n";
-  for (int n = 0; n < n_nodes; ++n) {
-    const Vec3& x = model.nodes[n].x;
-    os << info.ccx_node[n] << ", " << x.x() << ", " << x.y() << ", " << x.z() << "\n";
-  }
-  for (int n = 0; n < n_nodes; ++n)
-    if (info.ccx_rot_node[n] > 0) {
-      const Vec3& x = model.nodes[n].x;
-      os << info.ccx_rot_node[n] << ", " << x.x() << ", " << x.y() << ", " << x.z() << "\n";
-    }
-  // Elements grouped by (type, material).
-  int element_id = 1;
-  for (std::size_t m = 0; m < model.materials.size(); ++m) {
-    for (SolidType type : {SolidType::Tet10, SolidType::Tet4}) {
-      bool header = false;
-      const std::string elset =
-          std::string(type == SolidType::Tet10 ? "ET10M" : "ET4M") + std::to_string(m);
-      for (const SolidElement& s : model.solids) {
-        if (s.type != type || s.material != static_cast<int>(m)) continue;
-        if (!header) {
-          os << "*ELEMENT, TYPE=" << (type == SolidType::Tet10 ? "C3D10" : "C3D4")
-             << ", ELSET=" << elset << "\n";
-          header = true;
-        }
-        // VTK order = C3D10 order: written as is. ccx accepts at most 16 entries per line.
-        os << element_id++;
-        for (int a = 0; a < n_solid_nodes(type); ++a) os << ", " << info.ccx_node[s.nodes[a]];
-        os << "\n";
-      }
-      if (header) {
-        const Material& mat = model.materials[m];
-        os << "*MATERIAL, NAME=MAT" << m << "\n*ELASTIC\n" << mat.E << ", " << mat.nu << "\n";
-        if (options.frequency_modes > 0) os << "*DENSITY\n" << mat.rho << "\n";
-        os << "*SOLID SECTION, ELSET=" << elset << ", MATERIAL=MAT" << m << "\n";
-      }
-    }
-  }
-  // Connector springs. A component along a base axis is a SPRING2 between the corresponding
-  // dofs of the two (rotation) nodes. Any other direction n (a rotated joint frame) gets an
-  // auxiliary node X whose dof 1 is tied by *EQUATION to the relative motion,
-  // u_X1 = n·(u_b − u_a) (translations) or n·(θ_b − θ_a) (rotations), with a SPRING1 of the
-  // component's stiffness on it: energy ½ k (n·Δu)², the same as stiffx's connector spring.
-  // X's dofs 2 and 3 are held. The equation is written in independent dofs only (no chains).
-  std::vector<std::pair<CcxDof, std::vector<std::pair<CcxDof, double>>>> spring_equations;
-  std::vector<CcxDof> spring_held;
-  std::vector<std::pair<int, Vec3>> aux_nodes;  // (ccx id, position)
-  // Written after the auxiliary nodes, which are only known once every spring is seen.
-  std::ostringstream sp;
-  sp << std::scientific << std::setprecision(12);
-  int spring_id = 0;
-  for (const Connector& c : model.connectors) {
-    for (int i = 0; i < 6; ++i) {
-      if (c.components[i].kind != JointComponent::Kind::Spring) continue;
-      const Mat3& R = c.R_base_joint;
-      const Vec3 n = R.col(i % 3);
-      int axis = -1;
-      for (int k = 0; k < 3; ++k)
-        if (std::abs(std::abs(n(k)) - 1.0) < 1e-12) axis = k;
-      const bool rot = i >= 3;
-      const std::string elset = "SPR" + std::to_string(spring_id++);
-      if (axis >= 0) {
-        const int na = rot ? info.ccx_rot_node[c.node_a] : info.ccx_node[c.node_a];
-        const int nb = rot ? info.ccx_rot_node[c.node_b] : info.ccx_node[c.node_b];
-        sp << "*ELEMENT, TYPE=SPRING2, ELSET=" << elset << "\n"
-           << element_id++ << ", " << na << ", " << nb << "\n";
-        sp << "*SPRING, ELSET=" << elset << "\n"
-           << axis + 1 << ", " << axis + 1 << "\n"
-           << c.components[i].stiffness << "\n";
-        continue;
-      }
-      // n·(u_b − u_a) in terms of independent dofs.
-      std::map<int, double> comb;  // full dof → coefficient
-      for (int k = 0; k < 3; ++k) {
-        if (std::abs(n(k)) < 1e-15) continue;
-        for (int side = 0; side < 2; ++side) {
-          const int node = side == 0 ? c.node_a : c.node_b;
-          const double sgn = side == 0 ? -1.0 : 1.0;
-          STIFFX_CHECK(
-              dofs.n_node_dofs[node] == 6 || !rot, InputError,
-              "CalculiX export: rotational spring of joint '" << c.name << "' on a 3-DOF node");
-          for (const MpcTerm& t : set.resolve(dofs.first_dof[node] + (rot ? 3 : 0) + k))
-            comb[t.dof] += sgn * n(k) * t.coef;
-        }
-      }
-      double cmax = 0;
-      for (const auto& [d, v] : comb) cmax = std::max(cmax, std::abs(v));
-      std::vector<std::pair<CcxDof, double>> rhs;
-      for (const auto& [d, v] : comb)
-        if (std::abs(v) > 1e-15 * cmax) rhs.push_back({ccx_dof(dofs, info, d), v});
-      const int x = next++;
-      aux_nodes.push_back({x, model.nodes[c.node_a].x});
-      sp << "*ELEMENT, TYPE=SPRING1, ELSET=" << elset << "\n" << element_id++ << ", " << x << "\n";
-      sp << "*SPRING, ELSET=" << elset << "\n1\n" << c.components[i].stiffness << "\n";
-      spring_held.push_back({x, 2});
-      spring_held.push_back({x, 3});
-      // With every dof of both ends held (rhs empty) the spring carries nothing: hold X too.
-      if (rhs.empty())
-        spring_held.push_back({x, 1});
-      else
-        spring_equations.push_back({{x, 1}, rhs});
-    }
-  }
-  if (!aux_nodes.empty()) {
-    os << "*NODE, NSET=NSPRINGAUX\n";
-    for (const auto& [id, p] : aux_nodes)
-      os << id << ", " << p.x() << ", " << p.y() << ", " << p.z() << "\n";
-  }
-  os << sp.str();
-  info.n_spring_aux_nodes = static_cast<int>(aux_nodes.size());
-  // RBE2 as ccx rigid bodies.
-  if (options.rigid_style == CcxRigidStyle::RigidBody) {
-    for (std::size_t k = 0; k < model.rigid_couplings.size(); ++k) {
-      const RigidCoupling& rc = model.rigid_couplings[k];
-      STIFFX_CHECK(info.ccx_rot_node[rc.reference_node] > 0, InputError,
-                   "rigid coupling '" << rc.name << "': reference node must have 6 dofs");
-      std::vector<int> ids;
-      for (int n : rc.nodes) {
-        STIFFX_CHECK(dofs.n_node_dofs[n] == 3, InputError,
-                     "CalculiX *RIGID BODY export: rigid coupling '"
-                         << rc.name << "' has a 6-DOF slave; use CcxRigidStyle::Equation");
-        ids.push_back(info.ccx_node[n]);
-      }
-      const std::string nset = "RB" + std::to_string(k);
-      os << "*NSET, NSET=" << nset << "\n";
-      write_id_list(os, ids);
-      os << "*RIGID BODY, NSET=" << nset << ", REF NODE=" << info.ccx_node[rc.reference_node]
-         << ", ROT NODE=" << info.ccx_rot_node[rc.reference_node] << "\n";
-    }
-  }
-  // Remaining constraints: dofs held at zero → *BOUNDARY; the rest → *EQUATION in terms of
-  // independent dofs only.
-  std::vector<std::pair<CcxDof, std::vector<std::pair<CcxDof, double>>>> equations;
-  std::vector<CcxDof> held;
-  for (const LinearConstraint& c : set.constraints()) {
-    const std::vector<MpcTerm> terms = set.resolve(c.slave_dof);
-    double cmax = 0;
-    for (const MpcTerm& t : terms) cmax = std::max(cmax, std::abs(t.coef));
-    std::vector<std::pair<CcxDof, double>> rhs;
-    for (const MpcTerm& t : terms)
-      if (std::abs(t.coef) > 1e-15 * cmax) rhs.push_back({ccx_dof(dofs, info, t.dof), t.coef});
-    if (rhs.empty())
-      held.push_back(ccx_dof(dofs, info, c.slave_dof));
-    else
-      equations.push_back({ccx_dof(dofs, info, c.slave_dof), rhs});
-  }
-  held.insert(held.end(), spring_held.begin(), spring_held.end());
-  equations.insert(equations.end(), spring_equations.begin(), spring_equations.end());
-  if (!held.empty()) {
-    os << "*BOUNDARY\n";
-    for (const CcxDof& d : held) os << d.node << ", " << d.dof << ", " << d.dof << "\n";
-  }
-  info.n_boundary_dofs = static_cast<int>(held.size());
-  for (const auto& [slave, rhs] : equations) {
-    os << "*EQUATION\n" << rhs.size() + 1 << "\n";
-    // Dependent term first; at most 4 terms (12 entries) per line.
-    os << slave.node << ", " << slave.dof << ", 1.";
-    int on_line = 1;
-    for (const auto& [d, coef] : rhs) {
-      os << (on_line == 4 ? "\n" : ", ");
-      if (on_line == 4) on_line = 0;
-      os << d.node << ", " << d.dof << ", " << -coef;
-      ++on_line;
-    }
-    os << "\n";
-  }
-  info.n_equations = static_cast<int>(equations.size());
-  // One static step per load case.
-  for (const CcxLoadCase& lc : load_cases) {
-    os << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n";  // OP=NEW: loads of earlier steps do not carry over
-    for (const auto& [node, w] : lc.loads) {
-      STIFFX_CHECK(node >= 0 && node < n_nodes, InputError,
-                   "load case '" << lc.name << "': node " << node << " out of range");
-      for (int i = 0; i < 6; ++i) {
-        if (w(i) == 0.0) continue;
-        STIFFX_CHECK(i < 3 || info.ccx_rot_node[node] > 0, InputError,
-                     "load case '" << lc.name << "': moment on 3-DOF node " << node);
-        const int id = i < 3 ? info.ccx_node[node] : info.ccx_rot_node[node];
-        os << id << ", " << (i % 3) + 1 << ", " << w(i) << "\n";
-      }
-    }
-    os << "*NODE PRINT, NSET=NALLMODEL\nU\n*END STEP\n";
-  }
-  info.n_steps = static_cast<int>(load_cases.size());
-  if (options.frequency_modes > 0) {
-    // ccx's default shift-invert Lanczos (ARPACK) for the lowest modes; eigenvalues go to .dat.
-    os << "*STEP\n*FREQUENCY\n" << options.frequency_modes << "\n*END STEP\n";
-    info.n_steps = 1;
-  }
+  DeckWriter w{model, options, dofs, set, info, os, next, 1, {}, {}};
+  w.nodes();
+  w.solids();
+  w.springs();
+  if (options.rigid_style == CcxRigidStyle::RigidBody) w.rigid_bodies();
+  w.constraints();
+  w.steps(load_cases);
   os.close();  // flushes the last buffer: a full disk shows here, not silently after return
   STIFFX_CHECK(!os.fail(), InputError, "error while writing CalculiX deck '" << path << "'");
   return info;
