@@ -92,30 +92,10 @@ double inf_norm(const SparseMatrix& A) {
     for (SparseMatrix::InnerIterator it(A, j); it; ++it) row(it.row()) += std::abs(it.value());
   return A.rows() > 0 ? row.maxCoeff() : 0.0;
 }
-}  // namespace
 
-void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
-  const auto t_start = Clock::now();
-  STIFFX_CHECK(o.n_modes >= 1, InputError, "modal: n_modes must be >= 1 (got " << o.n_modes << ")");
-  STIFFX_CHECK(o.shift <= 0 && std::isfinite(o.shift), InputError,
-               "modal: the shift must be <= 0 so that K - shift*M is positive definite (got "
-                   << o.shift << ")");
-  validate_model(model);
+/// The reduced mass matrix, refused when no dof (or fewer than the modes asked) carries mass.
+void reduce_mass(const Model& model, const ModalOptions& o, ModalData& data) {
   auto t0 = Clock::now();
-  data.mechanisms =
-      o.diagnose_mechanisms ? diagnose_mechanisms(model, o.mechanism) : MechanismReport{};
-  data.seconds.diagnose = since(t0);
-
-  t0 = Clock::now();
-  data.dofs = build_dof_map(model);
-  const ConstraintSet set = build_model_constraints(model, data.dofs, data.mechanisms.idle);
-  data.reduction = build_reduction(set);
-  data.n_reduced_dofs = data.reduction.n_reduced;
-  data.seconds.constraints = since(t0);
-  const int n = data.n_reduced_dofs;
-  STIFFX_CHECK(n > 0, InputError, "modal: every dof of the model is constrained");
-
-  t0 = Clock::now();
   data.M_full = assemble_mass(model, data.dofs, o.mass);
   data.seconds.assemble_M = since(t0);
   t0 = Clock::now();
@@ -124,21 +104,24 @@ void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
   // A modal run needs mass: count the reduced dofs that carry any (the rank of M is at most that;
   // M is positive semi-definite, so a zero diagonal means a zero row).
   int n_massive = 0;
-  for (int i = 0; i < n; ++i) n_massive += data.M_reduced.coeff(i, i) > 0 ? 1 : 0;
+  for (int i = 0; i < data.n_reduced_dofs; ++i) n_massive += data.M_reduced.coeff(i, i) > 0 ? 1 : 0;
   STIFFX_CHECK(n_massive > 0, InputError,
                "modal: the model has no mass (every density and nodal mass is zero); give the "
                "materials a density or the platform a mass");
   STIFFX_CHECK(o.n_modes <= n_massive, InputError,
                "modal: " << o.n_modes << " modes asked but only " << n_massive
                          << " reduced dofs carry mass");
+}
 
+/// Assembles the reduced K and factors K − σM once. \return K (full storage, for residuals).
+SparseMatrix factor_shifted_stiffness(const Model& model, const ModalOptions& o, ModalData& data) {
   data.solver.release();
   data.seconds.assemble_K = 0;
   build_reduced_pattern(model, data.dofs, data.reduction, data.assembly, o.n_threads);
   data.seconds.assemble_K =
       data.assembly.seconds +
       assemble_reduced_values(model, data.dofs, data.reduction, data.assembly, o.n_threads);
-  const SparseMatrix K = full_from_upper(data.assembly.K);
+  SparseMatrix K = full_from_upper(data.assembly.K);
   UpperMatrix A_upper;
   if (o.shift != 0.0) {
     const SparseMatrix A = K - o.shift * data.M_reduced;
@@ -146,8 +129,8 @@ void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
   } else {
     A_upper = data.assembly.K;
   }
-  t0 = Clock::now();
-  if (n >= o.node_ordering_min_dofs)
+  auto t0 = Clock::now();
+  if (data.n_reduced_dofs >= o.node_ordering_min_dofs)
     data.solver.analyze(A_upper, node_groups(data.dofs, data.reduction));
   else
     data.solver.analyze(A_upper);
@@ -156,68 +139,66 @@ void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
   data.solver.factorize(A_upper);  // SolverError if K − σM is not positive definite
   data.seconds.factorize = since(t0);
   data.solver_stats = data.solver.stats();
+  return K;
+}
 
-  t0 = Clock::now();
-  data.n_operations = 0;
+/// Few dofs carry mass (massless legs, a rigid platform): condense exactly onto them. With
+/// A = K − σM and X = A⁻¹ E (E: the massive dofs' unit columns), A φ = μ M φ (μ = λ − σ)
+/// becomes X_mm⁻¹ y = μ M_mm y on the massive dofs, and φ = μ X M_mm y.
+void condensed_modes(const ModalOptions& o, const std::vector<int>& massive, ModalData& data,
+                     VecX& lambda, MatX& Q) {
+  const int n = data.n_reduced_dofs, k = static_cast<int>(massive.size()), nev = o.n_modes;
+  MatX E = MatX::Zero(n, k);
+  for (int j = 0; j < k; ++j) E(massive[j], j) = 1.0;
+  const MatX X = data.solver.solve(E);
+  data.n_operations = 1;
+  MatX X_mm(k, k), M_mm(k, k);
+  for (int a = 0; a < k; ++a)
+    for (int b = 0; b < k; ++b) {
+      X_mm(a, b) = 0.5 * (X(massive[a], b) + X(massive[b], a));
+      M_mm(a, b) = data.M_reduced.coeff(massive[a], massive[b]);
+    }
+  Eigen::LLT<MatX> llt_x(X_mm);
+  STIFFX_CHECK(llt_x.info() == Eigen::Success, SolverError,
+               "modal: the condensed flexibility is not positive definite");
+  MatX A_c = llt_x.solve(MatX::Identity(k, k));
+  A_c = 0.5 * (A_c + A_c.transpose()).eval();
+  STIFFX_CHECK(Eigen::LLT<MatX>(M_mm).info() == Eigen::Success, InputError,
+               "modal: the mass on the dofs that carry any is singular (a rotation without "
+               "inertia?)");
+  const Eigen::GeneralizedSelfAdjointEigenSolver<MatX> eig(A_c, M_mm);
+  STIFFX_CHECK(eig.info() == Eigen::Success, SolverError, "modal: condensed eigenproblem failed");
+  lambda = eig.eigenvalues().head(nev).array() + o.shift;
+  Q.resize(n, nev);
+  for (int i = 0; i < nev; ++i)
+    Q.col(i) = eig.eigenvalues()(i) * (X * (M_mm * eig.eigenvectors().col(i)));
+}
+
+/// Shift-invert Lanczos (Spectra) on the factor of K − σM.
+void lanczos_modes(const ModalOptions& o, ModalData& data, VecX& lambda, MatX& Q) {
+  const int n = data.n_reduced_dofs, nev = o.n_modes;
+  const SingleThreadBlas one_thread;
+  FactorSolveOp op(data.solver, n, o.shift, data.n_operations);
+  MassProductOp bop(data.M_reduced);
+  const int ncv = o.ncv > 0 ? std::min(n, o.ncv) : std::min(n, std::max(2 * nev + 1, nev + 20));
+  Spectra::SymGEigsShiftSolver<FactorSolveOp, MassProductOp, Spectra::GEigsMode::ShiftInvert> eigs(
+      op, bop, nev, ncv, o.shift);
+  eigs.init();
+  const Eigen::Index n_conv = eigs.compute(Spectra::SortRule::LargestMagn, o.max_iterations,
+                                           o.tolerance, Spectra::SortRule::SmallestAlge);
+  STIFFX_CHECK(eigs.info() == Spectra::CompInfo::Successful && n_conv >= nev, SolverError,
+               "modal: Lanczos converged " << n_conv << " of " << nev << " modes in "
+                                           << eigs.num_iterations() << " restarts");
+  data.n_iterations = static_cast<int>(eigs.num_iterations());
+  lambda = eigs.eigenvalues();
+  Q = eigs.eigenvectors();
+}
+
+/// Mass-normalizes the modes and checks their residuals on the reduced system (the one solved)
+/// and that none is a zero-stiffness mode.
+void normalize_and_check(const SparseMatrix& K, const ModalOptions& o, const VecX& lambda, MatX& Q,
+                         ModalData& data) {
   const int nev = o.n_modes;
-  VecX lambda;
-  MatX Q;
-  std::vector<int> massive;
-  for (int i = 0; i < n; ++i)
-    if (data.M_reduced.coeff(i, i) > 0) massive.push_back(i);
-  const int k = static_cast<int>(massive.size());
-  const int ncv_default = std::min(n, std::max(2 * nev + 1, nev + 20));
-  const int dense_limit =
-      o.dense_max_massive_dofs >= 0 ? o.dense_max_massive_dofs : ncv_default - 1;
-  data.dense_condensation = k <= dense_limit && static_cast<double>(k) * n <= o.dense_max_entries;
-  if (data.dense_condensation) {
-    // Few dofs carry mass (massless legs, a rigid platform): condense exactly onto them. With
-    // A = K − σM and X = A⁻¹ E (E: the massive dofs' unit columns), A φ = μ M φ (μ = λ − σ)
-    // becomes X_mm⁻¹ y = μ M_mm y on the massive dofs, and φ = μ X M_mm y.
-    MatX E = MatX::Zero(n, k);
-    for (int j = 0; j < k; ++j) E(massive[j], j) = 1.0;
-    const MatX X = data.solver.solve(E);
-    data.n_operations = 1;
-    MatX X_mm(k, k), M_mm(k, k);
-    for (int a = 0; a < k; ++a)
-      for (int b = 0; b < k; ++b) {
-        X_mm(a, b) = 0.5 * (X(massive[a], b) + X(massive[b], a));
-        M_mm(a, b) = data.M_reduced.coeff(massive[a], massive[b]);
-      }
-    Eigen::LLT<MatX> llt_x(X_mm);
-    STIFFX_CHECK(llt_x.info() == Eigen::Success, SolverError,
-                 "modal: the condensed flexibility is not positive definite");
-    MatX A_c = llt_x.solve(MatX::Identity(k, k));
-    A_c = 0.5 * (A_c + A_c.transpose()).eval();
-    STIFFX_CHECK(Eigen::LLT<MatX>(M_mm).info() == Eigen::Success, InputError,
-                 "modal: the mass on the dofs that carry any is singular (a rotation without "
-                 "inertia?)");
-    const Eigen::GeneralizedSelfAdjointEigenSolver<MatX> eig(A_c, M_mm);
-    STIFFX_CHECK(eig.info() == Eigen::Success, SolverError, "modal: condensed eigenproblem failed");
-    lambda = eig.eigenvalues().head(nev).array() + o.shift;
-    Q.resize(n, nev);
-    for (int i = 0; i < nev; ++i)
-      Q.col(i) = eig.eigenvalues()(i) * (X * (M_mm * eig.eigenvectors().col(i)));
-  } else {
-    const SingleThreadBlas one_thread;
-    FactorSolveOp op(data.solver, n, o.shift, data.n_operations);
-    MassProductOp bop(data.M_reduced);
-    const int ncv = o.ncv > 0 ? std::min(n, o.ncv) : std::min(n, std::max(2 * nev + 1, nev + 20));
-    Spectra::SymGEigsShiftSolver<FactorSolveOp, MassProductOp, Spectra::GEigsMode::ShiftInvert>
-        eigs(op, bop, nev, ncv, o.shift);
-    eigs.init();
-    const Eigen::Index n_conv = eigs.compute(Spectra::SortRule::LargestMagn, o.max_iterations,
-                                             o.tolerance, Spectra::SortRule::SmallestAlge);
-    STIFFX_CHECK(eigs.info() == Spectra::CompInfo::Successful && n_conv >= nev, SolverError,
-                 "modal: Lanczos converged " << n_conv << " of " << nev << " modes in "
-                                             << eigs.num_iterations() << " restarts");
-    data.n_iterations = static_cast<int>(eigs.num_iterations());
-    lambda = eigs.eigenvalues();
-    Q = eigs.eigenvectors();
-  }
-  data.seconds.eigen = since(t0);
-
-  // Mass-normalize, residuals (reduced system, the one that was solved).
   const double K_norm = inf_norm(K), M_norm = inf_norm(data.M_reduced);
   data.omega2.assign(nev, 0.0);
   data.frequency_hz.assign(nev, 0.0);
@@ -244,6 +225,53 @@ void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
     data.omega2[i] = l;
     data.frequency_hz[i] = l > 0 ? std::sqrt(l) / (2 * M_PI) : 0.0;
   }
+}
+
+}  // namespace
+
+void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
+  const auto t_start = Clock::now();
+  STIFFX_CHECK(o.n_modes >= 1, InputError, "modal: n_modes must be >= 1 (got " << o.n_modes << ")");
+  STIFFX_CHECK(o.shift <= 0 && std::isfinite(o.shift), InputError,
+               "modal: the shift must be <= 0 so that K - shift*M is positive definite (got "
+                   << o.shift << ")");
+  validate_model(model);
+  auto t0 = Clock::now();
+  data.mechanisms =
+      o.diagnose_mechanisms ? diagnose_mechanisms(model, o.mechanism) : MechanismReport{};
+  data.seconds.diagnose = since(t0);
+
+  t0 = Clock::now();
+  data.dofs = build_dof_map(model);
+  const ConstraintSet set = build_model_constraints(model, data.dofs, data.mechanisms.idle);
+  data.reduction = build_reduction(set);
+  data.n_reduced_dofs = data.reduction.n_reduced;
+  data.seconds.constraints = since(t0);
+  const int n = data.n_reduced_dofs;
+  STIFFX_CHECK(n > 0, InputError, "modal: every dof of the model is constrained");
+
+  reduce_mass(model, o, data);
+  const SparseMatrix K = factor_shifted_stiffness(model, o, data);
+
+  t0 = Clock::now();
+  data.n_operations = 0;
+  VecX lambda;
+  MatX Q;
+  std::vector<int> massive;
+  for (int i = 0; i < n; ++i)
+    if (data.M_reduced.coeff(i, i) > 0) massive.push_back(i);
+  const int k = static_cast<int>(massive.size());
+  const int ncv_default = std::min(n, std::max(2 * o.n_modes + 1, o.n_modes + 20));
+  const int dense_limit =
+      o.dense_max_massive_dofs >= 0 ? o.dense_max_massive_dofs : ncv_default - 1;
+  data.dense_condensation = k <= dense_limit && static_cast<double>(k) * n <= o.dense_max_entries;
+  if (data.dense_condensation)
+    condensed_modes(o, massive, data, lambda, Q);
+  else
+    lanczos_modes(o, data, lambda, Q);
+  data.seconds.eigen = since(t0);
+
+  normalize_and_check(K, o, lambda, Q, data);
   data.shapes = data.reduction.T * Q;
   data.seconds.total = since(t_start);
 }
