@@ -1520,34 +1520,48 @@ SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& 
 
 namespace {
 
-void parse_sweeps(const Field& f, const YAML::Node& doc, const std::string& file, Case& c) {
+SweepUnits sweep_units(const YAML::Node& doc, const Case& c) {
   SweepUnits su;
   const Field root(doc, "", &c.file);
   su.u = parse_units(root["units"]);
   if (root["units"].has("length")) su.length = root["units"]["length"].str();
   if (root["units"].has("angle")) su.angle = root["units"]["angle"].str();
-  // Sweeps of one case at most, so that the points held before solving stay bounded too
-  // (kMaxSweepPoints each): the papers' maps need 1-4 per case.
-  constexpr std::size_t kMaxSweeps = 20;
+  return su;
+}
+
+// Sweeps of one case at most, so that the points held before solving stay bounded too
+// (kMaxSweepPoints each): the papers' maps need 1-4 per case.
+constexpr std::size_t kMaxSweeps = 20;
+
+// Parses sweep entry `e` into c.sweeps, with the bounds over all of the case's sweeps so far.
+void add_sweep(const Field& e, const YAML::Node& doc, const std::string& file, const SweepUnits& su,
+               Case& c) {
+  if (c.sweeps.size() >= kMaxSweeps)
+    e.fail("expected at most " + std::to_string(kMaxSweeps) + " sweeps in a case");
+  c.sweeps.push_back(parse_sweep(e, doc, file, c, su));
+  std::size_t total = 0, reparsed = 0;
+  for (const SweepSpec& s : c.sweeps) {
+    total += s.points.size();
+    reparsed += s.design_cases.size();
+  }
+  if (reparsed > kMaxDesignValues)
+    e.fail("the case's sweeps re-parse the case " + std::to_string(reparsed) +
+           " times: expected at most " + std::to_string(kMaxDesignValues) +
+           " design values (and sweeps with their own loads) in all");
+  if (total > kMaxSweepPoints)
+    e.fail("the case's sweeps hold " + std::to_string(total) + " points: expected at most " +
+           std::to_string(kMaxSweepPoints) + " in all");
+  for (std::size_t k = 0; k + 1 < c.sweeps.size(); ++k)
+    if (c.sweeps[k].name == c.sweeps.back().name)
+      e["name"].fail("duplicate sweep name '" + c.sweeps.back().name + "'");
+}
+
+void parse_sweeps(const Field& f, const YAML::Node& doc, const std::string& file, Case& c) {
+  const SweepUnits su = sweep_units(doc, c);
   if (f.size() > kMaxSweeps)
     f.fail("expected at most " + std::to_string(kMaxSweeps) + " sweeps, found " +
            std::to_string(f.size()));
-  std::size_t total = 0, reparsed = 0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    c.sweeps.push_back(parse_sweep(f.at(i), doc, file, c, su));
-    total += c.sweeps.back().points.size();
-    reparsed += c.sweeps.back().design_cases.size();
-    if (reparsed > kMaxDesignValues)
-      f.at(i).fail("the case's sweeps re-parse the case " + std::to_string(reparsed) +
-                   " times: expected at most " + std::to_string(kMaxDesignValues) +
-                   " design values (and sweeps with their own loads) in all");
-    if (total > kMaxSweepPoints)
-      f.at(i).fail("the case's sweeps hold " + std::to_string(total) +
-                   " points: expected at most " + std::to_string(kMaxSweepPoints) + " in all");
-    for (std::size_t k = 0; k + 1 < c.sweeps.size(); ++k)
-      if (c.sweeps[k].name == c.sweeps.back().name)
-        f.at(i)["name"].fail("duplicate sweep name '" + c.sweeps.back().name + "'");
-  }
+  for (std::size_t i = 0; i < f.size(); ++i) add_sweep(f.at(i), doc, file, su, c);
 }
 
 }  // namespace
@@ -1586,6 +1600,41 @@ std::string to_string(SweepCheckSpec::Kind k) {
 
 Case load_case(const std::string& path) {
   return load_case_from_string(read_case_text(path), path);
+}
+
+Case load_case(const std::string& path, const std::vector<std::string>& defined_sweeps) {
+  const std::string text = read_case_text(path);
+  Case c = load_case_from_string(text, path);
+  if (defined_sweeps.empty()) return c;
+  const YAML::Node doc = YAML::Load(text);  // parsed without error just above
+  const SweepUnits su = sweep_units(doc, c);
+  for (std::size_t k = 0; k < defined_sweeps.size(); ++k) {
+    const std::string where = "--define " + std::to_string(k + 1);
+    YAML::Node node;
+    try {
+      node = YAML::Load(defined_sweeps[k]);
+    } catch (const YAML::Exception& e) {
+      throw InputError("YAML syntax error: " + e.msg, where, e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                       "");
+    }
+    check_yaml_tree(node, where);
+    if (!node.IsMap())
+      throw InputError(
+          "expected one sweep entry as a YAML mapping, e.g. \"{name: d, design: "
+          "{sections: [rod], field: d, range: [20, 40, 5]}}\"",
+          where, 0, "");
+    try {
+      add_sweep(Field(node, "", &where), doc, path, su, c);
+    } catch (const YAML::Exception& e) {
+      throw InputError(
+          "expected a value of the schema's type, found one yaml-cpp cannot "
+          "convert (" +
+              e.msg + ")",
+          where, e.mark.line >= 0 ? e.mark.line + 1 : 0, "");
+    }
+    c.defined_sweeps.push_back(defined_sweeps[k]);
+  }
+  return c;
 }
 
 }  // namespace stiffx::crossval

@@ -307,12 +307,20 @@ struct Case {
   std::vector<VariantSpec> variants;  ///< what-if variants (each without variants of its own)
   ModalSpec modal;                    ///< mass and mode count for the modal analysis
   std::vector<SweepSpec> sweeps;      ///< workspace, trajectory and design sweeps (`sweep:`)
-  std::vector<std::string> notes;     ///< interpretations stated by the case author
+  /// Sweeps declared on the command line (`stiffx sweep --define`), as given (YAML text); they
+  /// follow the file's sweeps in `sweeps`, the last defined_sweeps.size() of them.
+  std::vector<std::string> defined_sweeps;
+  std::vector<std::string> notes;  ///< interpretations stated by the case author
 };
 
 /// Loads and validates a case file; converts to SI.
 /// \throws InputError with file, line and field path for every malformed, unknown or missing key.
 Case load_case(const std::string& path);
+
+/// Loads a case file and adds sweeps declared outside it (`stiffx sweep --define`): each text is
+/// one `sweep:` entry as YAML (a flow mapping on a command line), validated as in a case file, its
+/// errors placed at "--define <k>" (k = 1, 2, …). Bounds and unique names hold over all sweeps.
+Case load_case(const std::string& path, const std::vector<std::string>& defined_sweeps);
 
 /// Parses a case from YAML text (`file` is used in error messages only).
 Case load_case_from_string(const std::string& yaml_text, const std::string& file);

@@ -136,7 +136,11 @@ int merge(const SweepCommand& cmd) {
   for (const std::string& arg : cmd.merge) {
     const std::string file = fs::is_directory(arg) ? (fs::path(arg) / "sweep.json").string() : arg;
     const std::string text = read_text(file);
-    if (!c) c = std::make_unique<Case>(load_case(sweep_json_case_file(text, file)));
+    if (!c) {
+      std::vector<std::string> defined;
+      const std::string case_file = sweep_json_case_file(text, file, &defined);
+      c = std::make_unique<Case>(load_case(case_file, defined));
+    }
     parts.push_back(read_sweep_json(text, *c, file));
   }
   SweepRun r = merge_sweeps(std::move(parts));
@@ -160,6 +164,10 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommand& cmd) {
   s->add_option("case", cmd.case_file, "case file (.yaml) with a sweep: block")
       ->check(CLI::ExistingFile);
   s->add_option("--sweep", cmd.sweeps, "run only this sweep of the case (repeatable)");
+  s->add_option("--define", cmd.defines,
+                "declare a sweep on the command line, one sweep: entry as YAML, e.g. "
+                "\"{name: d, design: {sections: [rod30], field: d, range: [20, 40, 5]}}\" "
+                "(repeatable; then only the declared sweeps run)");
   s->add_option("--models", cmd.models,
                 "comma-separated subset of analytic,paper_method,beam,solid");
   s->add_option("--out", cmd.out, "output directory (writes <out>/<case>_sweep_<name>/)");
@@ -205,17 +213,21 @@ int run_sweep_command(const SweepCommand& cmd) {
     }
     opt.n_threads = cmd.threads;
     opt.mesh_level = *parse_mesh_level(cmd.mesh);
-    Case c = load_case(cmd.case_file);
+    Case c = load_case(cmd.case_file, cmd.defines);
     if (c.sweeps.empty()) {
-      std::cerr << "error: " << cmd.case_file << " has no sweep: block\n";
+      std::cerr << "error: " << cmd.case_file
+                << " has no sweep: block (or declare one with --define)\n";
       return 1;
     }
     bool ok = true;
     int n_run = 0;
-    for (const SweepSpec& s : c.sweeps) {
+    const std::size_t first_defined = c.sweeps.size() - c.defined_sweeps.size();
+    for (std::size_t i = 0; i < c.sweeps.size(); ++i) {
+      const SweepSpec& s = c.sweeps[i];
       if (!cmd.sweeps.empty() &&
           std::find(cmd.sweeps.begin(), cmd.sweeps.end(), s.name) == cmd.sweeps.end())
         continue;
+      if (cmd.sweeps.empty() && !cmd.defines.empty() && i < first_defined) continue;
       ++n_run;
       opt.progress = progress_line(c.name + " sweep " + s.name);
       SweepRun r = run_sweep(c, s, opt);

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// `stiffx sweep` (docs/case-format.md, "Sweeps"; README, "Sweeps"):
-///   stiffx sweep CASE [--sweep NAME]... [--models analytic,paper_method,beam[,solid]]
+///   stiffx sweep CASE [--sweep NAME]... [--define YAML]... [--models
+///   analytic,paper_method,beam[,solid]]
 ///                [--out DIR] [--shard i/N] [--threads N] [--mesh LEVEL]
 ///   stiffx sweep --merge PART_DIR_OR_JSON... [--out DIR]
 #include <CLI/CLI.hpp>
@@ -16,6 +17,9 @@ struct SweepCommand {
   std::string case_file;
   std::vector<std::string> sweeps;  ///< names to run (empty: every sweep of the case)
   std::vector<std::string> merge;   ///< part directories or sweep.json files
+  /// Sweeps declared on the command line, one `sweep:` entry each (YAML); when given, only they
+  /// run (with --sweep: the named ones among all).
+  std::vector<std::string> defines;
   std::string models = "analytic,paper_method,beam";
   std::string out = "out";
   std::string shard;  ///< "i/N"

@@ -124,6 +124,8 @@ std::string sweep_json(const SweepRun& r) {
   j["title"] = s.title;
   j["kind"] = to_string(s.kind);
   if (!s.design_parameter.empty()) j["design_parameter"] = s.design_parameter;
+  // A sweep declared on the command line: its definitions, so that --merge can re-declare it.
+  if (!r.c->defined_sweeps.empty()) j["defined_sweeps"] = r.c->defined_sweeps;
   j["shard"] = r.shard;
   j["n_shards"] = r.n_shards;
   j["n_points_total"] = s.points.size();
@@ -198,9 +200,12 @@ std::string sweep_json(const SweepRun& r) {
   return j.dump(1) + "\n";
 }
 
-std::string sweep_json_case_file(const std::string& text, const std::string& file) {
+std::string sweep_json_case_file(const std::string& text, const std::string& file,
+                                 std::vector<std::string>* defined_sweeps) {
   try {
     const json j = json::parse(text);
+    if (defined_sweeps && j.contains("defined_sweeps"))
+      *defined_sweeps = j.at("defined_sweeps").get<std::vector<std::string>>();
     return j.at("case_file").get<std::string>();
   } catch (const json::exception& e) {
     throw InputError(std::string("not a stiffx sweep.json: ") + e.what(), file, 0, "");

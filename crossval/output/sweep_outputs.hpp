@@ -6,6 +6,7 @@
 /// paper's method, the sweep checks), sweep.vts (a VTK structured grid of the map for ParaView),
 /// and part.json, the partial result of one shard that `stiffx sweep --merge` reads back.
 #include <string>
+#include <vector>
 
 #include "crossval/sweep_results.hpp"
 
@@ -24,8 +25,10 @@ std::string sweep_json(const SweepRun& r);
 /// \throws InputError when the file is not a sweep of this case.
 SweepRun read_sweep_json(const std::string& text, const Case& c, const std::string& file);
 
-/// The case file a sweep.json was written from (to load it before read_sweep_json).
-std::string sweep_json_case_file(const std::string& text, const std::string& file);
+/// The case file a sweep.json was written from (to load it before read_sweep_json), and in
+/// `defined_sweeps` (if given) the sweeps declared on its command line (`--define`), if any.
+std::string sweep_json_case_file(const std::string& text, const std::string& file,
+                                 std::vector<std::string>* defined_sweeps = nullptr);
 
 /// report.html: the maps as inline SVG, the integrals and the checks.
 std::string sweep_html(const SweepRun& r);

@@ -259,3 +259,70 @@ TEST(SweepCli, BadShardIsACommandLineError) {
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(rc), 2);
 }
+
+TEST(Sweep, CommandLineSweepEqualsTheSameSweepDeclaredInTheCaseFile) {
+  // `stiffx sweep CASE --define ENTRY` declares a sweep outside the file: it must be the sweep the
+  // file would declare with that entry, bit for bit at every point (one parser, one run).
+  const std::string entry = "{name: d, design: {sections: [rod30], field: d, range: [20, 40, 3]}}";
+  const std::string file = kCases + "zhang2018_2rpu2spr_home.yaml";
+  const Case defined = load_case(file, {entry});
+  ASSERT_EQ(defined.defined_sweeps.size(), 1u);
+  ASSERT_EQ(defined.sweeps.back().name, "d");
+  std::string text = read(file);
+  text = text.substr(0, text.find("\nsweep:")) + "\nsweep:\n  - " + entry + "\n";
+  const Case in_file = load_case_from_string(text, file);
+  const SweepRun a = run_sweep(defined, defined.sweeps.back(), three_models(1));
+  const SweepRun b = run_sweep(in_file, in_file.sweeps[0], three_models(1));
+  expect_identical(a, b);
+  EXPECT_EQ(a.points.size(), 3u);
+}
+
+TEST(Sweep, CommandLineSweepErrorsNameTheDefineAndTheField) {
+  const std::string file = kCases + "zhang2018_2rpu2spr_home.yaml";
+  const auto message = [&](const std::vector<std::string>& d) {
+    try {
+      load_case(file, d);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({"{name: ok, grid: {alpha: [-1, 1, 3]}}", "{name: x, grid: {alfa: [0, 1, 2]}}"})
+                .find("--define 2:1: field 'grid"),
+            std::string::npos);
+  EXPECT_NE(message({"{name: fig4_alpha_beta, grid: {alpha: [-1, 1, 3]}}"})
+                .find("duplicate sweep name 'fig4_alpha_beta'"),
+            std::string::npos);
+  EXPECT_NE(message({"[1, 2"}).find("--define 1"), std::string::npos);
+  EXPECT_NE(message({"just words"}).find("expected one sweep entry as a YAML mapping"),
+            std::string::npos);
+}
+
+TEST(SweepCli, ShardsOfACommandLineSweepMergeToTheUnshardedOne) {
+  // The parts record the --define text, so --merge re-declares the sweep without being told.
+  const std::string dir = ::testing::TempDir() + "stiffx_sweep_cli_define";
+  const std::string bin = STIFFX_BIN;
+  const std::string cs = kCases + "zhang2018_2rpu_spr_home.yaml";
+  const std::string def =
+      " --define '{name: d, design: {sections: [rod30], field: d, "
+      "range: [20, 40, 5]}}' ";
+  ASSERT_EQ(std::system(("rm -rf " + dir).c_str()), 0);
+  ASSERT_EQ(
+      std::system((bin + " sweep " + cs + def + "--out " + dir + "/whole >/dev/null").c_str()), 0);
+  for (int i = 0; i < 2; ++i)
+    ASSERT_EQ(std::system((bin + " sweep " + cs + def + "--shard " + std::to_string(i) +
+                           "/2 --out " + dir + "/parts >/dev/null")
+                              .c_str()),
+              0);
+  const std::string name = "zhang2018_2rpu_spr_home_sweep_d";
+  ASSERT_EQ(std::system((bin + " sweep --merge " + dir + "/parts/" + name + "_part0of2 " + dir +
+                         "/parts/" + name + "_part1of2 --out " + dir + "/merged >/dev/null")
+                            .c_str()),
+            0);
+  for (const char* f : {"sweep.json", "sweep.csv"})
+    EXPECT_EQ(read(dir + "/whole/" + name + "/" + f), read(dir + "/merged/" + name + "/" + f)) << f;
+  EXPECT_NE(read(dir + "/whole/" + name + "/sweep.json").find("defined_sweeps"), std::string::npos);
+  // Only the declared sweep ran (the case file's fig8 sweep was not asked for).
+  EXPECT_FALSE(
+      std::ifstream(dir + "/whole/zhang2018_2rpu_spr_home_sweep_fig8_alpha_beta/sweep.json"));
+}
