@@ -127,111 +127,134 @@ Mat3 rotation_zyx(double alpha, double beta, double gamma) {
          rotation_about(Vec3::UnitX(), alpha);
 }
 
+namespace {
+
+// Section frame of a placed leg: x = leg axis, y taken from the first body-fixed joint axis not
+// along the leg, so that a rectangular section is oriented by the joint that holds it.
+Mat3 leg_section_frame(const LimbSpec& l, const Mat3& R, const Vec3& direction) {
+  Vec3 hint = Vec3::UnitX();
+  for (const auto& j : l.joints) {
+    if (j.axis_frame == AxisFrame::leg) continue;
+    const Vec3 a = j.at == 0 ? j.axis : R * j.axis;
+    if (a.cross(direction).norm() > 1e-3) {
+      hint = a;
+      break;
+    }
+  }
+  const Mat3 F = frame_from_z(direction, hint);  // z = leg
+  Mat3 S;
+  S.col(0) = F.col(2);
+  S.col(1) = F.col(0);
+  S.col(2) = F.col(1);
+  return S;
+}
+
+// Components [tx ty tz rx ry rz] of a joint's frame that its type leaves free.
+std::array<bool, 6> free_components(JointType t) {
+  std::array<bool, 6> f{};
+  switch (t) {
+    case JointType::fixed:
+      break;
+    case JointType::R:
+      f[5] = true;
+      break;
+    case JointType::P:
+      f[2] = true;
+      break;
+    case JointType::U:
+      f[3] = f[5] = true;
+      break;
+    case JointType::S:
+      f[3] = f[4] = f[5] = true;
+      break;
+    case JointType::C:
+      f[2] = f[5] = true;
+      break;
+    case JointType::planar:
+      f[0] = f[1] = f[5] = true;
+      break;
+  }
+  return f;
+}
+
+// Joint j of a limb placed at `point` with its frame (z = the joint's primary axis).
+PlacedJoint place_joint(const JointSpec& j, const Vec3& point, int n_segments, const Mat3& R,
+                        const PlacedLimb& pli) {
+  PlacedJoint pj;
+  pj.spec = &j;
+  pj.point = point;
+  const Vec3 z =
+      j.type == JointType::S ? pli.direction : world_axis(j, n_segments, R, pli.direction);
+  if (j.type == JointType::U) {
+    const Vec3 x = z.cross(pli.direction);
+    if (x.norm() < 1e-6)
+      fail_at(j.src, "U joint '" + j.name + "': body-side axis is along the leg");
+    pj.frame.col(2) = z;
+    pj.frame.col(0) = x.normalized();
+    pj.frame.col(1) = z.cross(pj.frame.col(0));
+  } else {
+    pj.frame = frame_from_z(z, pli.section_frame.col(1));
+  }
+  pj.free = free_components(j.type);
+  if (j.actuated) {
+    // P: translation along z; R and U: rotation about z (U: its body-side axis).
+    pj.actuated_component = j.type == JointType::P ? 2 : 5;
+    pj.actuator_stiffness = j.actuator_stiffness;
+    pj.free[pj.actuated_component] = false;
+  }
+  return pj;
+}
+
+// Limb l at the platform placement T (R its rotation): leg, segments and joints.
+PlacedLimb place_limb(const Case& c, const LimbSpec& l, const RigidTransform& T) {
+  PlacedLimb pli;
+  pli.spec = &l;
+  pli.platform = T.apply(c.platform_points.at(l.platform_point));
+  bool ok = true;
+  pli.base = base_end(c, l, pli.platform, &pli.rail_position, &ok);
+  if (!ok) fail_at(l.src, "limb '" + l.name + "': the rail cannot reach the platform point");
+  const Vec3 d = pli.platform - pli.base;
+  pli.length = d.norm();
+  if (pli.length < 1e-9) fail_at(l.src, "limb '" + l.name + "' has zero length at the pose");
+  pli.direction = d / pli.length;
+  bool rest = false;
+  const double Lfix = fixed_length(l, &rest);
+  const double Lrest = pli.length - Lfix;
+  if (rest && Lrest <= 1e-6 * pli.length) {
+    std::ostringstream os;
+    os << "limb '" << l.name << "': leg length " << pli.length
+       << " m is not longer than its fixed segments (" << Lfix << " m)";
+    fail_at(l.src, os.str());
+  }
+  pli.section_frame = leg_section_frame(l, T.R, pli.direction);
+
+  Vec3 cur = pli.base;
+  std::vector<Vec3> boundary{cur};
+  for (const auto& seg : l.segments) {
+    PlacedSegment ps;
+    ps.spec = &seg;
+    ps.length = seg.length < 0 ? Lrest : seg.length;
+    ps.start = cur;
+    ps.end = cur + ps.length * pli.direction;
+    cur = ps.end;
+    boundary.push_back(cur);
+    pli.segments.push_back(ps);
+  }
+  const int n = static_cast<int>(l.segments.size());
+  for (const auto& j : l.joints) pli.joints.push_back(place_joint(j, boundary[j.at], n, T.R, pli));
+  return pli;
+}
+
+}  // namespace
+
 Placement place_at(const Case& c, const Vec6& q, const std::string& pose_name) {
   Placement pl;
   pl.pose_name = pose_name;
   pl.coordinates = q;
   pl.T_base_platform.R = rotation_zyx(q[3], q[4], q[5]);
   pl.T_base_platform.p = q.head<3>();
-  const Mat3& R = pl.T_base_platform.R;
   pl.reference_point = pl.T_base_platform.apply(c.reference_point);
-  for (const auto& l : c.limbs) {
-    PlacedLimb pli;
-    pli.spec = &l;
-    pli.platform = pl.T_base_platform.apply(c.platform_points.at(l.platform_point));
-    bool ok = true;
-    pli.base = base_end(c, l, pli.platform, &pli.rail_position, &ok);
-    if (!ok) fail_at(l.src, "limb '" + l.name + "': the rail cannot reach the platform point");
-    const Vec3 d = pli.platform - pli.base;
-    pli.length = d.norm();
-    if (pli.length < 1e-9) fail_at(l.src, "limb '" + l.name + "' has zero length at the pose");
-    pli.direction = d / pli.length;
-    bool rest = false;
-    const double Lfix = fixed_length(l, &rest);
-    const double Lrest = pli.length - Lfix;
-    if (rest && Lrest <= 1e-6 * pli.length) {
-      std::ostringstream os;
-      os << "limb '" << l.name << "': leg length " << pli.length
-         << " m is not longer than its fixed segments (" << Lfix << " m)";
-      fail_at(l.src, os.str());
-    }
-    // Section frame: y taken from the first body-fixed joint axis not along the leg, so that a
-    // rectangular section is oriented by the joint that holds it.
-    Vec3 hint = Vec3::UnitX();
-    for (const auto& j : l.joints) {
-      if (j.axis_frame == AxisFrame::leg) continue;
-      const Vec3 a = j.at == 0 ? j.axis : R * j.axis;
-      if (a.cross(pli.direction).norm() > 1e-3) {
-        hint = a;
-        break;
-      }
-    }
-    const Mat3 F = frame_from_z(pli.direction, hint);  // z = leg
-    pli.section_frame.col(0) = F.col(2);
-    pli.section_frame.col(1) = F.col(0);
-    pli.section_frame.col(2) = F.col(1);
-
-    Vec3 cur = pli.base;
-    std::vector<Vec3> boundary{cur};
-    for (const auto& seg : l.segments) {
-      PlacedSegment ps;
-      ps.spec = &seg;
-      ps.length = seg.length < 0 ? Lrest : seg.length;
-      ps.start = cur;
-      ps.end = cur + ps.length * pli.direction;
-      cur = ps.end;
-      boundary.push_back(cur);
-      pli.segments.push_back(ps);
-    }
-    const int n = static_cast<int>(l.segments.size());
-    for (const auto& j : l.joints) {
-      PlacedJoint pj;
-      pj.spec = &j;
-      pj.point = boundary[j.at];
-      const Vec3 z = j.type == JointType::S ? pli.direction : world_axis(j, n, R, pli.direction);
-      if (j.type == JointType::U) {
-        const Vec3 x = z.cross(pli.direction);
-        if (x.norm() < 1e-6)
-          fail_at(j.src, "U joint '" + j.name + "': body-side axis is along the leg");
-        pj.frame.col(2) = z;
-        pj.frame.col(0) = x.normalized();
-        pj.frame.col(1) = z.cross(pj.frame.col(0));
-      } else {
-        pj.frame = frame_from_z(z, pli.section_frame.col(1));
-      }
-      auto& f = pj.free;
-      switch (j.type) {
-        case JointType::fixed:
-          break;
-        case JointType::R:
-          f[5] = true;
-          break;
-        case JointType::P:
-          f[2] = true;
-          break;
-        case JointType::U:
-          f[3] = f[5] = true;
-          break;
-        case JointType::S:
-          f[3] = f[4] = f[5] = true;
-          break;
-        case JointType::C:
-          f[2] = f[5] = true;
-          break;
-        case JointType::planar:
-          f[0] = f[1] = f[5] = true;
-          break;
-      }
-      if (j.actuated) {
-        // P: translation along z; R and U: rotation about z (U: its body-side axis).
-        pj.actuated_component = j.type == JointType::P ? 2 : 5;
-        pj.actuator_stiffness = j.actuator_stiffness;
-        f[pj.actuated_component] = false;
-      }
-      pli.joints.push_back(pj);
-    }
-    pl.limbs.push_back(std::move(pli));
-  }
+  for (const auto& l : c.limbs) pl.limbs.push_back(place_limb(c, l, pl.T_base_platform));
   return pl;
 }
 
