@@ -144,6 +144,98 @@ int MshFile::node_index(std::size_t tag) const {
   return it->second;
 }
 
+namespace {
+
+void read_mesh_format(Tokens& t) {
+  const std::string version = t.word();
+  const long file_type = t.integer();
+  t.integer();  // data size
+  if (version.rfind("4.1", 0) != 0)
+    t.fail("unsupported .msh version " + version + " (stiffx reads 4.1)");
+  if (file_type != 0) t.fail("binary .msh is not supported; write ASCII (-format msh41)");
+  t.expect("$EndMeshFormat");
+}
+
+void read_physical_names(Tokens& t, MshFile& f) {
+  const long n = t.integer();
+  for (long k = 0; k < n; ++k) {
+    const int dim = static_cast<int>(t.integer());
+    const int tag = static_cast<int>(t.integer());
+    std::string name = t.rest_of_line();
+    if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
+      name = name.substr(1, name.size() - 2);
+    f.physical_names[{dim, tag}] = name;
+  }
+  t.expect("$EndPhysicalNames");
+}
+
+void read_nodes(Tokens& t, MshFile& f) {
+  const long n_blocks = t.integer(), n_nodes = t.integer();
+  t.integer();
+  t.integer();
+  if (n_nodes < 0 || n_blocks < 0) t.fail("negative node count");
+  // A count is bounded by the file's size before anything is reserved for it (found by
+  // fuzz_msh_reader: a huge count made reserve() throw std::length_error, not an InputError).
+  if (n_nodes > static_cast<long>(t.size() / 2))
+    t.fail("$Nodes announces " + std::to_string(n_nodes) + " nodes, more than the file holds");
+  f.nodes.reserve(n_nodes);
+  f.node_tags.reserve(n_nodes);
+  for (long b = 0; b < n_blocks; ++b) {
+    t.integer();  // entity dim
+    t.integer();  // entity tag
+    const long parametric = t.integer();
+    const long n = t.integer();
+    for (long k = 0; k < n; ++k) f.node_tags.push_back(static_cast<std::size_t>(t.integer()));
+    for (long k = 0; k < n; ++k) {
+      Vec3 x;
+      x.x() = t.real();
+      x.y() = t.real();
+      x.z() = t.real();
+      if (parametric) t.fail("parametric node coordinates are not supported");
+      f.nodes.push_back(x);
+    }
+  }
+  if (static_cast<long>(f.nodes.size()) != n_nodes)
+    t.fail("$Nodes header announces " + std::to_string(n_nodes) + " nodes, blocks hold " +
+           std::to_string(f.nodes.size()));
+  t.expect("$EndNodes");
+}
+
+void read_elements(Tokens& t, MshFile& f) {
+  const long n_blocks = t.integer(), n_elements = t.integer();
+  t.integer();
+  t.integer();
+  long count = 0;
+  for (long b = 0; b < n_blocks; ++b) {
+    MshElementBlock blk;
+    blk.entity_dim = static_cast<int>(t.integer());
+    blk.entity_tag = static_cast<int>(t.integer());
+    blk.element_type = static_cast<int>(t.integer());
+    const long n = t.integer();
+    blk.n_nodes_per_element = nodes_of_type(blk.element_type);
+    if (blk.n_nodes_per_element < 0)
+      t.fail("unsupported gmsh element type " + std::to_string(blk.element_type));
+    if (n < 0 || n > static_cast<long>(t.size() / 2))
+      t.fail("element block announces " + std::to_string(n) +
+             " elements, more than the file holds (or negative)");
+    blk.element_tags.reserve(n);
+    blk.node_tags.reserve(n * blk.n_nodes_per_element);
+    for (long k = 0; k < n; ++k) {
+      blk.element_tags.push_back(static_cast<std::size_t>(t.integer()));
+      for (int a = 0; a < blk.n_nodes_per_element; ++a)
+        blk.node_tags.push_back(static_cast<std::size_t>(t.integer()));
+    }
+    count += n;
+    f.blocks.push_back(std::move(blk));
+  }
+  if (count != n_elements)
+    t.fail("$Elements header announces " + std::to_string(n_elements) + " elements, blocks hold " +
+           std::to_string(count));
+  t.expect("$EndElements");
+}
+
+}  // namespace
+
 MshFile read_msh(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open .msh file", path);
@@ -156,93 +248,19 @@ MshFile read_msh(const std::string& path) {
   while (!t.at_end()) {
     const std::string section = t.word();
     if (section == "$MeshFormat") {
-      const std::string version = t.word();
-      const long file_type = t.integer();
-      t.integer();  // data size
-      if (version.rfind("4.1", 0) != 0)
-        t.fail("unsupported .msh version " + version + " (stiffx reads 4.1)");
-      if (file_type != 0) t.fail("binary .msh is not supported; write ASCII (-format msh41)");
-      t.expect("$EndMeshFormat");
+      read_mesh_format(t);
       have_format = true;
     } else if (section == "$PhysicalNames") {
-      const long n = t.integer();
-      for (long k = 0; k < n; ++k) {
-        const int dim = static_cast<int>(t.integer());
-        const int tag = static_cast<int>(t.integer());
-        std::string name = t.rest_of_line();
-        if (name.size() >= 2 && name.front() == '"' && name.back() == '"')
-          name = name.substr(1, name.size() - 2);
-        f.physical_names[{dim, tag}] = name;
-      }
-      t.expect("$EndPhysicalNames");
+      read_physical_names(t, f);
     } else if (section == "$Entities") {
       read_entities(t, f);
     } else if (section == "$Nodes") {
-      const long n_blocks = t.integer(), n_nodes = t.integer();
-      t.integer();
-      t.integer();
-      if (n_nodes < 0 || n_blocks < 0) t.fail("negative node count");
-      // A count is bounded by the file's size before anything is reserved for it (found by
-      // fuzz_msh_reader: a huge count made reserve() throw std::length_error, not an InputError).
-      if (n_nodes > static_cast<long>(t.size() / 2))
-        t.fail("$Nodes announces " + std::to_string(n_nodes) + " nodes, more than the file holds");
-      f.nodes.reserve(n_nodes);
-      f.node_tags.reserve(n_nodes);
-      for (long b = 0; b < n_blocks; ++b) {
-        t.integer();  // entity dim
-        t.integer();  // entity tag
-        const long parametric = t.integer();
-        const long n = t.integer();
-        const std::size_t first = f.node_tags.size();
-        for (long k = 0; k < n; ++k) f.node_tags.push_back(static_cast<std::size_t>(t.integer()));
-        for (long k = 0; k < n; ++k) {
-          Vec3 x;
-          x.x() = t.real();
-          x.y() = t.real();
-          x.z() = t.real();
-          if (parametric) t.fail("parametric node coordinates are not supported");
-          f.nodes.push_back(x);
-        }
-        (void)first;
-      }
-      if (static_cast<long>(f.nodes.size()) != n_nodes)
-        t.fail("$Nodes header announces " + std::to_string(n_nodes) + " nodes, blocks hold " +
-               std::to_string(f.nodes.size()));
-      t.expect("$EndNodes");
+      read_nodes(t, f);
       for (std::size_t i = 0; i < f.node_tags.size(); ++i)
         if (!f.index_of_tag_.emplace(f.node_tags[i], static_cast<int>(i)).second)
           t.fail("duplicate node tag " + std::to_string(f.node_tags[i]));
     } else if (section == "$Elements") {
-      const long n_blocks = t.integer(), n_elements = t.integer();
-      t.integer();
-      t.integer();
-      long count = 0;
-      for (long b = 0; b < n_blocks; ++b) {
-        MshElementBlock blk;
-        blk.entity_dim = static_cast<int>(t.integer());
-        blk.entity_tag = static_cast<int>(t.integer());
-        blk.element_type = static_cast<int>(t.integer());
-        const long n = t.integer();
-        blk.n_nodes_per_element = nodes_of_type(blk.element_type);
-        if (blk.n_nodes_per_element < 0)
-          t.fail("unsupported gmsh element type " + std::to_string(blk.element_type));
-        if (n < 0 || n > static_cast<long>(t.size() / 2))
-          t.fail("element block announces " + std::to_string(n) +
-                 " elements, more than the file holds (or negative)");
-        blk.element_tags.reserve(n);
-        blk.node_tags.reserve(n * blk.n_nodes_per_element);
-        for (long k = 0; k < n; ++k) {
-          blk.element_tags.push_back(static_cast<std::size_t>(t.integer()));
-          for (int a = 0; a < blk.n_nodes_per_element; ++a)
-            blk.node_tags.push_back(static_cast<std::size_t>(t.integer()));
-        }
-        count += n;
-        f.blocks.push_back(std::move(blk));
-      }
-      if (count != n_elements)
-        t.fail("$Elements header announces " + std::to_string(n_elements) +
-               " elements, blocks hold " + std::to_string(count));
-      t.expect("$EndElements");
+      read_elements(t, f);
     } else if (!section.empty() && section[0] == '$') {
       // $PartitionedEntities, $NodeData, ...: not needed; skip to the matching end marker.
       t.skip_section("$End" + section.substr(1));
