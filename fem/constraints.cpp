@@ -76,52 +76,46 @@ std::vector<MpcTerm> ConstraintSet::resolve(int dof) const {
   return out;
 }
 
-void ConstraintSet::add_rigid_rows(const std::string& name,
-                                   const std::vector<std::vector<MpcTerm>>& rows,
-                                   const std::vector<std::vector<int>>& preferred_slaves) {
-  if (rows.empty()) return;
-  // 1. Express every row in independent dofs only.
-  std::map<int, int> column_of;  // independent dof → column
+namespace {
+
+/// Rows of a rigid constraint expressed in independent dofs: G (rows × columns) and the
+/// independent dof of each column.
+struct RowMatrix {
+  MatX G;
+  std::map<int, int> column_of;  ///< independent dof → column
+  std::vector<int> dof_of_column;
+};
+
+RowMatrix expand_rows(const ConstraintSet& set, const std::string& name,
+                      const std::vector<std::vector<MpcTerm>>& rows) {
+  RowMatrix m;
   std::vector<std::vector<MpcTerm>> expanded(rows.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
     for (const MpcTerm& t : rows[r]) {
-      STIFFX_CHECK(t.dof >= 0 && t.dof < n_full_, InputError,
+      STIFFX_CHECK(t.dof >= 0 && t.dof < set.n_full_dofs(), InputError,
                    "constraint '" << name << "': dof " << t.dof << " out of range");
-      for (const MpcTerm& e : resolve(t.dof)) expanded[r].push_back({e.dof, e.coef * t.coef});
+      for (const MpcTerm& e : set.resolve(t.dof)) expanded[r].push_back({e.dof, e.coef * t.coef});
     }
     compress(expanded[r]);
-    for (const MpcTerm& t : expanded[r]) column_of.emplace(t.dof, 0);
+    for (const MpcTerm& t : expanded[r]) m.column_of.emplace(t.dof, 0);
   }
-  std::vector<int> dof_of_column;
-  for (auto& kv : column_of) {
-    kv.second = static_cast<int>(dof_of_column.size());
-    dof_of_column.push_back(kv.first);
+  for (auto& kv : m.column_of) {
+    kv.second = static_cast<int>(m.dof_of_column.size());
+    m.dof_of_column.push_back(kv.first);
   }
-  const int n_rows = static_cast<int>(rows.size());
-  const int n_cols = static_cast<int>(dof_of_column.size());
-  MatX G = MatX::Zero(n_rows, n_cols);
-  for (int r = 0; r < n_rows; ++r)
-    for (const MpcTerm& t : expanded[r]) G(r, column_of[t.dof]) = t.coef;
+  m.G = MatX::Zero(static_cast<int>(rows.size()), static_cast<int>(m.dof_of_column.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (const MpcTerm& t : expanded[r]) m.G(static_cast<int>(r), m.column_of[t.dof]) = t.coef;
+  return m;
+}
 
-  // Rank tolerance: relative to the largest coefficient; rows are O(1) (rotation entries) or
-  // O(lever arm) after substitution, so 1e-10 separates exact dependence from round-off.
-  const double g_max = n_cols > 0 ? G.cwiseAbs().maxCoeff() : 0.0;
-  const double tol = 1e-10 * std::max(g_max, 1e-300);
-  int rank = 0;
-  if (n_cols > 0) {
-    Eigen::ColPivHouseholderQR<MatX> qr(G);
-    qr.setThreshold(1e-10);
-    rank = g_max > 0 ? static_cast<int>(qr.rank()) : 0;
-  }
-  if (rank < n_rows) {
-    std::ostringstream os;
-    os << name << ": " << (n_rows - rank) << " of " << n_rows
-       << " rigid rows already enforced by earlier constraints (dropped)";
-    redundant_.push_back(os.str());
-  }
-  if (rank == 0) return;
-
-  // 2. Choose `rank` pivot columns, group by group.
+/// Chooses `rank` pivot (slave) columns of G, group by group of `preferred_slaves` (dofs), then
+/// from the rest: each column taken is the most independent of those already taken (QR with
+/// column pivoting on the part of the candidates outside their span). \return the columns.
+std::vector<int> choose_pivots(const RowMatrix& m, int rank, double tol,
+                               const std::vector<std::vector<int>>& preferred_slaves) {
+  const MatX& G = m.G;
+  const int n_rows = static_cast<int>(G.rows()), n_cols = static_cast<int>(G.cols());
   std::vector<int> pivots;
   std::vector<bool> used(n_cols, false);
   MatX Q1(n_rows, 0);  // orthonormal basis of the span of the chosen pivot columns
@@ -150,21 +144,56 @@ void ConstraintSet::add_rigid_rows(const std::string& name,
   for (const std::vector<int>& group : preferred_slaves) {
     std::vector<int> cols;
     for (int d : group) {
-      auto it = column_of.find(d);
-      if (it != column_of.end() && !used[it->second]) cols.push_back(it->second);
+      auto it = m.column_of.find(d);
+      if (it != m.column_of.end() && !used[it->second]) cols.push_back(it->second);
     }
     take_from(cols);
   }
-  {
-    std::vector<int> rest;
-    for (int c = 0; c < n_cols; ++c)
-      if (!used[c]) rest.push_back(c);
-    take_from(rest);
+  std::vector<int> rest;
+  for (int c = 0; c < n_cols; ++c)
+    if (!used[c]) rest.push_back(c);
+  take_from(rest);
+  return pivots;
+}
+
+}  // namespace
+
+void ConstraintSet::add_rigid_rows(const std::string& name,
+                                   const std::vector<std::vector<MpcTerm>>& rows,
+                                   const std::vector<std::vector<int>>& preferred_slaves) {
+  if (rows.empty()) return;
+  // 1. Express every row in independent dofs only.
+  const RowMatrix m = expand_rows(*this, name, rows);
+  const MatX& G = m.G;
+  const int n_rows = static_cast<int>(rows.size());
+  const int n_cols = static_cast<int>(m.dof_of_column.size());
+
+  // Rank tolerance: relative to the largest coefficient; rows are O(1) (rotation entries) or
+  // O(lever arm) after substitution, so 1e-10 separates exact dependence from round-off.
+  const double g_max = n_cols > 0 ? G.cwiseAbs().maxCoeff() : 0.0;
+  const double tol = 1e-10 * std::max(g_max, 1e-300);
+  int rank = 0;
+  if (n_cols > 0) {
+    Eigen::ColPivHouseholderQR<MatX> qr(G);
+    qr.setThreshold(1e-10);
+    rank = g_max > 0 ? static_cast<int>(qr.rank()) : 0;
   }
+  if (rank < n_rows) {
+    std::ostringstream os;
+    os << name << ": " << (n_rows - rank) << " of " << n_rows
+       << " rigid rows already enforced by earlier constraints (dropped)";
+    redundant_.push_back(os.str());
+  }
+  if (rank == 0) return;
+
+  // 2. Choose `rank` pivot columns, group by group.
+  const std::vector<int> pivots = choose_pivots(m, rank, tol, preferred_slaves);
   STIFFX_CHECK(static_cast<int>(pivots.size()) == rank, SolverError,
                "constraint '" << name << "': could not choose " << rank << " slave dofs");
 
   // 3. u_p = −G_p⁺ G_o u_o (exact: the columns of G_o lie in the span of G_p).
+  std::vector<bool> used(n_cols, false);
+  for (int p : pivots) used[p] = true;
   std::vector<int> others;
   for (int c = 0; c < n_cols; ++c)
     if (!used[c]) others.push_back(c);
@@ -175,9 +204,9 @@ void ConstraintSet::add_rigid_rows(const std::string& name,
   for (int i = 0; i < rank; ++i) {
     LinearConstraint c;
     c.name = name;
-    c.slave_dof = dof_of_column[pivots[i]];
+    c.slave_dof = m.dof_of_column[pivots[i]];
     for (std::size_t j = 0; j < others.size(); ++j)
-      c.terms.push_back({dof_of_column[others[j]], -X(i, j)});
+      c.terms.push_back({m.dof_of_column[others[j]], -X(i, j)});
     add(std::move(c));
   }
 }
