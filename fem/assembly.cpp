@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "fem/element/connector_spring.hpp"
+#include "fem/element/superelement.hpp"
 #include "fem/element/timoshenko_beam.hpp"
 #include "fem/solid_assembly.hpp"
 
@@ -34,6 +35,14 @@ void ConnectorSpringProvider::element(int e, std::vector<int>& element_dofs,
   Ke = connector_spring_stiffness(c);
 }
 
+void SuperElementProvider::element(int e, std::vector<int>& element_dofs,
+                                   Eigen::MatrixXd& Ke) const {
+  const SuperElement& s = model.superelements[e];
+  element_dofs.clear();
+  for (int n : s.nodes) node_dofs(dofs, n, element_dofs);
+  Ke = superelement_global_stiffness(s);
+}
+
 std::vector<Triplet> assemble_triplets(const Model& model, const DofMap& dofs) {
   std::vector<Triplet> triplets;
   std::size_t n_spring = 0;
@@ -41,6 +50,7 @@ std::vector<Triplet> assemble_triplets(const Model& model, const DofMap& dofs) {
   triplets.reserve(144 * model.beams.size() + n_spring + 900 * model.solids.size());
   add_element_triplets(BeamProvider{model, dofs}, triplets);
   add_element_triplets(ConnectorSpringProvider{model, dofs}, triplets);
+  add_element_triplets(SuperElementProvider{model, dofs}, triplets);
   add_solid_triplets(model, dofs, triplets);
   return triplets;
 }

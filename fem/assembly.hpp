@@ -55,8 +55,19 @@ struct ConnectorSpringProvider {
   void element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const;
 };
 
+/// Element provider for the superelements (condensed bodies) of a model.
+struct SuperElementProvider {
+  const Model& model;  ///< the model whose superelements are assembled
+  const DofMap& dofs;  ///< its dof numbering
+  /// Number of superelements.
+  int n_elements() const { return static_cast<int>(model.superelements.size()); }
+  /// Full dofs (6 per node) and base-frame stiffness (superelement_global_stiffness) of
+  /// superelement e.
+  void element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const;
+};
+
 /// Stiffness triplets (full dofs, base frame) of every element of the model: beams, connector
-/// springs and solids (fem/solid_assembly.hpp). Duplicates are summed by the consumer.
+/// springs, superelements and solids (fem/solid_assembly.hpp). Duplicates are summed by the consumer.
 std::vector<Triplet> assemble_triplets(const Model& model, const DofMap& dofs);
 
 /// Full (unreduced) stiffness of the whole model, n_full × n_full, both triangles stored.

@@ -116,6 +116,11 @@ std::string body_name(const Model& model, const BodyPartition& bodies, int k) {
       os << " (link " << b.body << ")";
       return os.str();
     }
+  for (const SuperElement& s : model.superelements)
+    if (bodies.body_of_node[s.nodes[0]] == k && s.body >= 0) {
+      os << " (link " << s.body << ")";
+      return os.str();
+    }
   for (std::size_t n = 0; n < model.nodes.size(); ++n)
     if (bodies.body_of_node[n] == k) {
       os << " (node " << n << ")";
@@ -131,6 +136,9 @@ BodyPartition compute_bodies(const Model& model) {
   auto ok = [&](int i) { return i >= 0 && i < n; };
   for (const BeamElement& b : model.beams)
     if (ok(b.node_a) && ok(b.node_b)) uf.unite(b.node_a, b.node_b);
+  for (const SuperElement& s : model.superelements)
+    for (int k = 1; k < static_cast<int>(s.nodes.size()); ++k)
+      if (ok(s.nodes[0]) && ok(s.nodes[k])) uf.unite(s.nodes[0], s.nodes[k]);
   for (const SolidElement& s : model.solids)
     for (int k = 1; k < n_solid_nodes(s.type); ++k)
       if (ok(s.nodes[0]) && ok(s.nodes[k])) uf.unite(s.nodes[0], s.nodes[k]);

@@ -24,7 +24,7 @@ struct BodyPartition {
   int n_bodies = 0;
 };
 
-/// Groups nodes connected by beams, solids, rigid and distributing couplings (connectors and
+/// Groups nodes connected by beams, superelements, solids, rigid and distributing couplings (connectors and
 /// supports do not connect). Every node belongs to exactly one body.
 BodyPartition compute_bodies(const Model& model);
 

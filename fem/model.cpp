@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "core/section.hpp"
@@ -234,6 +235,11 @@ std::vector<int> Model::add_beam_chain(int a, int b, int n_elements, int materia
     add_beam(chain[i], chain[i + 1], material, section, orientation, body);
   return chain;
 }
+int Model::add_superelement(SuperElement s) {
+  superelements.push_back(std::move(s));
+  return static_cast<int>(superelements.size()) - 1;
+}
+
 int Model::add_connector(const Connector& c) {
   connectors.push_back(c);
   return static_cast<int>(connectors.size()) - 1;
@@ -343,6 +349,29 @@ void validate_model(const Model& model) {
                  InputError, "solid " << i << ": material index out of range");
     for (int k = 0; k < n_solid_nodes(s.type); ++k)
       STIFFX_CHECK(node_ok(s.nodes[k]), InputError, "solid " << i << ": node index out of range");
+  }
+  for (const SuperElement& s : model.superelements) {
+    const int n = static_cast<int>(s.nodes.size());
+    STIFFX_CHECK(n >= 2 && s.K_local.rows() == 6 * n && s.K_local.cols() == 6 * n &&
+                     static_cast<int>(s.x_local.size()) == n,
+                 InputError,
+                 "superelement '" << s.name << "': " << n << " nodes, K " << s.K_local.rows()
+                                  << "x" << s.K_local.cols() << ", " << s.x_local.size()
+                                  << " local positions");
+    for (int k = 0; k < n; ++k) {
+      const int nd = s.nodes[k];
+      STIFFX_CHECK(node_ok(nd) && model.nodes[nd].n_dofs == 6, InputError,
+                   "superelement '" << s.name << "': node " << nd << " is not a 6-DOF node");
+      const Vec3 d = model.nodes[nd].x - model.nodes[s.nodes[0]].x;
+      const double gap = (d - s.R_base_local * (s.x_local[k] - s.x_local[0])).norm();
+      STIFFX_CHECK(gap <= tol, InputError,
+                   "superelement '" << s.name << "': node " << nd
+                                    << " is not where the condensed body has it (off by " << gap
+                                    << " m)");
+    }
+    const Mat3& R = s.R_base_local;
+    STIFFX_CHECK((R.transpose() * R - Mat3::Identity()).norm() < 1e-9 && R.determinant() > 0,
+                 InputError, "superelement '" << s.name << "': R_base_local is not a rotation");
   }
   for (const Connector& c : model.connectors) {
     STIFFX_CHECK(node_ok(c.node_a) && node_ok(c.node_b), InputError,

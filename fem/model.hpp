@@ -100,6 +100,23 @@ struct SolidElement {
   int body = -1;                ///< optional user label of the body (link); −1 = none
 };
 
+/// A superelement: a body condensed onto some of its 6-DOF nodes (a solid link onto its two joint
+/// reference nodes, fem/condensation.hpp), exact for linear statics. Its stiffness is stored in
+/// a local frame and rotated by R_base_local to the base frame (fem/element/superelement.hpp), so
+/// one condensation serves every placement of the body.
+struct SuperElement {
+  std::string name;        ///< used in messages
+  std::vector<int> nodes;  ///< the 6-DOF nodes it connects, in the order of K_local's blocks
+  /// 6n × 6n stiffness in the local frame, node by node [u θ] [N/m, N/rad, N·m/rad]; symmetric
+  /// positive semi-definite with the 6 rigid-body motions as null space.
+  MatX K_local;
+  /// Node positions in the local frame [m]: x_base(node i) − x_base(node 0) must equal
+  /// R_base_local (x_local[i] − x_local[0]) (validate_model checks it).
+  std::vector<Vec3> x_local;
+  Mat3 R_base_local = Mat3::Identity();  ///< columns = local axes in base coordinates
+  int body = -1;                         ///< optional user label of the body (link); −1 = none
+};
+
 /// How one relative component of a connector behaves.
 struct JointComponent {
   /// Behaviour of the component.
@@ -218,6 +235,7 @@ struct Model {
   std::vector<Section> sections;                             ///< referenced by index
   std::vector<BeamElement> beams;                            ///< Timoshenko beams
   std::vector<SolidElement> solids;                          ///< tet4/tet10 (solid part)
+  std::vector<SuperElement> superelements;                   ///< condensed bodies
   std::vector<Connector> connectors;                         ///< joints
   std::vector<RigidCoupling> rigid_couplings;                ///< RBE2
   std::vector<DistributingCoupling> distributing_couplings;  ///< RBE3 (solid part)
@@ -237,6 +255,8 @@ struct Model {
   /// equally spaced; returns all nodes of the chain in order (node_a first, node_b last).
   std::vector<int> add_beam_chain(int node_a, int node_b, int n_elements, int material, int section,
                                   const Vec3& orientation, int body = -1);
+  /// Adds a superelement; returns its index.
+  int add_superelement(SuperElement s);
   /// Adds a connector; returns its index.
   int add_connector(const Connector& c);
   /// Adds a rigid coupling; returns its index.
@@ -255,7 +275,8 @@ struct Model {
   int add_clamp(std::string name, int node);
 };
 
-/// Checks every index, that connector nodes are 6-DOF and coincide (within 1e-9 of the model
+/// Checks every index, that connector and superelement nodes are 6-DOF, that superelements fit
+/// their nodes' positions, that connector nodes coincide (within 1e-9 of the model
 /// size), that beams have positive length and a valid orientation, that sections and materials
 /// are positive. Throws InputError naming the offending item.
 void validate_model(const Model& model);

@@ -54,35 +54,40 @@ void parallel_ranges(int n_threads, std::size_t n, F&& f) {
     if (err) std::rethrow_exception(err);
 }
 
-/// Every element of the model behind one index: beams, connector springs, solids.
+/// Every element of the model behind one index: beams, connector springs, superelements, solids.
 struct ElementSource {
   BeamProvider beams;
   ConnectorSpringProvider springs;
+  SuperElementProvider supers;
   SolidProvider solids;
-  int nb, nc;
+  int nb, nc, ns;
 
   ElementSource(const Model& model, const DofMap& dofs)
       : beams{model, dofs},
         springs{model, dofs},
+        supers{model, dofs},
         solids(model, dofs),
         nb(beams.n_elements()),
-        nc(springs.n_elements()) {}
-  int size() const { return nb + nc + solids.n_elements(); }
+        nc(springs.n_elements()),
+        ns(supers.n_elements()) {}
+  int size() const { return nb + nc + ns + solids.n_elements(); }
   void element(int g, std::vector<int>& d, Eigen::MatrixXd& Ke) const {
     if (g < nb)
       beams.element(g, d, Ke);
     else if (g < nb + nc)
       springs.element(g - nb, d, Ke);
+    else if (g < nb + nc + ns)
+      supers.element(g - nb - nc, d, Ke);
     else
-      solids.element(g - nb - nc, d, Ke);
+      solids.element(g - nb - nc - ns, d, Ke);
   }
   /// Full dofs only (no element matrix for the solids).
   void dofs_of(int g, std::vector<int>& d, Eigen::MatrixXd& scratch) const {
-    if (g < nb + nc) {
+    if (g < nb + nc + ns) {
       element(g, d, scratch);
       return;
     }
-    const SolidElement& s = solids.model.solids[g - nb - nc];
+    const SolidElement& s = solids.model.solids[g - nb - nc - ns];
     const int n = n_solid_nodes(s.type);
     d.resize(3 * n);
     for (int a = 0; a < n; ++a)
@@ -140,6 +145,7 @@ void build_reduced_pattern(const Model& model, const DofMap& dofs, const Reducti
   P.n = reduction.n_reduced;
   P.n_beams = src.nb;
   P.n_connectors = src.nc;
+  P.n_superelements = src.ns;
   P.n_solids = src.solids.n_elements();
 
   // Reduced dofs of every element.
@@ -258,7 +264,8 @@ double assemble_reduced_values(const Model& model, const DofMap& dofs, const Red
   const auto t0 = Clock::now();
   const ElementSource src(model, dofs);
   STIFFX_CHECK(src.size() + 1 == static_cast<int>(P.red_ptr.size()) && src.nb == P.n_beams &&
-                   src.nc == P.n_connectors && P.n == reduction.n_reduced,
+                   src.nc == P.n_connectors && src.ns == P.n_superelements &&
+                   P.n == reduction.n_reduced,
                InputError, "reduced assembly: the model's topology differs from its pattern's");
   const RowT Tr = reduction.T;
   UpperMatrix& K = P.K;

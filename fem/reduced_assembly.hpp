@@ -24,7 +24,7 @@ namespace stiffx::fem {
 /// The symbolic part of the reduced assembly.
 struct ReducedPattern {
   int n = 0;  ///< reduced dofs
-  /// Elements in assembly order: beams, connectors, solids (a connector without a spring has
+  /// Elements in assembly order: beams, connectors, superelements, solids (a connector without a spring has
   /// no dofs). Per element e: its sorted, distinct reduced dofs red_dofs[red_ptr[e] …
   /// red_ptr[e+1]).
   std::vector<std::int64_t> red_ptr;
@@ -36,7 +36,7 @@ struct ReducedPattern {
   std::vector<int> group_ptr;
   std::vector<int> by_group;
   UpperMatrix K;  ///< the pattern, values zero until assemble_reduced_values
-  int n_beams = 0, n_connectors = 0, n_solids = 0;
+  int n_beams = 0, n_connectors = 0, n_superelements = 0, n_solids = 0;
   double seconds = 0;  ///< wall time of build_reduced_pattern
 };
 

@@ -120,4 +120,23 @@ BeamSectionForces compute_beam_section_forces(const Model& model, const BeamElem
   return out;
 }
 
+
+
+Mat6 timoshenko_cantilever_compliance(const Material& m, const Section& s, double L) {
+  const double E = m.E, G = m.G;
+  // A shear factor of 0 means shear-rigid (Section).
+  const double shear_y = s.ky > 0 ? L / (G * s.ky * s.A) : 0.0;
+  const double shear_z = s.kz > 0 ? L / (G * s.kz * s.A) : 0.0;
+  Mat6 C = Mat6::Zero();
+  C(0, 0) = L / (E * s.A);
+  C(3, 3) = L / (G * s.J);
+  C(1, 1) = L * L * L / (3 * E * s.Iz) + shear_y;
+  C(1, 5) = C(5, 1) = L * L / (2 * E * s.Iz);
+  C(5, 5) = L / (E * s.Iz);
+  C(2, 2) = L * L * L / (3 * E * s.Iy) + shear_z;
+  C(2, 4) = C(4, 2) = -L * L / (2 * E * s.Iy);
+  C(4, 4) = L / (E * s.Iy);
+  return C;
+}
+
 }  // namespace stiffx::fem

@@ -25,6 +25,14 @@ Mat3 beam_local_axes(const Vec3& xa, const Vec3& xb, const Vec3& orientation);
 /// Dof order [u_x u_y u_z θ_x θ_y θ_z]_a [ … ]_b in local axes.
 Mat12 timoshenko_local_stiffness(const Material& material, const Section& section, double L);
 
+/// 6×6 tip compliance of a prismatic Timoshenko cantilever of length L [m], clamped at x = 0,
+/// loaded at x = L, about the tip, in local axes [m/N, 1/N, rad/(N·m)]: axial L/EA, torsion L/GJ,
+/// bending in x-y: v = F_y (L³/3EI_z + L/(G A_sy)) + M_z L²/2EI_z, θ_z = F_y L²/2EI_z + M_z L/EI_z;
+/// in x-z: w = F_z (L³/3EI_y + L/(G A_sz)) − M_y L²/2EI_y, θ_y = −F_z L²/2EI_y + M_y L/EI_y.
+/// Polynomial in L: with L < 0 it is the (algebraic) correction that shortens a cantilever,
+/// C(L₀ + ΔL) = Φᵀ-transport of C(L₀) + C(ΔL) holding for any sign of ΔL.
+Mat6 timoshenko_cantilever_compliance(const Material& material, const Section& section, double L);
+
 /// 12×12 block-diagonal rotation diag(Rᵀ, Rᵀ, Rᵀ, Rᵀ) mapping global dofs to local dofs,
 /// with R = beam_local_axes(...).
 Mat12 beam_global_to_local(const Mat3& R_base_local);
