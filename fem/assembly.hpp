@@ -67,7 +67,8 @@ struct SuperElementProvider {
 };
 
 /// Stiffness triplets (full dofs, base frame) of every element of the model: beams, connector
-/// springs, superelements and solids (fem/solid_assembly.hpp). Duplicates are summed by the consumer.
+/// springs, superelements and solids (fem/solid_assembly.hpp). Duplicates are summed by the
+/// consumer.
 std::vector<Triplet> assemble_triplets(const Model& model, const DofMap& dofs);
 
 /// Full (unreduced) stiffness of the whole model, n_full × n_full, both triangles stored.

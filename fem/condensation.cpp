@@ -43,9 +43,9 @@ CondensedBody condense_two_node_body(Model body, int node_a, int node_b,
   out.backward_error = data.residual;
   Mat6 C = U.middleRows(data.dofs.first_dof[node_b], 6);
   const double asym = relative_asymmetry(C);
-  STIFFX_CHECK(asym <= options.symmetry_tolerance, SolverError,
-               "condensation: the end compliance is not symmetric (relative asymmetry " << asym
-                                                                                        << ")");
+  STIFFX_CHECK(
+      asym <= options.symmetry_tolerance, SolverError,
+      "condensation: the end compliance is not symmetric (relative asymmetry " << asym << ")");
   C = 0.5 * (C + C.transpose()).eval();
   Eigen::LLT<Mat6> llt(C);
   STIFFX_CHECK(llt.info() == Eigen::Success, SolverError,
@@ -55,9 +55,9 @@ CondensedBody condense_two_node_body(Model body, int node_a, int node_b,
   out.K_cantilever = 0.5 * (out.K_cantilever + out.K_cantilever.transpose()).eval();
   out.K = two_node_stiffness_from_cantilever(out.K_cantilever, r_ab);
   out.rigid_body = check_rigid_body_modes(out.K, r_ab.norm(), options.zero_mode_tolerance);
-  STIFFX_CHECK(out.rigid_body.n_zero_modes == 6 && out.rigid_body.smallest_nonzero > 0,
-               SolverError,
-               "condensation: the condensed stiffness has " << out.rigid_body.n_zero_modes
+  STIFFX_CHECK(out.rigid_body.n_zero_modes == 6 && out.rigid_body.smallest_nonzero > 0, SolverError,
+               "condensation: the condensed stiffness has "
+                   << out.rigid_body.n_zero_modes
                    << " zero modes (expected the 6 rigid-body motions), smallest eigenvalue "
                    << out.rigid_body.smallest_ratio << " of the largest");
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -34,10 +34,10 @@ struct CondensationOptions {
 
 /// A body condensed onto its nodes a and b.
 struct CondensedBody {
-  MatX K;                          ///< 12×12, dofs [u θ]_a [u θ]_b, the body model's frame
+  MatX K;                            ///< 12×12, dofs [u θ]_a [u θ]_b, the body model's frame
   Mat6 K_cantilever = Mat6::Zero();  ///< 6×6 at b with a clamped, about b, model frame
   Mat6 C_cantilever = Mat6::Zero();  ///< its inverse
-  RigidBodyCheck rigid_body;       ///< of K: exactly 6 zero modes, the rest positive
+  RigidBodyCheck rigid_body;         ///< of K: exactly 6 zero modes, the rest positive
   int n_full_dofs = 0, n_reduced_dofs = 0;
   double backward_error = 0;  ///< of the six unit-wrench solves
   double seconds = 0;         ///< wall time

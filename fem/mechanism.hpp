@@ -24,8 +24,8 @@ struct BodyPartition {
   int n_bodies = 0;
 };
 
-/// Groups nodes connected by beams, superelements, solids, rigid and distributing couplings (connectors and
-/// supports do not connect). Every node belongs to exactly one body.
+/// Groups nodes connected by beams, superelements, solids, rigid and distributing couplings
+/// (connectors and supports do not connect). Every node belongs to exactly one body.
 BodyPartition compute_bodies(const Model& model);
 
 /// Result of the diagnosis.

@@ -355,8 +355,8 @@ void validate_model(const Model& model) {
     STIFFX_CHECK(n >= 2 && s.K_local.rows() == 6 * n && s.K_local.cols() == 6 * n &&
                      static_cast<int>(s.x_local.size()) == n,
                  InputError,
-                 "superelement '" << s.name << "': " << n << " nodes, K " << s.K_local.rows()
-                                  << "x" << s.K_local.cols() << ", " << s.x_local.size()
+                 "superelement '" << s.name << "': " << n << " nodes, K " << s.K_local.rows() << "x"
+                                  << s.K_local.cols() << ", " << s.x_local.size()
                                   << " local positions");
     for (int k = 0; k < n; ++k) {
       const int nd = s.nodes[k];

@@ -24,8 +24,8 @@ namespace stiffx::fem {
 /// The symbolic part of the reduced assembly.
 struct ReducedPattern {
   int n = 0;  ///< reduced dofs
-  /// Elements in assembly order: beams, connectors, superelements, solids (a connector without a spring has
-  /// no dofs). Per element e: its sorted, distinct reduced dofs red_dofs[red_ptr[e] …
+  /// Elements in assembly order: beams, connectors, superelements, solids (a connector without a
+  /// spring has no dofs). Per element e: its sorted, distinct reduced dofs red_dofs[red_ptr[e] …
   /// red_ptr[e+1]).
   std::vector<std::int64_t> red_ptr;
   std::vector<int> red_dofs;

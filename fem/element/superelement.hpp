@@ -30,10 +30,10 @@ MatX two_node_stiffness_from_cantilever(const Mat6& K_cantilever, const Vec3& r_
 /// Rigid-body check of a superelement stiffness: the eigenvalues of the dimensionless
 /// S K S (S scales rotations by the body length L, so every entry is a stiffness in N/m).
 struct RigidBodyCheck {
-  int n_zero_modes = 0;        ///< eigenvalues ≤ tolerance · λ_max in magnitude
-  double smallest_ratio = 0;   ///< smallest eigenvalue / λ_max (negative: indefinite)
-  double asymmetry = 0;        ///< max |K − Kᵀ| / max |K|
-  double smallest_nonzero = 0; ///< smallest eigenvalue above the zero modes / λ_max
+  int n_zero_modes = 0;         ///< eigenvalues ≤ tolerance · λ_max in magnitude
+  double smallest_ratio = 0;    ///< smallest eigenvalue / λ_max (negative: indefinite)
+  double asymmetry = 0;         ///< max |K − Kᵀ| / max |K|
+  double smallest_nonzero = 0;  ///< smallest eigenvalue above the zero modes / λ_max
 };
 
 /// Eigenvalue check of a 6n × 6n stiffness K over nodes of a body of length scale L [m]; see

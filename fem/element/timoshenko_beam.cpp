@@ -120,8 +120,6 @@ BeamSectionForces compute_beam_section_forces(const Model& model, const BeamElem
   return out;
 }
 
-
-
 Mat6 timoshenko_cantilever_compliance(const Material& m, const Section& s, double L) {
   const double E = m.E, G = m.G;
   // A shear factor of 0 means shear-rigid (Section).
