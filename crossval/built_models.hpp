@@ -46,6 +46,23 @@ struct SolidModel {
   int n_straightened_elements = 0;  ///< curved tets gmsh left invalid, made straight-edged
 };
 
+/// The condensed solid model at one pose: the beam model's topology (ground, joints as
+/// connectors, rigid platform) with each link segment one two-node superelement
+/// (fem::SuperElement), condensed from its tet10 mesh (crossval/condensed_builder.hpp).
+struct CondensedSolidModel {
+  fem::Model model;
+  int reference_node = -1;  ///< the rigid platform's 6-DOF reference node
+  /// Per connector: the placed joint it comes from (for messages).
+  std::vector<const PlacedJoint*> connector_joints;
+  int n_exact = 0;  ///< superelements condensed at the segment's own length
+  /// Superelements of variable-length segments condensed at a nearby reference length and
+  /// adjusted by a Timoshenko length change (docs/architecture.md, "Superelements").
+  int n_length_adjusted = 0;
+  double max_length_change = 0;  ///< largest |L − L_ref| over the adjusted segments [m]
+  double size_factor = 0;        ///< h / d of the meshes [-]
+  int n_elements = 0;            ///< tet10 elements behind the superelements (each mesh once)
+};
+
 /// Result of an FE model (beam or solid) at one pose.
 struct FeResult {
   Mat6 K = Mat6::Zero();  ///< base frame, about the reference point

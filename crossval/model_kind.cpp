@@ -14,6 +14,8 @@ const char* to_string(ModelKind m) {
       return "paper_method";
     case ModelKind::paper_matrix:
       return "paper_matrix";
+    case ModelKind::solid_condensed:
+      return "solid_condensed";
   }
   return "?";
 }

@@ -20,17 +20,23 @@ enum class ModelKind {
   /// The stiffness matrix the paper prints (`paper_matrix`), taken as given: no stiffx
   /// mechanics, so its deflections show what the printed matrix says under the case's load.
   paper_matrix,
+  /// The solid model by static condensation (crossval/condensed_builder.hpp): each meshed link
+  /// condensed once onto its joint nodes (a 12×12 superelement), assembled per pose with the
+  /// connectors and the rigid platform. Equals `solid` to round-off for fixed-length links; a
+  /// link whose length changes with the pose is length-adjusted (docs/architecture.md,
+  /// "Superelements"). Off unless asked for (`--models …,solid_condensed`).
+  solid_condensed,
 };
 
 /// Every model kind, in report order.
-inline constexpr std::array<ModelKind, 5> kModelKinds = {ModelKind::analytic, ModelKind::beam,
-                                                         ModelKind::solid, ModelKind::paper_method,
-                                                         ModelKind::paper_matrix};
+inline constexpr std::array<ModelKind, 6> kModelKinds = {
+    ModelKind::analytic,     ModelKind::beam,         ModelKind::solid,
+    ModelKind::paper_method, ModelKind::paper_matrix, ModelKind::solid_condensed};
 
 /// Number of model kinds (the size of arrays indexed by model).
 inline constexpr std::size_t kModelKindCount = kModelKinds.size();
 
-/// "analytic", "beam", "solid", "paper_method" or "paper_matrix".
+/// "analytic", "beam", "solid", "paper_method", "paper_matrix" or "solid_condensed".
 const char* to_string(ModelKind m);
 
 /// The kind named `s`, or nothing for an unknown name.

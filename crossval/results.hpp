@@ -27,7 +27,9 @@ struct FeResult;
 
 /// What to run.
 struct RunOptions {
-  std::array<bool, kModelKindCount> models{true, true, true, true, true};  ///< per ModelKind
+  /// Per ModelKind: every model but solid_condensed (a sweep's model: at a single pose it costs
+  /// what the full solid costs, and equals it for fixed-length links).
+  std::array<bool, kModelKindCount> models{true, true, true, true, true, false};
   MeshLevel mesh_level = MeshLevel::standard;  ///< discretisation of both FE models
   bool attribution = true;  ///< re-solve the beam model with each compliance source off
   /// Solve the solid model with distributing (RBE3) and rigid (RBE2) end faces on one mesh for

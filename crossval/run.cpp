@@ -30,6 +30,7 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
         if (opt.attribution && opt.coupling_attribution) compute_coupling_attribution(c, opt, pose);
       }
     }
+    if (opt.wants(ModelKind::solid_condensed)) compute_solid_condensed_model(c, opt, pose);
     if (studies) compute_modal(c, opt, pose);
     evaluate_checks(c, pose);
     if (!opt.keep_solid_model) pose.solid_model.reset();

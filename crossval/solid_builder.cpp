@@ -17,7 +17,16 @@
 namespace stiffx::crossval {
 namespace {
 
-// Characteristic transverse size of a section [m]: the mesh size is a fraction of it.
+double level_factor(const Case& c, const SolidOptions& opt) {
+  return opt.size_factor > 0 ? opt.size_factor : solid_size_factor(c.mesh, opt.level);
+}
+
+fem::FaceCoupling fem_coupling(FaceCoupling kind) {
+  return kind == FaceCoupling::rigid ? fem::FaceCoupling::Rigid : fem::FaceCoupling::Distributing;
+}
+
+}  // namespace
+
 double section_size(const SectionSpec& s) {
   switch (s.shape) {
     case SectionSpec::Shape::circle:
@@ -31,12 +40,6 @@ double section_size(const SectionSpec& s) {
   return 0;
 }
 
-double level_factor(const Case& c, const SolidOptions& opt) {
-  return opt.size_factor > 0 ? opt.size_factor : solid_size_factor(c.mesh, opt.level);
-}
-
-// Meshes a segment of section `s` and length L in its local frame (axis +z from 0 to L; local x =
-// section y, local y = section z).
 meshes::SolidMesh mesh_segment(const SectionSpec& s, double L, double h) {
   meshes::MeshOptions mo;
   mo.size = h;
@@ -55,11 +58,40 @@ meshes::SolidMesh mesh_segment(const SectionSpec& s, double L, double h) {
                    "' is 'general' (A, I, J only): the solid model needs a shape to mesh");
 }
 
-fem::FaceCoupling fem_coupling(FaceCoupling kind) {
-  return kind == FaceCoupling::rigid ? fem::FaceCoupling::Rigid : fem::FaceCoupling::Distributing;
+double segment_mesh_length(const PlacedSegment& seg) {
+  // gmsh's mesh is not continuous in the length: 0.4 m and 0.4 (1 + 1e-15) m mesh to 1191 and
+  // 1231 nodes (gmsh 4.8.4, rod d 34 mm at h = 17 mm, measured 2026-12-15). A fixed-length link
+  // placed at another pose has its length perturbed by the pose solve's round-off, so it is meshed
+  // at its stated length: the same mesh at every pose (and the same as its condensed superelement).
+  return seg.spec->length >= 0 ? seg.spec->length : (seg.end - seg.start).norm();
 }
 
-}  // namespace
+Mat3 segment_frame(const PlacedLimb& l, const PlacedSegment& seg) {
+  // Local frame (x, y, z) = (section y, section z, segment axis): right-handed because the
+  // section frame (axis, y, z) is.
+  const Vec3 ez = (seg.end - seg.start).normalized();
+  Vec3 ex = l.section_frame.col(1) - l.section_frame.col(1).dot(ez) * ez;
+  ex.normalize();
+  Mat3 R;
+  R.col(0) = ex;
+  R.col(1) = ez.cross(ex);
+  R.col(2) = ez;
+  return R;
+}
+
+void tie_segment_ends(fem::Model& m, const meshes::SolidMesh& mesh, int first_node, int node_a,
+                      int node_b, FaceCoupling coupling, const std::string& name) {
+  // RBE3 weights are the consistent loads of a uniform end stress (fem::consistent_face_weights).
+  for (const auto& [end, node] : {std::pair<const char*, int>{"end_a", node_a},
+                                  std::pair<const char*, int>{"end_b", node_b}}) {
+    const meshes::FaceGroup& face = mesh.face(end);
+    std::vector<double> weights;
+    if (coupling == FaceCoupling::distributing)
+      weights = fem::consistent_face_weights(mesh.nodes, face.nodes, face.triangles, mesh.order);
+    fem::tie_face(m, first_node, face.nodes, node, fem_coupling(coupling), name + "." + end,
+                  std::move(weights));
+  }
+}
 
 double solid_size_factor_of(const Case& c, const SolidOptions& opt) {
   return level_factor(c, opt);
@@ -148,7 +180,7 @@ SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOpti
       const SectionSpec& sec = c.sections.at(seg.spec->section);
       const double d = section_size(sec);
       const double h = sm.size_factor * d;
-      const double L = (seg.end - seg.start).norm();
+      const double L = segment_mesh_length(seg);
       // Key by section and length in nanometres: identical legs reuse one mesh.
       const auto key = std::make_tuple(sec.name.empty() ? seg.spec->section : sec.name,
                                        static_cast<long long>(std::llround(L * 1e9)));
@@ -159,15 +191,7 @@ SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOpti
       sm.h_max = std::max(sm.h_max, h);
       sm.n_straightened_elements += mesh.n_straightened_elements;
 
-      // Local frame (x, y, z) = (section y, section z, segment axis): right-handed because the
-      // section frame (axis, y, z) is.
-      const Vec3 ez = (seg.end - seg.start) / L;
-      Vec3 ex = l.section_frame.col(1) - l.section_frame.col(1).dot(ez) * ez;
-      ex.normalize();
-      Mat3 R;
-      R.col(0) = ex;
-      R.col(1) = ez.cross(ex);
-      R.col(2) = ez;
+      const Mat3 R = segment_frame(l, seg);
       std::vector<Vec3> x(mesh.nodes.size());
       for (std::size_t i = 0; i < x.size(); ++i) x[i] = seg.start + R * mesh.nodes[i];
 
@@ -181,19 +205,9 @@ SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOpti
       sm.n_nodes += static_cast<int>(mesh.nodes.size());
       sm.solid_limb.insert(sm.solid_limb.end(), mesh.tets.size(), static_cast<int>(li));
 
-      // Each end face to its end node; RBE3 weights are the consistent loads of a uniform end
-      // stress (fem::consistent_face_weights).
-      const std::string base = l.spec->name + ".segment" + std::to_string(s);
-      for (const auto& [end, node] : {std::pair<const char*, int>{"end_a", be.node_a},
-                                      std::pair<const char*, int>{"end_b", be.node_b}}) {
-        const meshes::FaceGroup& face = mesh.face(end);
-        std::vector<double> weights;
-        if (opt.coupling == FaceCoupling::distributing)
-          weights =
-              fem::consistent_face_weights(mesh.nodes, face.nodes, face.triangles, mesh.order);
-        fem::tie_face(m, first, face.nodes, node, fem_coupling(opt.coupling), base + "." + end,
-                      std::move(weights));
-      }
+      // Each end face to its end node.
+      tie_segment_ends(m, mesh, first, be.node_a, be.node_b, opt.coupling,
+                       l.spec->name + ".segment" + std::to_string(s));
     }
   }
   STIFFX_CHECK(bi == beams.size(), Error, "solid builder: beam/segment bookkeeping mismatch");

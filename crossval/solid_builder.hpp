@@ -12,6 +12,7 @@
 #include "crossval/pose.hpp"
 #include "fem/model.hpp"
 #include "fem/platform_stiffness.hpp"
+#include "meshes/solid_mesh.hpp"
 
 namespace stiffx::crossval {
 
@@ -20,6 +21,28 @@ enum class FaceCoupling {
   rigid,         ///< RBE2: the face moves as a rigid body (stiffens the face's Poisson motion)
   distributing,  ///< RBE3: the node follows the face's weighted mean motion (adds no stiffness)
 };
+
+/// Characteristic transverse size d of a section [m] (circle, tube: outer diameter; rectangle:
+/// its smaller side; general: 0): the solid element size is a fraction of it.
+double section_size(const SectionSpec& s);
+
+/// Meshes a segment of section `s` and length L [m] at element size h [m] in its local frame
+/// (axis +z from 0 to L; local x = section y, local y = section z), tet10 with curved midside
+/// nodes. \throws InputError for a "general" section (no shape to mesh) or a gmsh failure.
+meshes::SolidMesh mesh_segment(const SectionSpec& s, double L, double h);
+
+/// The length a segment is meshed at [m]: its stated length for a fixed-length segment (the
+/// same mesh at every pose, whatever the round-off of the pose solve), the placed length for
+/// the "rest" segment.
+double segment_mesh_length(const PlacedSegment& seg);
+
+/// The segment's local frame in the base frame: columns (section y, section z, segment axis).
+Mat3 segment_frame(const PlacedLimb& l, const PlacedSegment& seg);
+
+/// Ties the end faces "end_a", "end_b" of `mesh` (its node 0 is model node `first_node`) to the
+/// 6-DOF nodes node_a, node_b of `m` by `coupling`; the couplings are named name + ".end_a" …
+void tie_segment_ends(fem::Model& m, const meshes::SolidMesh& mesh, int first_node, int node_a,
+                      int node_b, FaceCoupling coupling, const std::string& name);
 
 /// Settings of the solid model.
 struct SolidOptions {

@@ -6,8 +6,12 @@
 //   2. the beam FE alone, 1 thread, a fresh solver workspace per pose (symbolic analysis every
 //      pose) against one workspace kept across poses (symbolic analysis once, numeric refactor);
 //   3. the beam FE alone with the workspace kept, on 2 threads;
-// and checks that the 2-thread map equals the 1-thread map bit for bit.
-// Sample run:   stiffx_bench_sweep [N=41] [REPEATS=3]
+//   4. the condensed solid (superelements condensed once per sweep, in the run: the cache starts
+//      empty) on 1 and 2 threads, against full solid solves (one mesh and factorization per
+//      pose) over an M × M grid spanning the same range, at the same mesh level, in the same
+//      run; with the largest deviation of the condensed K from the full solid K on that grid;
+// and checks that the 2-thread maps equal the 1-thread maps bit for bit.
+// Sample run:   stiffx_bench_sweep [N=41] [REPEATS=3] [MESH=quick] [M=3]
 // Expected result: a table of poses/s and the ratios; the best of REPEATS runs of each is taken.
 // Take figures only on a quiet machine: the load average is printed before and after.
 #include <cstdio>
@@ -18,6 +22,7 @@
 
 #include "crossval/beam_builder.hpp"
 #include "crossval/case.hpp"
+#include "crossval/mesh_level.hpp"
 #include "crossval/stages/models.hpp"
 #include "crossval/stages/sweep.hpp"
 
@@ -33,8 +38,10 @@ std::string loadavg() {
   return a + " " + b + " " + c;
 }
 
-SweepOptions only(std::initializer_list<ModelKind> ms, int threads, bool reuse) {
+SweepOptions only(std::initializer_list<ModelKind> ms, int threads, bool reuse,
+                  MeshLevel level = MeshLevel::standard) {
   SweepOptions o;
+  o.mesh_level = level;
   o.models = {};
   for (ModelKind m : ms) o.models[index_of(m)] = true;
   o.n_threads = threads;
@@ -60,12 +67,8 @@ double rate(const Case& c, const SweepOptions& o, int repeats, SweepRun* last = 
   return best;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const int n = argc > 1 ? std::atoi(argv[1]) : 41;
-  const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
-  const std::string file = std::string(STIFFX_SOURCE_DIR) + "/cases/zhang2018_2rpu2spr_home.yaml";
+// The Zhang case with an n × n grid over alpha, beta in [-40, 40] deg.
+Case zhang_grid(const std::string& file, int n) {
   std::ifstream in(file);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -73,7 +76,65 @@ int main(int argc, char** argv) {
   text = text.substr(0, text.find("\nsweep:"));
   text += "\nsweep:\n  - name: bench\n    grid:\n      alpha: [-40, 40, " + std::to_string(n) +
           "]\n      beta: [-40, 40, " + std::to_string(n) + "]\n";
-  const Case c = load_case_from_string(text, file);
+  return load_case_from_string(text, file);
+}
+
+bool same_maps(const SweepRun& a, const SweepRun& b, ModelKind m) {
+  bool identical = a.points.size() == b.points.size();
+  for (std::size_t i = 0; identical && i < a.points.size(); ++i)
+    identical = (a.points[i].model(m).K.array() == b.points[i].model(m).K.array()).all();
+  return identical;
+}
+
+// Stage 4: condensed solid against full solid solves. Returns false if the maps of 1 and 2
+// threads differ.
+bool bench_condensed(const Case& c, const Case& small, MeshLevel level) {
+  SweepRun serial, parallel, both;
+  const double t0 = wall_seconds();
+  const double cond1 = rate(c, only({ModelKind::solid_condensed}, 1, true, level), 1, &serial);
+  const double t1 = wall_seconds();
+  const double cond2 = rate(c, only({ModelKind::solid_condensed}, 2, true, level), 1, &parallel);
+  const double t2 = wall_seconds();
+  // The full solid and the condensed solid on the small grid, one thread, same run.
+  const double t_full0 = wall_seconds();
+  rate(small, only({ModelKind::solid}, 1, true, level), 1, &both);
+  const double full = static_cast<double>(both.points.size()) / (wall_seconds() - t_full0);
+  SweepRun cond_small;
+  rate(small, only({ModelKind::solid_condensed}, 1, true, level), 1, &cond_small);
+  double dev = 0;
+  for (std::size_t i = 0; i < both.points.size(); ++i) {
+    const Mat6& Ks = both.points[i].model(ModelKind::solid).K;
+    const Mat6& Kc = cond_small.points[i].model(ModelKind::solid_condensed).K;
+    dev = std::max(dev, (Kc - Ks).cwiseAbs().maxCoeff() / Ks.cwiseAbs().maxCoeff());
+  }
+  const bool identical = same_maps(serial, parallel, ModelKind::solid_condensed);
+  std::printf("%-58s %12.1f   (%.1f s, cache built in the run)\n", "condensed solid, 1 thread",
+              cond1, t1 - t0);
+  std::printf("%-58s %12.1f   (%.1f s)\n", "condensed solid, 2 threads", cond2, t2 - t1);
+  std::printf("%-58s %12.3f   (%zu poses, %s mesh)\n", "full solid, 1 thread", full,
+              both.points.size(), to_string(level));
+  std::printf("ratio condensed (1 thread) / full solid: %.0f\n", cond1 / full);
+  std::printf("condensed vs full solid on the %zu-pose grid: max |dK| / max |K| = %.3g\n",
+              both.points.size(), dev);
+  std::printf("condensed 2-thread map equals 1-thread map bit for bit: %s\n",
+              identical ? "yes" : "NO");
+  return identical;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 41;
+  const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+  const auto level = parse_mesh_level(argc > 3 ? argv[3] : "quick");
+  const int m_small = argc > 4 ? std::atoi(argv[4]) : 3;
+  if (!level || n < 1 || repeats < 1 || m_small < 1) {
+    std::fprintf(stderr, "usage: stiffx_bench_sweep [N] [REPEATS] [quick|default|fine] [M]\n");
+    return 2;
+  }
+  const std::string file = std::string(STIFFX_SOURCE_DIR) + "/cases/zhang2018_2rpu2spr_home.yaml";
+  const Case c = zhang_grid(file, n);
+  const Case small = zhang_grid(file, m_small);
   std::printf("stiffx_bench_sweep: Zhang 2018 2RPU-2SPR, %d x %d grid (%zu poses), best of %d\n", n,
               n, c.sweeps[0].points.size(), repeats);
   std::printf("load average before: %s\n", loadavg().c_str());
@@ -83,11 +144,7 @@ int main(int argc, char** argv) {
   SweepRun serial, parallel;
   const double reuse = rate(c, only({ModelKind::beam}, 1, true), repeats, &serial);
   const double two = rate(c, only({ModelKind::beam}, 2, true), repeats, &parallel);
-  bool identical = serial.points.size() == parallel.points.size();
-  for (std::size_t i = 0; identical && i < serial.points.size(); ++i)
-    identical = (serial.points[i].model(ModelKind::beam).K.array() ==
-                 parallel.points[i].model(ModelKind::beam).K.array())
-                    .all();
+  bool identical = same_maps(serial, parallel, ModelKind::beam);
   std::printf("%-58s %12s\n", "stage", "poses/s");
   std::printf("%-58s %12.1f\n", "analytic (exact screw model + paper's method), 1 thread",
               analytic);
@@ -97,6 +154,7 @@ int main(int argc, char** argv) {
   std::printf("ratio reuse / fresh (1 thread): %.3f\n", reuse / fresh);
   std::printf("ratio 2 threads / 1 thread (reuse): %.3f\n", two / reuse);
   std::printf("2-thread map equals 1-thread map bit for bit: %s\n", identical ? "yes" : "NO");
+  identical = bench_condensed(c, small, *level) && identical;
   // Where a beam pose's time goes (the home pose, one workspace, 200 solves).
   {
     const Placement pl = solve_pose(c, c.poses[0]);

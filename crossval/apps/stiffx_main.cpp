@@ -364,7 +364,7 @@ std::optional<std::string> parse_models(const std::string& list, RunOptions& opt
     const auto m = parse_model_kind(item);
     if (!m)
       return "unknown model '" + item +
-             "' (expected analytic, beam, solid, paper_method, paper_matrix)";
+             "' (expected analytic, beam, solid, paper_method, paper_matrix, solid_condensed)";
     if (opt.models[index_of(*m)]) return "expected each model once, found '" + item + "' twice";
     opt.models[index_of(*m)] = true;
     ++n;

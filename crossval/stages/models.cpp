@@ -7,6 +7,7 @@
 #include "core/errors.hpp"
 #include "crossval/analytic_builder.hpp"
 #include "crossval/beam_builder.hpp"
+#include "crossval/condensed_builder.hpp"
 #include "crossval/paper_matrix.hpp"
 #include "crossval/paper_method_builder.hpp"
 #include "crossval/solid_builder.hpp"
@@ -203,6 +204,38 @@ void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
     pose.solid = std::move(r);
   } catch (const Error& e) {
     m.status = std::string("solid model not built: ") + e.what();
+  }
+}
+
+void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
+  SuperElementCache cache;
+  fem::PlatformStiffnessData data;
+  compute_solid_condensed_model(c, opt, pose, cache, data);
+}
+
+void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun& pose,
+                                   SuperElementCache& cache, fem::PlatformStiffnessData& data,
+                                   bool twist_path) {
+  ModelResult& m = pose.model(ModelKind::solid_condensed);
+  try {
+    opt.report(std::string("condensed solid model (") + to_string(opt.mesh_level) + " mesh)");
+    const double t = wall_seconds();
+    CondensedOptions co;
+    co.level = opt.mesh_level;
+    const CondensedSolidModel cm = build_condensed_model(c, pose.placement, cache, co);
+    fem::PlatformStiffnessOptions so;
+    so.twist_path = twist_path;
+    const FeResult r = solve_condensed(cm, data, so);
+    std::ostringstream mesh;
+    mesh << cm.model.superelements.size() << " superelements (" << cm.n_exact << " exact, "
+         << cm.n_length_adjusted << " length-adjusted";
+    if (cm.n_length_adjusted > 0) mesh << " by up to " << cm.max_length_change << " m";
+    mesh << ") condensed from tet10 at h = " << cm.size_factor << " d, RBE2 end faces, "
+         << cm.model.connectors.size() << " connectors";
+    fill_fe_result(m, r, t, mesh.str());
+    apply_self_checks(m);
+  } catch (const Error& e) {
+    m.status = std::string("condensed solid model not built: ") + e.what();
   }
 }
 

@@ -11,6 +11,8 @@ struct PlatformStiffnessData;
 
 namespace stiffx::crossval {
 
+class SuperElementCache;
+
 /// The analytic screw-theory model at the pose: fills pose.model(analytic) and pose.analytic.
 /// \throws SingularStiffness for a mechanism, InputError / SolverError from the limb systems.
 void compute_analytic_model(const Case& c, const RunOptions& opt, PoseRun& pose);
@@ -32,6 +34,18 @@ void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose,
 /// A failure to mesh or solve (stiffx::Error) leaves the model unavailable with the reason in
 /// its status; the run goes on.
 void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose);
+
+/// The condensed solid model at the pose (crossval/condensed_builder.hpp), with a cache of its
+/// own: fills pose.model(solid_condensed). A failure to mesh or solve (stiffx::Error) leaves
+/// the model unavailable with the reason in its status; the run goes on.
+void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun& pose);
+
+/// As above with a caller-owned cache of condensed segments (shared by the poses and threads of
+/// a sweep: each segment is meshed and condensed once) and solver workspace (one per thread).
+/// `twist_path` as compute_beam_model.
+void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun& pose,
+                                   SuperElementCache& cache, fem::PlatformStiffnessData& workspace,
+                                   bool twist_path = true);
 
 /// The paper's own method at the pose, where the case names one: fills
 /// pose.model(paper_method); otherwise leaves it unavailable ("the case names no paper method").

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/errors.hpp"
+#include "crossval/condensed_builder.hpp"
 #include "crossval/stages/models.hpp"
 #include "crossval/stages/place.hpp"
 #include "fem/platform_stiffness.hpp"
@@ -59,8 +60,15 @@ void guarded(PoseRun& pose, ModelKind m, F&& stage) {
   }
 }
 
+// A worker's solver workspaces (one per FE model topology) and the sweep's shared cache of
+// condensed segments.
+struct Workspaces {
+  fem::PlatformStiffnessData beam, condensed;
+  SuperElementCache* cache = nullptr;
+};
+
 SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const SweepOptions& o,
-                          const RunOptions& ro, fem::PlatformStiffnessData& ws) {
+                          const RunOptions& ro, Workspaces& ws) {
   const SweepPointSpec& ps = s.points.at(static_cast<std::size_t>(index));
   const Case& c = ps.design >= 0 ? *s.design_cases.at(static_cast<std::size_t>(ps.design)) : base;
   SweepPoint p;
@@ -85,7 +93,7 @@ SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const
   if (ro.wants(ModelKind::beam))
     guarded(pose, ModelKind::beam, [&] {
       if (o.reuse_workspace) {
-        compute_beam_model(c, ro, pose, ws, o.twist_path_check);
+        compute_beam_model(c, ro, pose, ws.beam, o.twist_path_check);
       } else {
         fem::PlatformStiffnessData fresh;
         compute_beam_model(c, ro, pose, fresh, o.twist_path_check);
@@ -98,6 +106,15 @@ SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const
     std::lock_guard<std::mutex> lock(solid_mutex);
     guarded(pose, ModelKind::solid, [&] { compute_solid_model(c, ro, pose); });
   }
+  if (ro.wants(ModelKind::solid_condensed))
+    guarded(pose, ModelKind::solid_condensed, [&] {
+      if (o.reuse_workspace) {
+        compute_solid_condensed_model(c, ro, pose, *ws.cache, ws.condensed, o.twist_path_check);
+      } else {
+        fem::PlatformStiffnessData fresh;
+        compute_solid_condensed_model(c, ro, pose, *ws.cache, fresh, o.twist_path_check);
+      }
+    });
   for (ModelKind m : kModelKinds)
     if (o.models[index_of(m)]) p.model(m) = value_of(pose.model(m));
   return p;
@@ -107,7 +124,9 @@ SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const
 
 SweepPoint evaluate_sweep_point(const Case& c, const SweepSpec& s, int index,
                                 const SweepOptions& opt) {
-  fem::PlatformStiffnessData ws;
+  SuperElementCache cache;
+  Workspaces ws;
+  ws.cache = &cache;
   return evaluate_point(c, s, index, opt, run_options(opt), ws);
 }
 
@@ -138,9 +157,13 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
   std::atomic<int> done{0};
   std::mutex progress_mutex;
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
+  // One cache of condensed segments for the whole sweep (each segment meshed and condensed
+  // once, whichever worker first needs it).
+  SuperElementCache cache;
   auto worker = [&](int t) {
     try {
-      fem::PlatformStiffnessData ws;
+      Workspaces ws;
+      ws.cache = &cache;
       for (std::size_t k = next++; k < mine.size(); k = next++) {
         r.points[k] = evaluate_point(c, s, mine[k], opt, ro, ws);
         const int d = ++done;

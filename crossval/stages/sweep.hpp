@@ -15,8 +15,9 @@ namespace stiffx::crossval {
 /// What a sweep runs.
 struct SweepOptions {
   /// By ModelKind: the analytic models and the beam by default; the solid where asked (one
-  /// mesh per point); never the printed matrix (it holds at the pose it is printed for).
-  std::array<bool, kModelKindCount> models{true, true, false, true, false};
+  /// mesh per point), and the condensed solid (superelements condensed once per sweep, cached);
+  /// never the printed matrix (it holds at the pose it is printed for).
+  std::array<bool, kModelKindCount> models{true, true, false, true, false, false};
   MeshLevel mesh_level = MeshLevel::standard;
   /// Worker threads (0: hardware concurrency). Results do not depend on it, bit for bit
   /// (tests/crossval/sweep_test.cpp).
