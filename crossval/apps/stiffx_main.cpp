@@ -144,7 +144,11 @@ std::string signed_percent(double v, const std::optional<double>& r) {
 
 void print_status_table(const std::vector<Outcome>& outs) {
   std::cout << std::left << std::setw(34) << "case" << std::setw(7) << "poses";
-  for (ModelKind m : kModelKinds) std::cout << std::setw(14) << to_string(m);
+  // A column per model, at least 14 wide and one wider than its name.
+  const auto width = [](ModelKind m) {
+    return std::max<int>(14, static_cast<int>(std::string(to_string(m)).size()) + 1);
+  };
+  for (ModelKind m : kModelKinds) std::cout << std::setw(width(m)) << to_string(m);
   std::cout << std::setw(9) << "checks" << std::setw(9) << "seconds"
             << "report\n";
   for (const auto& o : outs) {
@@ -157,7 +161,7 @@ void print_status_table(const std::vector<Outcome>& outs) {
     for (ModelKind m : kModelKinds) {
       int ok = 0;
       for (const auto& p : o.run->poses) ok += p.model(m).available ? 1 : 0;
-      std::cout << std::setw(14)
+      std::cout << std::setw(width(m))
                 << (ok == 0                          ? "-"
                     : ok == int(o.run->poses.size()) ? "ok"
                                                      : "some");

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "crossval/output/format.hpp"
@@ -28,6 +29,20 @@ std::vector<ModelKind> requested(const SweepRun& r) {
   std::vector<ModelKind> out;
   for (ModelKind m : kModelKinds)
     if (r.models[index_of(m)]) out.push_back(m);
+  return out;
+}
+
+// The deviation maps drawn and written, as (model, reference) pairs of requested models: the
+// beam FE against the exact model and against the paper's method, and the condensed solid
+// against the full solid (its accuracy) and against the beam FE (what the solid adds).
+std::vector<std::pair<ModelKind, ModelKind>> deviation_pairs(const SweepRun& r) {
+  std::vector<std::pair<ModelKind, ModelKind>> out;
+  const auto want = [&](ModelKind m) { return r.models[index_of(m)]; };
+  for (const auto& [m, ref] : {std::pair{ModelKind::beam, ModelKind::analytic},
+                               std::pair{ModelKind::beam, ModelKind::paper_method},
+                               std::pair{ModelKind::solid_condensed, ModelKind::solid},
+                               std::pair{ModelKind::solid_condensed, ModelKind::beam}})
+    if (want(m) && want(ref)) out.emplace_back(m, ref);
   return out;
 }
 
@@ -457,33 +472,31 @@ std::string sweep_html(const SweepRun& r) {
   const auto cols = plotted_columns(r);
   const bool grid2 = s.axes.size() == 2;
   const std::vector<ModelKind> models = requested(r);
-  const bool has_beam = r.models[index_of(ModelKind::beam)];
-  std::vector<ModelKind> refs;
-  for (ModelKind m : {ModelKind::analytic, ModelKind::paper_method})
-    if (r.models[index_of(m)]) refs.push_back(m);
+  const auto pairs = deviation_pairs(r);
   for (const std::string& cname : cols) {
     const std::size_t col = column_index(cname);
     const SweepColumn& cd = sweep_columns()[col];
     os << "<h3>" << html_escape(cname) << " [" << html_escape(cd.unit)
        << "]</h3><div class='maps'>";
+    const auto dev_of = [&](ModelKind m, ModelKind ref) {
+      return deviation_map(column_map(r, m, col), column_map(r, ref, col));
+    };
     if (grid2) {
       for (ModelKind m : models)
         os << heatmap_svg(s, column_map(r, m, col), mname(m) + " " + cname, false);
-      if (has_beam)
-        for (ModelKind ref : refs)
-          os << heatmap_svg(
-              s, deviation_map(column_map(r, ModelKind::beam, col), column_map(r, ref, col)),
-              "(beam − " + mname(ref) + ") / |" + mname(ref) + "| " + cname, true);
+      for (const auto& [m, ref] : pairs)
+        os << heatmap_svg(s, dev_of(m, ref),
+                          "(" + mname(m) + " − " + mname(ref) + ") / |" + mname(ref) + "| " + cname,
+                          true);
     } else {
       std::vector<std::pair<std::string, std::vector<double>>> series;
       for (ModelKind m : models) series.push_back({mname(m), column_map(r, m, col)});
       os << line_svg(s, series, cname);
-      if (has_beam && !refs.empty()) {
+      if (!pairs.empty()) {
         std::vector<std::pair<std::string, std::vector<double>>> dev;
-        for (ModelKind ref : refs)
-          dev.push_back({"beam vs " + mname(ref), deviation_map(column_map(r, ModelKind::beam, col),
-                                                                column_map(r, ref, col))});
-        os << line_svg(s, dev, "relative deviation of beam FE, " + cname);
+        for (const auto& [m, ref] : pairs)
+          dev.push_back({mname(m) + " vs " + mname(ref), dev_of(m, ref)});
+        os << line_svg(s, dev, "relative deviations, " + cname);
       }
     }
     os << "</div>";
@@ -532,14 +545,12 @@ std::string sweep_vts(const SweepRun& r) {
   for (ModelKind m : models)
     for (std::size_t c = 0; c < sweep_columns().size(); ++c)
       write_array(mname(m) + "_" + sweep_columns()[c].name, column_map(r, m, c));
-  if (r.models[index_of(ModelKind::beam)])
-    for (ModelKind ref : {ModelKind::analytic, ModelKind::paper_method})
-      if (r.models[index_of(ref)])
-        for (const char* cname : {"K11", "K22", "K33", "K44", "K55", "K66", "eig_min", "eig_max"}) {
-          const std::size_t c = column_index(cname);
-          write_array("dev_beam_vs_" + mname(ref) + "_" + cname,
-                      deviation_map(column_map(r, ModelKind::beam, c), column_map(r, ref, c)));
-        }
+  for (const auto& [m, ref] : deviation_pairs(r))
+    for (const char* cname : {"K11", "K22", "K33", "K44", "K55", "K66", "eig_min", "eig_max"}) {
+      const std::size_t c = column_index(cname);
+      write_array("dev_" + mname(m) + "_vs_" + mname(ref) + "_" + cname,
+                  deviation_map(column_map(r, m, c), column_map(r, ref, c)));
+    }
   os << "</PointData>\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
         "format=\"ascii\">\n";
   for (int j = 0; j < n1; ++j)

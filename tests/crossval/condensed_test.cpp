@@ -191,3 +191,24 @@ TEST(CondensedSolid, TelescopicLegsLengthAdjustedDeviationIsWithinItsMeasuredBan
   EXPECT_LE(ds.max_dL, 0.5 * 0.025 + 1e-12);  // |ΔL| ≤ step/2 = d/2 (rod d 25 mm)
   EXPECT_LE(dz.max_dL, 0.5 * 0.030 + 1e-12);  // Zhang rod30
 }
+
+// Workers share the sweep's cache; an entry depends on its key only, so which thread (or pose)
+// built it does not change a bit of any point.
+TEST(CondensedSolid, CondensedSweepOnTwoThreadsIsBitIdenticalToSerial) {
+  const Case c = with_points("zhang2018_2rpu2spr_home.yaml",
+                             "{alpha: -30, beta: 10}, {alpha: 0, beta: 0}, {alpha: 20, beta: -20}, "
+                             "{alpha: 35, beta: 35}, {alpha: -10, beta: -40}, {alpha: 5, beta: 5}");
+  SweepOptions o = solid_both(1);
+  o.models[index_of(ModelKind::solid)] = false;
+  const SweepRun serial = run_sweep(c, c.sweeps.at(0), o);
+  o.n_threads = 2;
+  const SweepRun parallel = run_sweep(c, c.sweeps.at(0), o);
+  ASSERT_EQ(serial.points.size(), parallel.points.size());
+  for (std::size_t i = 0; i < serial.points.size(); ++i) {
+    const auto& a = serial.points[i].model(ModelKind::solid_condensed);
+    const auto& b = parallel.points[i].model(ModelKind::solid_condensed);
+    ASSERT_TRUE(a.available) << a.status;
+    EXPECT_TRUE((a.K.array() == b.K.array()).all()) << "point " << i;
+    EXPECT_TRUE((a.C.array() == b.C.array()).all()) << "point " << i;
+  }
+}
