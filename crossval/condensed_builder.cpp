@@ -2,8 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 #include <utility>
 
 #include "core/errors.hpp"
@@ -32,15 +30,13 @@ fem::Material fem_material(const MaterialSpec& m) {
   return fem::Material::from_E_G(m.name, m.E, m.G, m.density);
 }
 
-// Everything the condensed segment depends on, printed exactly (a design sweep can change a
-// section's dimensions under the same name).
-std::string segment_key(const SectionSpec& s, const MaterialSpec& m, double kappa, double h,
-                        FaceCoupling coupling, double L_ref) {
-  std::ostringstream os;
-  os << std::setprecision(17) << static_cast<int>(s.shape) << ' ' << s.d << ' ' << s.d_in << ' '
-     << s.b << ' ' << s.h << " | " << m.E << ' ' << m.G << " | " << kappa << ' ' << h << ' '
-     << static_cast<int>(coupling) << ' ' << L_ref;
-  return os.str();
+// Everything the condensed segment depends on, exactly (a design sweep can change a section's
+// dimensions under the same name). Numbers, not text: a key is made per segment per pose, and
+// formatting text takes the locale's lock, which serializes the worker threads.
+SegmentKey segment_key(const SectionSpec& s, const MaterialSpec& m, double kappa, double h,
+                       FaceCoupling coupling, double L_ref) {
+  return {static_cast<double>(s.shape),  s.d,  s.d_in, s.b, s.h, m.E, m.G, kappa, h,
+          static_cast<double>(coupling), L_ref};
 }
 
 CondensedSegment condense_segment(const SectionSpec& sec, const MaterialSpec& mat, double L,

@@ -16,6 +16,7 @@
 /// and discretisation from L_ref and treats the change as beam-like; its error against full
 /// solid solves is measured in tests/crossval/condensed_test.cpp. `length_step = 0` condenses
 /// every distinct length exactly (one mesh per length: exact, and as slow as the full solid).
+#include <array>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -53,15 +54,19 @@ struct CondensedSegment {
   double seconds = 0;                ///< wall time of mesh + condensation
 };
 
-/// Condensed segments by (section, material, coupling, mesh size, reference length). Safe to
-/// share between threads: a missing entry is built under the cache's lock (gmsh is serialized
-/// anyway), and an entry depends on its key only, so results do not depend on which thread or
-/// pose built it.
+/// What a condensed segment depends on: section shape and dimensions (d, d_in, b, h), material
+/// (E, G), shear factor κ, element size h, face coupling and reference length, exactly.
+using SegmentKey = std::array<double, 11>;
+
+/// Condensed segments by SegmentKey (section, material, coupling, mesh size, reference length).
+/// Safe to share between threads: a missing entry is built under the cache's lock (gmsh is
+/// serialized anyway), and an entry depends on its key only, so results do not depend on which
+/// thread or pose built it.
 class SuperElementCache {
  public:
   /// The entry for `key`, built by `build` if missing.
   template <class F>
-  std::shared_ptr<const CondensedSegment> get(const std::string& key, F&& build) {
+  std::shared_ptr<const CondensedSegment> get(const SegmentKey& key, F&& build) {
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = entries_.find(key);
     if (it != entries_.end()) {
@@ -91,7 +96,7 @@ class SuperElementCache {
 
  private:
   mutable std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const CondensedSegment>> entries_;
+  std::map<SegmentKey, std::shared_ptr<const CondensedSegment>> entries_;
   int n_built_ = 0;
   long n_hits_ = 0;
   double seconds_building_ = 0;

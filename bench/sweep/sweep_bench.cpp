@@ -22,6 +22,7 @@
 
 #include "crossval/beam_builder.hpp"
 #include "crossval/case.hpp"
+#include "crossval/condensed_builder.hpp"
 #include "crossval/mesh_level.hpp"
 #include "crossval/stages/models.hpp"
 #include "crossval/stages/sweep.hpp"
@@ -89,17 +90,24 @@ bool same_maps(const SweepRun& a, const SweepRun& b, ModelKind m) {
 // Stage 4: condensed solid against full solid solves. Returns false if the maps of 1 and 2
 // threads differ.
 bool bench_condensed(const Case& c, const Case& small, MeshLevel level) {
-  SweepRun serial, parallel, both;
+  SweepRun serial, parallel, warm1, warm2, both, cond_small;
+  SuperElementCache cache;  // filled by the first run, then kept (warm runs)
+  SweepOptions o1 = only({ModelKind::solid_condensed}, 1, true, level);
+  o1.condensed_cache = &cache;
+  SweepOptions o2 = o1;
+  o2.n_threads = 2;
   const double t0 = wall_seconds();
-  const double cond1 = rate(c, only({ModelKind::solid_condensed}, 1, true, level), 1, &serial);
+  const double cold = rate(c, o1, 1, &serial);
   const double t1 = wall_seconds();
-  const double cond2 = rate(c, only({ModelKind::solid_condensed}, 2, true, level), 1, &parallel);
-  const double t2 = wall_seconds();
+  const double n_built = cache.n_built(), build_s = cache.seconds_building();
+  const double hot1 = rate(c, o1, 1, &warm1);
+  const double hot2 = rate(c, o2, 1, &warm2);
+  // 2 threads from an empty cache (the entries are built under the cache's lock).
+  const double cold2 = rate(c, only({ModelKind::solid_condensed}, 2, true, level), 1, &parallel);
   // The full solid and the condensed solid on the small grid, one thread, same run.
   const double t_full0 = wall_seconds();
   rate(small, only({ModelKind::solid}, 1, true, level), 1, &both);
   const double full = static_cast<double>(both.points.size()) / (wall_seconds() - t_full0);
-  SweepRun cond_small;
   rate(small, only({ModelKind::solid_condensed}, 1, true, level), 1, &cond_small);
   double dev = 0;
   for (std::size_t i = 0; i < both.points.size(); ++i) {
@@ -107,16 +115,20 @@ bool bench_condensed(const Case& c, const Case& small, MeshLevel level) {
     const Mat6& Kc = cond_small.points[i].model(ModelKind::solid_condensed).K;
     dev = std::max(dev, (Kc - Ks).cwiseAbs().maxCoeff() / Ks.cwiseAbs().maxCoeff());
   }
-  const bool identical = same_maps(serial, parallel, ModelKind::solid_condensed);
-  std::printf("%-58s %12.1f   (%.1f s, cache built in the run)\n", "condensed solid, 1 thread",
-              cond1, t1 - t0);
-  std::printf("%-58s %12.1f   (%.1f s)\n", "condensed solid, 2 threads", cond2, t2 - t1);
+  const bool identical = same_maps(serial, parallel, ModelKind::solid_condensed) &&
+                         same_maps(serial, warm2, ModelKind::solid_condensed) &&
+                         same_maps(serial, warm1, ModelKind::solid_condensed);
+  std::printf("%-58s %12.1f   (%.1f s, of which %.0f links meshed and condensed: %.1f s)\n",
+              "condensed solid, empty cache, 1 thread", cold, t1 - t0, n_built, build_s);
+  std::printf("%-58s %12.1f\n", "condensed solid, empty cache, 2 threads", cold2);
+  std::printf("%-58s %12.1f\n", "condensed solid, cache kept, 1 thread", hot1);
+  std::printf("%-58s %12.1f\n", "condensed solid, cache kept, 2 threads", hot2);
   std::printf("%-58s %12.3f   (%zu poses, %s mesh)\n", "full solid, 1 thread", full,
               both.points.size(), to_string(level));
-  std::printf("ratio condensed (1 thread) / full solid: %.0f\n", cond1 / full);
+  std::printf("ratio condensed (empty cache, 1 thread) / full solid: %.0f\n", cold / full);
   std::printf("condensed vs full solid on the %zu-pose grid: max |dK| / max |K| = %.3g\n",
               both.points.size(), dev);
-  std::printf("condensed 2-thread map equals 1-thread map bit for bit: %s\n",
+  std::printf("condensed maps (empty/kept cache, 1/2 threads) equal bit for bit: %s\n",
               identical ? "yes" : "NO");
   return identical;
 }

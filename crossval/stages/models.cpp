@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <chrono>
+#include <cstdio>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -226,13 +227,15 @@ void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun
     fem::PlatformStiffnessOptions so;
     so.twist_path = twist_path;
     const FeResult r = solve_condensed(cm, data, so);
-    std::ostringstream mesh;
-    mesh << cm.model.superelements.size() << " superelements (" << cm.n_exact << " exact, "
-         << cm.n_length_adjusted << " length-adjusted";
-    if (cm.n_length_adjusted > 0) mesh << " by up to " << cm.max_length_change << " m";
-    mesh << ") condensed from tet10 at h = " << cm.size_factor << " d, RBE2 end faces, "
-         << cm.model.connectors.size() << " connectors";
-    fill_fe_result(m, r, t, mesh.str());
+    // snprintf, not a stream: this runs per sweep point on every worker, and constructing a
+    // stream takes the locale's lock.
+    char mesh[256];
+    std::snprintf(mesh, sizeof mesh,
+                  "%zu superelements (%d exact, %d length-adjusted by up to %.3g m) condensed from "
+                  "tet10 at h = %.3g d, RBE2 end faces, %zu connectors",
+                  cm.model.superelements.size(), cm.n_exact, cm.n_length_adjusted,
+                  cm.max_length_change, cm.size_factor, cm.model.connectors.size());
+    fill_fe_result(m, r, t, mesh);
     apply_self_checks(m);
   } catch (const Error& e) {
     m.status = std::string("condensed solid model not built: ") + e.what();

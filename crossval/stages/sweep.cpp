@@ -124,9 +124,9 @@ SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const
 
 SweepPoint evaluate_sweep_point(const Case& c, const SweepSpec& s, int index,
                                 const SweepOptions& opt) {
-  SuperElementCache cache;
+  SuperElementCache own_cache;
   Workspaces ws;
-  ws.cache = &cache;
+  ws.cache = opt.condensed_cache ? opt.condensed_cache : &own_cache;
   return evaluate_point(c, s, index, opt, run_options(opt), ws);
 }
 
@@ -159,7 +159,8 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
   // One cache of condensed segments for the whole sweep (each segment meshed and condensed
   // once, whichever worker first needs it).
-  SuperElementCache cache;
+  SuperElementCache own_cache;
+  SuperElementCache& cache = opt.condensed_cache ? *opt.condensed_cache : own_cache;
   auto worker = [&](int t) {
     try {
       Workspaces ws;

@@ -12,6 +12,8 @@
 
 namespace stiffx::crossval {
 
+class SuperElementCache;
+
 /// What a sweep runs.
 struct SweepOptions {
   /// By ModelKind: the analytic models and the beam by default; the solid where asked (one
@@ -29,6 +31,10 @@ struct SweepOptions {
   /// The beam model's unit-twist self-check (a second factorization per point, ~15% of a beam
   /// point). Off by default in sweeps: K and C come from the unit-wrench path either way.
   bool twist_path_check = false;
+  /// The condensed segments of the solid_condensed model: a cache the caller keeps across
+  /// sweeps (of one case or several: entries are keyed by everything they depend on), or null
+  /// for one cache per run_sweep call (each link meshed and condensed once per sweep).
+  SuperElementCache* condensed_cache = nullptr;
   /// Called after each finished point with (points done, points of this shard); from a worker
   /// thread, serialized. May be empty. The library never prints.
   std::function<void(int, int)> progress;
