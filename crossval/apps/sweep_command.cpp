@@ -161,7 +161,7 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommand& cmd) {
       ->check(CLI::ExistingFile);
   s->add_option("--sweep", cmd.sweeps, "run only this sweep of the case (repeatable)");
   s->add_option("--models", cmd.models,
-                "comma-separated subset of analytic,paper_method,beam,solid");
+                "comma-separated subset of analytic,paper_method,beam,solid,solid_condensed");
   s->add_option("--out", cmd.out, "output directory (writes <out>/<case>_sweep_<name>/)");
   s->add_option("--shard", cmd.shard,
                 "i/N: evaluate the points with index % N == i and write a partial result");
