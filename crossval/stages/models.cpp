@@ -211,18 +211,19 @@ void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
 void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
   SuperElementCache cache;
   fem::PlatformStiffnessData data;
-  compute_solid_condensed_model(c, opt, pose, cache, data);
+  compute_solid_condensed_model(c, opt, pose, cache, data, true, 0.0);
 }
 
 void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun& pose,
                                    SuperElementCache& cache, fem::PlatformStiffnessData& data,
-                                   bool twist_path) {
+                                   bool twist_path, double length_step) {
   ModelResult& m = pose.model(ModelKind::solid_condensed);
   try {
     opt.report(std::string("condensed solid model (") + to_string(opt.mesh_level) + " mesh)");
     const double t = wall_seconds();
     CondensedOptions co;
     co.level = opt.mesh_level;
+    co.length_step = length_step;
     const CondensedSolidModel cm = build_condensed_model(c, pose.placement, cache, co);
     fem::PlatformStiffnessOptions so;
     so.twist_path = twist_path;

@@ -36,16 +36,19 @@ void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose,
 void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose);
 
 /// The condensed solid model at the pose (crossval/condensed_builder.hpp), with a cache of its
-/// own: fills pose.model(solid_condensed). A failure to mesh or solve (stiffx::Error) leaves
-/// the model unavailable with the reason in its status; the run goes on.
+/// own and every segment condensed at its own length (length_step 0: at a single pose there is
+/// nothing to share, so the model is exact and equals the solid model to round-off): fills
+/// pose.model(solid_condensed). A failure to mesh or solve (stiffx::Error) leaves the model
+/// unavailable with the reason in its status; the run goes on.
 void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun& pose);
 
 /// As above with a caller-owned cache of condensed segments (shared by the poses and threads of
-/// a sweep: each segment is meshed and condensed once) and solver workspace (one per thread).
-/// `twist_path` as compute_beam_model.
+/// a sweep: each segment is meshed and condensed once) and solver workspace (one per thread),
+/// variable-length segments on the reference-length grid of `length_step` (CondensedOptions;
+/// 0: exact). `twist_path` as compute_beam_model.
 void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun& pose,
                                    SuperElementCache& cache, fem::PlatformStiffnessData& workspace,
-                                   bool twist_path = true);
+                                   bool twist_path = true, double length_step = 1.0);
 
 /// The paper's own method at the pose, where the case names one: fills
 /// pose.model(paper_method); otherwise leaves it unavailable ("the case names no paper method").

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <string>
 
 #include "condensed_fixture.hpp"
 
@@ -62,4 +63,28 @@ TEST(CondensedSolid, ExactLengthStepMakesTelescopicLegsEqualTheFullSolid) {
   std::cout << "[ measured ] Stewart, length step 0: max |dK|/max|K| = " << d.k_max << "\n";
   EXPECT_LT(d.k_max, 1e-8);
   EXPECT_EQ(d.max_dL, 0.0);
+}
+
+// A single run (`stiffx run --models solid,solid_condensed`) condenses every segment at its own
+// length (nothing to share between poses): exact, also for the Stewart's telescopic legs, so the
+// two solid models agree to round-off (bound as CondensedSolidEqualsFullSolidSolveAtFivePoses).
+TEST(CondensedSolid, SingleRunCondensedSolidEqualsTheSolidModelForTelescopicLegsToo) {
+  const Case c = load_case(kCases + "stewart_6sps.yaml");
+  RunOptions o;
+  o.models = {};
+  o.models[index_of(ModelKind::solid)] = true;
+  o.models[index_of(ModelKind::solid_condensed)] = true;
+  o.mesh_level = MeshLevel::quick;
+  o.attribution = false;
+  o.modes = 0;
+  o.keep_solid_model = false;
+  PoseRun pose = place_pose(c, 0, o);
+  compute_solid_model(c, o, pose);
+  compute_solid_condensed_model(c, o, pose);
+  const ModelResult& s = pose.model(ModelKind::solid);
+  const ModelResult& k = pose.model(ModelKind::solid_condensed);
+  ASSERT_TRUE(s.available) << s.status;
+  ASSERT_TRUE(k.available) << k.status;
+  EXPECT_LT(rel_max(k.K, s.K), 1e-8);
+  EXPECT_NE(k.mesh.find("0 length-adjusted"), std::string::npos) << k.mesh;
 }
