@@ -169,7 +169,7 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommand& cmd) {
                 "\"{name: d, design: {sections: [rod30], field: d, range: [20, 40, 5]}}\" "
                 "(repeatable; then only the declared sweeps run)");
   s->add_option("--models", cmd.models,
-                "comma-separated subset of analytic,paper_method,beam,solid");
+                "comma-separated subset of analytic,paper_method,beam,solid,solid_condensed");
   s->add_option("--out", cmd.out, "output directory (writes <out>/<case>_sweep_<name>/)");
   s->add_option("--shard", cmd.shard,
                 "i/N: evaluate the points with index % N == i and write a partial result");

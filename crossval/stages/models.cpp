@@ -2,11 +2,13 @@
 
 #include <Eigen/LU>
 #include <chrono>
+#include <cstdio>
 #include <sstream>
 
 #include "core/errors.hpp"
 #include "crossval/analytic_builder.hpp"
 #include "crossval/beam_builder.hpp"
+#include "crossval/condensed_builder.hpp"
 #include "crossval/paper_matrix.hpp"
 #include "crossval/paper_method_builder.hpp"
 #include "crossval/solid_builder.hpp"
@@ -203,6 +205,41 @@ void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
     pose.solid = std::move(r);
   } catch (const Error& e) {
     m.status = std::string("solid model not built: ") + e.what();
+  }
+}
+
+void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
+  SuperElementCache cache;
+  fem::PlatformStiffnessData data;
+  compute_solid_condensed_model(c, opt, pose, cache, data, true, 0.0);
+}
+
+void compute_solid_condensed_model(const Case& c, const RunOptions& opt, PoseRun& pose,
+                                   SuperElementCache& cache, fem::PlatformStiffnessData& data,
+                                   bool twist_path, double length_step) {
+  ModelResult& m = pose.model(ModelKind::solid_condensed);
+  try {
+    opt.report(std::string("condensed solid model (") + to_string(opt.mesh_level) + " mesh)");
+    const double t = wall_seconds();
+    CondensedOptions co;
+    co.level = opt.mesh_level;
+    co.length_step = length_step;
+    const CondensedSolidModel cm = build_condensed_model(c, pose.placement, cache, co);
+    fem::PlatformStiffnessOptions so;
+    so.twist_path = twist_path;
+    const FeResult r = solve_condensed(cm, data, so);
+    // snprintf, not a stream: this runs per sweep point on every worker, and constructing a
+    // stream takes the locale's lock.
+    char mesh[256];
+    std::snprintf(mesh, sizeof mesh,
+                  "%zu superelements (%d exact, %d length-adjusted by up to %.3g m) condensed from "
+                  "tet10 at h = %.3g d, RBE2 end faces, %zu connectors",
+                  cm.model.superelements.size(), cm.n_exact, cm.n_length_adjusted,
+                  cm.max_length_change, cm.size_factor, cm.model.connectors.size());
+    fill_fe_result(m, r, t, mesh);
+    apply_self_checks(m);
+  } catch (const Error& e) {
+    m.status = std::string("condensed solid model not built: ") + e.what();
   }
 }
 
