@@ -18,13 +18,20 @@ double mid_stroke(const HydraulicCylinderParams& c) {
   return 0.5 * (c.L - c.L1);
 }
 
-// Type II: pin-to-pin length minus the piston travel (cap offset, dead length, piston, rod).
+// The cylinder that fixes the type II layout (pivots, barrel): Gu2020Params::layout_cylinder.
+const HydraulicCylinderParams& layout_of(const Gu2020Params& p) {
+  return p.layout_cylinder ? *p.layout_cylinder : p.cylinder;
+}
+
+// Type II: pin-to-pin length minus the piston travel (cap offset, dead length, piston, rod) of
+// the layout cylinder.
 double type2_fixed_length(const Gu2020Params& p) {
-  return p.cap_offset + p.cylinder.L1 + p.cylinder.l_BC + p.cylinder.l_AB;
+  const HydraulicCylinderParams& c = layout_of(p);
+  return p.cap_offset + c.L1 + c.l_BC + c.l_AB;
 }
 
 double type2_barrel_length(const Gu2020Params& p) {
-  return p.cap_offset + hydraulic_barrel_length(p.cylinder);
+  return p.cap_offset + hydraulic_barrel_length(layout_of(p));
 }
 
 // Out-of-plane position of driving chain i within its kinematic chain.
@@ -72,7 +79,7 @@ Gu2020Model make_model(MechanismType type, const Gu2020Params& params) {
     m.rail_x[j] = B0.x() + off;
     m.slider_home_y[j] = B0.y() + std::sqrt(L0 * L0 - off * off);
   }
-  const double l_home = type2_fixed_length(p) + mid_stroke(p.cylinder);
+  const double l_home = type2_fixed_length(p) + mid_stroke(layout_of(p));
   STIFFX_CHECK(l_home > type2_barrel_length(p), InputError,
                "Gu 2020: type II cylinder has no rod out of the barrel at home");
   for (int i = 0; i < 8; ++i) {
@@ -119,7 +126,11 @@ Gu2020Geometry compute_geometry(const Gu2020Model& model, const Pose& pose) {
       L.C = model.base_pivot[i];
       L.length = (L.B - L.C).norm();
       L.actuator = L.length;
-      L.piston_travel = L.length - type2_fixed_length(p);
+      // Mid-stroke of the cylinder at the home length (= L.length − type2_fixed_length(p) when
+      // the layout is the cylinder's own).
+      L.piston_travel = p.layout_cylinder
+                            ? mid_stroke(p.cylinder) + (L.length - model.home_length[i])
+                            : L.length - type2_fixed_length(p);
       L.barrel_length = type2_barrel_length(p);
       L.rod_out = L.length - L.barrel_length;
       STIFFX_CHECK(L.rod_out > 0, InputError,

@@ -58,6 +58,7 @@
 ///  - Each driving chain is in series with the full guideway stiffness K_gi (as the paper does,
 ///    one K_gi per driving chain).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,7 +103,14 @@ struct Gu2020Params {
   std::array<double, 4> leg_length{0.392, 0.443, 0.482, 0.4};  ///< type I L0 (Table A3) [m]
   double stack_half_spacing = 0.0;  ///< z half-distance of the 2 driving chains of a chain [m]
 
-  HydraulicCylinderParams cylinder;                           ///< Table A1
+  HydraulicCylinderParams cylinder;  ///< Table A1
+  /// Type II only: the cylinder whose dimensions place the base pivots (home pin-to-pin length
+  /// at mid-stroke) and the barrel (l_cyl), when it differs from `cylinder`. Unset: `cylinder`
+  /// (the pivots move with the stroke, as sweep_cylinder_stroke does by default). Set, a stroke
+  /// sweep keeps the steel layout of one stroke and changes the cylinder's oil columns only
+  /// (the case files' reading, cases/gu2020_type2_4_2rpr.yaml); the piston is still at
+  /// mid-stroke of `cylinder` at home.
+  std::optional<HydraulicCylinderParams> layout_cylinder;
   GuidewayStiffness guideway = guideway_stiffness_printed();  ///< App. B, SI reading
   double E = 2.1e11;                                          ///< Young's modulus of legs [Pa]
   double G = 2.1e11 / 2.6;    ///< shear modulus of legs [Pa] (ν = 0.3)

@@ -114,6 +114,35 @@ limbs:
          springs: {tx: 2.02e9, ty: 2.02e9, rx: 8.5e5, ry: 8.5e5, rz: 3.26e5}}
       - {type: R, name: Rc, at: base, axis: [0, 0, 1]}
       - {type: R, name: Rb, at: platform, axis: [0, 0, 1]}
+hydraulic:
+  # Gu 2020 App. A, Table A1, in the case's units (SI) with the readings of analytic/hydraulic.hpp:
+  # E printed 2.1e5 N/m^2 read as N/mm^2; A_AB, A_BC printed 0.6154 and 1.9625 "m" read as 1e-3 m^2
+  # (the 14 mm rod and the 25 mm piston radius); b read as the barrel's outer radius. Used by the
+  # paper's method at every pose, and by the joints in the sweeps that say actuators: hydraulic
+  # (the case's own pose keeps the mid-stroke constant of its joints).
+  E: 2.1e11
+  R: 0.014
+  A_AB: 6.154e-4
+  A_BC: 1.9625e-3
+  l_AB: 0.450
+  l_BC: 0.05
+  L1: 0.026
+  L: 0.38
+  V1L: 1.9e-4
+  V2L: 1.0e-4
+  beta_e: 1.8e9
+  A1: 1.96e-3
+  A2: 2.8e-4
+  b: 0.032
+  rod_segments: series
+  # The "range of the hydraulic cylinder" of Figs 11-13, read as its stroke L (the design sweeps
+  # below set it; the rod is lengthened with it so its overhang l_AB - L = 0.07 m is kept).
+  stroke: 0.38
+  # Type I: the legs do not model the cylinder, so the joint's spring is the whole cylinder
+  # (rod, barrel and oil in series, eq A1); the slider moving up its rail retracts the piston.
+  spring: cylinder
+  mid_stroke_pose: {x: 0, y: -1.3, gamma: 0}
+  piston_travel_sign: -1
 poses:
   - {name: t1, x: 0, y: -1.3377, gamma: 0, guess: [0, -1.3377, 0, 0, 0, 0]}
 loads:
@@ -183,6 +212,115 @@ sweep:
         claim: "Gu 2020 Section 6: type I is less affected (deforms less) than type II"
         expect_deviation: [30, 40]
         why: "KNOWN CONTRADICTION: type I's platform rotation under the weight exceeds type II's at all 45 points (ratio 1.17-34.7); the largest ratio is at x = 0, y = -1.4 m where type II barely rotates (2.1e-8 rad against 7.2e-7 rad), so the band is wide: it fails if the worst ratio leaves [30, 40], e.g. if type I stops rotating more than type II there"
+  - name: fig11_13_cylinder_range
+    title: "Gu 2020 Figs 11-13: ASI, CSI (eqs 41-42), TLSI, TASI (eq 44) and KSI (eq 45) along the trajectory of eq 39 against the hydraulic cylinder's range, read as its stroke L = 0.30-0.60 m, with their RVR (eq 43)"
+    # The x axis of Figs 11-13 is not legible in the OCR text: the band spans Table A1's
+    # L = 0.38 m, as analytic/gu2020_study's default_stroke_sweep (16 strokes). Every actuated
+    # P joint is the cylinder here, its k_a evaluated at each pose's piston travel.
+    actuators: hydraulic
+    design:
+      hydraulic: stroke
+      range: [0.30, 0.60, 16]
+      unit: m
+    # Eq 39: x(t) = -0.15 + 0.15 t, y(t) = 1.338 sin(0.3957 t - 1.9897), theta = 0, t in [0, 2];
+    # ASI and CSI are path averages over it (eqs 41-42), by the trapezoidal rule in arc length.
+    trajectory:
+      t: [0, 2, 21]
+      x: {offset: -0.15, slope: 0.15}
+      y: {amplitude: 1.338, frequency: 0.3957, phase: -1.9897}
+    checks:
+      - name: rvr_asi_paper_method
+        kind: rvr
+        model: paper_method
+        quantity: path_asi
+        paper: 23.5
+        claim: "Gu 2020 Section 6: type I RVR of ASI is 23.5% over the cylinder range"
+        expect_deviation: [1.303, 1.33]
+        why: "KNOWN CONTRADICTION: the paper's method (analytic/gu2020 eqs 14-38 on the case's layout) gives RVR(ASI) = 54.44% over L = 0.30-0.60 m (statistic |RVR - 23.5| / 23.5 = 1.3165). Type I's layout does not depend on the stroke (rails and legs), so the case and analytic/gu2020_study agree (54.43% at 41 samples, readings 54.4%); the cause of the gap is not isolated (the layout is a reconstruction, gu2020.hpp). Band +-1% of the statistic: a regression pin on a deterministic computation (21 trajectory samples move the RVR by < 0.05 points from 41)"
+      - name: rvr_asi_analytic
+        kind: rvr
+        model: analytic
+        quantity: path_asi
+        paper: 23.5
+        claim: "Gu 2020 Section 6: type I RVR of ASI is 23.5% over the cylinder range"
+        expect_deviation: [1.267, 1.293]
+        why: "KNOWN CONTRADICTION: the exact screw model of the case gives RVR(ASI) = 53.58% over L = 0.30-0.60 m (statistic |RVR - 23.5| / 23.5 = 1.2798). Type I's layout does not depend on the stroke (rails and legs), so the case and analytic/gu2020_study agree (54.43% at 41 samples, readings 54.4%); the cause of the gap is not isolated (the layout is a reconstruction, gu2020.hpp). Band +-1% of the statistic: a regression pin on a deterministic computation (21 trajectory samples move the RVR by < 0.05 points from 41)"
+      - name: rvr_csi_paper_method
+        kind: rvr
+        model: paper_method
+        quantity: path_csi
+        paper: 9.4
+        claim: "Gu 2020 Section 6: type I RVR of CSI is 9.4% over the cylinder range (and CSI rises with it)"
+        expect_deviation: [0.99, 1.01]
+        why: "KNOWN CONTRADICTION: CSI does not depend on the stroke in the case's reading (RVR 4e-14%, round-off; statistic |RVR - 9.4| / 9.4 = 1.000), so it neither rises nor reaches 9.4%: the constraint stiffnesses (guideway, links) and the constraint wrenches do not change with the cylinder; the stroke changes only the actuator's k_a. With the two driving chains of a chain stacked 60 mm apart, analytic/gu2020 gives 9.25% (readings item 2; not expressible in this planar case). The band fails as soon as CSI varies by 0.1% of the paper's RVR"
+      - name: asi_rises_with_the_range
+        kind: monotonic
+        axis: stroke
+        direction: increasing
+        model: paper_method
+        quantity: path_asi
+        claim: "Gu 2020 Section 6: ASI rises (the active stiffness falls) as the cylinder range grows"
+        tolerance: 0
+        why: "the statistic is the largest fall between neighbouring strokes relative to the largest ASI, exactly 0 for a rising series; ASI rises by about 3% per 0.02 m step (longer oil columns), far above round-off, so no fall is tolerated"
+      - name: asi_rises_with_the_range_exact
+        kind: monotonic
+        axis: stroke
+        direction: increasing
+        model: analytic
+        quantity: path_asi
+        claim: "Gu 2020 Section 6: ASI rises (the active stiffness falls) as the cylinder range grows"
+        tolerance: 0
+        why: "as asi_rises_with_the_range, for the exact screw model of the case (its own limb compliance with the stroke-dependent actuator)"
+      - name: tlsi_falls_with_the_range
+        kind: monotonic
+        axis: stroke
+        direction: decreasing
+        model: paper_method
+        quantity: path_tlsi
+        claim: "Gu 2020 Fig 12: TLSI falls for both types as the cylinder range grows"
+        tolerance: 0
+        why: "the largest rise between neighbouring strokes relative to the largest TLSI, exactly 0 for a falling series; TLSI falls by 1-2% per step"
+      - name: tasi_falls_with_the_range
+        kind: monotonic
+        axis: stroke
+        direction: decreasing
+        model: paper_method
+        quantity: path_tasi
+        claim: "Gu 2020 Fig 12: TASI falls for both types as the cylinder range grows"
+        tolerance: 0
+        why: "the largest rise between neighbouring strokes relative to the largest TASI, exactly 0 for a falling series; TASI falls by about 1% per step"
+      - name: ksi_changes_less_than_asi
+        kind: rvr
+        model: paper_method
+        quantity: path_ksi
+        quantity2: path_asi
+        claim: "Gu 2020 Fig 13: the cylinder range has less effect on KSI (than on the proposed indices)"
+        tolerance: 1.0
+        why: "'changes little' read as the paper argues it: RVR(KSI) below RVR(ASI) of the same type (the reading of tests/analytic/gu2020_claims_test.cpp), so the statistic RVR(KSI)/RVR(ASI) must stay below 1; measured 0.445 (24.2% against 54.4%). KSI still varies by a quarter over the band: 'little' only relative to ASI"
+      - name: asi_type_I_below_type_II
+        kind: less_than_other
+        other: {case: gu2020_type2_4_2rpr.yaml, sweep: fig11_13_cylinder_range}
+        model: paper_method
+        quantity: path_asi
+        claim: "Gu 2020 Section 6: the ASI of type I is lower (its active stiffness higher) than type II's"
+        tolerance: 1.0
+        why: "the statistic is the largest ASI ratio type I / type II over the strokes, below 1 when type I is lower at every stroke; measured 0.916 at L = 0.30 m (0.895 at 0.60 m), on the case files' layouts (type II's pivots and barrel fixed at L = 0.38 m)"
+      - name: csi_type_I_below_type_II
+        kind: less_than_other
+        other: {case: gu2020_type2_4_2rpr.yaml, sweep: fig11_13_cylinder_range}
+        model: paper_method
+        quantity: path_csi
+        claim: "Gu 2020 Section 6: the CSI of type I is lower (its constraint stiffness higher) than type II's"
+        tolerance: 1.0
+        why: "largest CSI ratio type I / type II over the strokes, below 1 when type I is lower at every stroke; measured 0.998 at every stroke (both constant): the claim holds, by 0.2%, because the case keeps type II's layout (analytic/gu2020_study, whose type II pivots move with the stroke, finds type I above type II below L = 0.37 m: gu2020_claims_test)"
+      - name: csi_type_I_below_type_II_exact
+        kind: less_than_other
+        other: {case: gu2020_type2_4_2rpr.yaml, sweep: fig11_13_cylinder_range}
+        model: analytic
+        quantity: path_csi
+        claim: "Gu 2020 Section 6: the CSI of type I is lower (its constraint stiffness higher) than type II's"
+        tolerance: 1.0
+        why: "as csi_type_I_below_type_II for the exact screw model; measured 0.589"
 checks:
   - name: beam_k_y_equals_analytic
     model: beam

@@ -443,6 +443,9 @@ JointSpec parse_joint(const Field& f, const std::string& limb, int n_segments, c
     const Field k = f["actuator_stiffness"];
     if (k.node().IsScalar() && k.node().as<std::string>() == "rigid") {
       j.actuator_stiffness = -1;
+    } else if (k.node().IsScalar() && k.node().as<std::string>() == "hydraulic") {
+      if (j.type != JointType::P) k.fail("a hydraulic actuator is a P joint");
+      j.hydraulic = true;
     } else {
       j.actuator_stiffness = k.in_range(j.type == JointType::P ? lin : rot, kMinSpring, kMaxSpring,
                                         j.type == JointType::P ? "N/m" : "N*m/rad");
@@ -665,6 +668,74 @@ ComparisonSpec parse_comparison(const Field& f, const std::string& case_file) {
   return c;
 }
 
+// `hydraulic:` (docs/case-format.md, "Hydraulic actuators"): Table A1's parameters in the case's
+// units, each bounded like the field it is (lengths, areas, volumes, moduli), checked together
+// by analytic/hydraulic (L1 < L, barrel wider than the bore) at the printed stroke and at `stroke`.
+HydraulicSpec parse_hydraulic(const Field& f, const Units& u) {
+  f.keys({"E", "R", "A_AB", "A_BC", "l_AB", "l_BC", "L1", "L", "V1L", "V2L", "beta_e", "A1", "A2",
+          "b", "rod_segments", "stroke", "spring", "mid_stroke_pose", "piston_travel_sign"});
+  HydraulicSpec h;
+  h.given = true;
+  h.src = f.src();
+  const double L = u.length, L2 = L * L, L3 = L2 * L;
+  const double a_lo = kMinSectionSize * kMinSectionSize, a_hi = kMaxLength * kMaxLength;
+  // Oil bulk modulus: 1 kPa .. 1e13 Pa like every modulus (mineral oil: 1.4-1.8e9 Pa).
+  analytic::HydraulicCylinderParams& p = h.printed;
+  p.E = f["E"].in_range(u.modulus, kMinModulus, kMaxModulus, "Pa");
+  p.rod_radius = f["R"].in_range(L, kMinSectionSize, kMaxLength, "m");
+  p.A_AB = f["A_AB"].in_range(L2, a_lo, a_hi, "m^2");
+  p.A_BC = f["A_BC"].in_range(L2, a_lo, a_hi, "m^2");
+  p.l_AB = f["l_AB"].in_range(L, kMinSectionSize, kMaxLength, "m");
+  p.l_BC = f["l_BC"].in_range(L, kMinSectionSize, kMaxLength, "m");
+  p.L1 = f["L1"].in_range(L, 0, kMaxLength, "m");
+  p.L = f["L"].in_range(L, kMinSectionSize, kMaxLength, "m");
+  // Pipe volumes may be zero (a valve on the cylinder); at most a 1 km cube.
+  p.V1L = f["V1L"].in_range(L3, 0, a_hi * kMaxLength, "m^3");
+  p.V2L = f["V2L"].in_range(L3, 0, a_hi * kMaxLength, "m^3");
+  p.beta_e = f["beta_e"].in_range(u.modulus, kMinModulus, kMaxModulus, "Pa");
+  p.A1 = f["A1"].in_range(L2, a_lo, a_hi, "m^2");
+  p.A2 = f["A2"].in_range(L2, a_lo, a_hi, "m^2");
+  p.barrel_outer_radius = f["b"].in_range(L, kMinSectionSize, kMaxLength, "m");
+  if (f.has("rod_segments")) {
+    const std::string r = f["rod_segments"].str();
+    if (r != "series" && r != "sum")
+      f["rod_segments"].fail("expected series (rod and piston in series) or sum (as printed)");
+    p.rod_segments_in_series = r == "series";
+  }
+  if (!(p.L > p.L1)) f["L1"].fail("expected L1 < L (the dead length is part of the stroke)");
+  h.stroke = f.has("stroke") ? f["stroke"].in_range(L, kMinSectionSize, kMaxLength, "m") : p.L;
+  if (!(h.stroke > p.L1)) f["stroke"].fail("expected a stroke above L1 = " + g(p.L1) + " m");
+  try {
+    h.cylinder = analytic::hydraulic_with_stroke(p, h.stroke);
+    for (const auto* c : {&h.printed, &h.cylinder}) {
+      analytic::hydraulic_barrel_stiffness(*c);
+      analytic::hydraulic_axial_stiffness(*c, 0.5 * (c->L - c->L1));
+    }
+  } catch (const InputError& e) {
+    f.fail(std::string("inconsistent cylinder: ") + e.what());
+  }
+  const std::string spring = f["spring"].str();
+  if (spring != "cylinder" && spring != "oil")
+    f["spring"].fail(
+        "expected cylinder (rod, barrel and oil in series) or oil (the oil columns only)");
+  h.spring = spring == "oil" ? HydraulicSpec::Spring::oil : HydraulicSpec::Spring::cylinder;
+  const Field m = f["mid_stroke_pose"];
+  m.keys({"x", "y", "z", "alpha", "beta", "gamma"});
+  const char* names[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
+  for (int k = 0; k < 6; ++k) {
+    if (!m.has(names[k])) continue;
+    h.mid_stroke_pose[k] =
+        k < 3 ? m[names[k]].in_range(L, -kMaxLength, kMaxLength, "m") : m[names[k]].num() * u.angle;
+  }
+  const int sign = f["piston_travel_sign"].integer();
+  if (sign != 1 && sign != -1)
+    f["piston_travel_sign"].fail(
+        "expected 1 (the piston travels out as the actuator coordinate "
+        "grows) or -1");
+  h.travel_sign = sign;
+  return h;
+}
+
 void cross_check(const Case& c, const Field& root) {
   for (std::size_t i = 0; i < c.limbs.size(); ++i) {
     const auto& l = c.limbs[i];
@@ -682,6 +753,10 @@ void cross_check(const Case& c, const Field& root) {
     }
     for (std::size_t j = 0; j < i; ++j)
       if (c.limbs[j].name == l.name) lf["name"].fail("duplicate limb name '" + l.name + "'");
+    for (std::size_t j = 0; j < l.joints.size(); ++j)
+      if (l.joints[j].hydraulic && !c.hydraulic.given)
+        lf["joints"].at(j)["actuator_stiffness"].fail(
+            "a hydraulic actuator needs the case's hydraulic: block (Table A1's cylinder)");
   }
   for (std::size_t p = 0; p < c.poses.size(); ++p) {
     for (std::size_t q = 0; q < p; ++q)
@@ -1035,10 +1110,10 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
   c.file = file;
   const Field root(doc, "", &c.file);
   if (!doc.IsMap()) root.fail("a case file is a YAML mapping");
-  root.keys({"name",      "title",        "description", "citation", "notes",  "units",
-             "materials", "sections",     "base",        "platform", "limbs",  "poses",
-             "loads",     "mesh",         "analytic",    "paper",    "checks", "compare",
-             "variants",  "paper_matrix", "modal",       "sweep"});
+  root.keys({"name",      "title",        "description", "citation", "notes",    "units",
+             "materials", "sections",     "base",        "platform", "limbs",    "poses",
+             "loads",     "mesh",         "analytic",    "paper",    "checks",   "compare",
+             "variants",  "paper_matrix", "modal",       "sweep",    "hydraulic"});
   c.name = file_name(root["name"], "the output folder");
   if (root.has("title")) c.title = root["title"].str();
   if (root.has("description")) c.description = root["description"].str();
@@ -1092,6 +1167,7 @@ Case parse_case(const YAML::Node& doc, const std::string& file) {
     for (std::size_t i = 0; i < cmp.size(kMaxComparisons, "comparisons"); ++i)
       c.comparisons.push_back(parse_comparison(cmp.at(i), c.file));
   }
+  if (root.has("hydraulic")) c.hydraulic = parse_hydraulic(root["hydraulic"], u);
   cross_check(c, root);
   for (auto& l : c.limbs)
     for (auto& seg : l.segments)
@@ -1182,54 +1258,99 @@ std::map<std::string, double> parse_fixed(const Field& f, const SweepUnits& su) 
   return fixed;
 }
 
+SweepCheckSpec::Kind sweep_check_kind(const Field& f) {
+  using K = SweepCheckSpec::Kind;
+  static const std::vector<std::pair<std::string, K>> kinds = {
+      {"symmetric", K::symmetric},
+      {"extreme_at", K::extreme_at},
+      {"monotonic", K::monotonic},
+      {"max_deviation", K::max_deviation},
+      {"equal_quantities", K::equal_quantities},
+      {"less_than", K::less_than},
+      {"less_than_other", K::less_than_other},
+      {"rvr", K::rvr},
+      {"turning_point", K::turning_point}};
+  const std::string kind = f.str();
+  std::string list;
+  for (const auto& [name, k] : kinds) {
+    if (name == kind) return k;
+    list += (list.empty() ? "" : ", ") + name;
+  }
+  f.fail("unknown sweep check kind '" + kind + "' (expected " + list + ")");
+}
+
+// The check's statistic band: a tolerance (the claim holds) or an expected deviation.
+void parse_check_band(const Field& f, SweepCheckSpec& k) {
+  if (f.has("tolerance") == f.has("expect_deviation"))
+    f.fail(
+        "give exactly one of tolerance (the claim holds) and expect_deviation (stiffx "
+        "contradicts it by a measured amount)");
+  if (f.has("tolerance")) {
+    k.tolerance = f["tolerance"].num();
+    if (!(k.tolerance >= 0)) f["tolerance"].fail("expected a number >= 0");
+  } else {
+    const Field b = f["expect_deviation"];
+    if (b.size() != 2) b.fail("expected [low, high], the band of the check's statistic");
+    k.expected_deviation = true;
+    k.deviation_low = b.at(0).num();
+    k.deviation_high = b.at(1).num();
+    if (!(0 < k.deviation_low && k.deviation_low < k.deviation_high))
+      b.fail("expected 0 < low < high: a contradiction must fail when it vanishes");
+  }
+}
+
 SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const SweepUnits& su) {
   f.keys({"name", "kind", "claim", "why", "model", "quantity", "quantity2", "reference", "axis",
-          "direction", "extreme", "at", "tolerance", "expect_deviation", "other"});
+          "direction", "extreme", "at", "tolerance", "expect_deviation", "other", "paper"});
   SweepCheckSpec k;
   k.src_file = f.src().file;
   k.src_line = f.line();
   k.src_field = f.path();
   k.name = file_name(f["name"], "the check in reports and JUnit", ".");
-  const std::string kind = f["kind"].str();
-  if (kind == "symmetric")
-    k.kind = SweepCheckSpec::Kind::symmetric;
-  else if (kind == "extreme_at")
-    k.kind = SweepCheckSpec::Kind::extreme_at;
-  else if (kind == "monotonic")
-    k.kind = SweepCheckSpec::Kind::monotonic;
-  else if (kind == "max_deviation")
-    k.kind = SweepCheckSpec::Kind::max_deviation;
-  else if (kind == "equal_quantities")
-    k.kind = SweepCheckSpec::Kind::equal_quantities;
-  else if (kind == "less_than")
-    k.kind = SweepCheckSpec::Kind::less_than;
-  else if (kind == "less_than_other")
-    k.kind = SweepCheckSpec::Kind::less_than_other;
-  else
-    f["kind"].fail("unknown sweep check kind '" + kind +
-                   "' (expected symmetric, extreme_at, monotonic, max_deviation, "
-                   "equal_quantities, less_than, less_than_other)");
+  k.kind = sweep_check_kind(f["kind"]);
   k.claim = f["claim"].str();
   k.why = f["why"].str();
   if (k.why.size() < 8) f["why"].fail("justify the tolerance in a sentence");
   k.model = model_kind(f["model"]);
-  // An index column of the sweep outputs (crossval/sweep_results.hpp), or a quantity.
+  using K = SweepCheckSpec::Kind;
+  // An index column of the sweep outputs (crossval/sweep_results.hpp), a profile quantity
+  // (path_*, design x trajectory sweeps only), or a quantity.
   static const std::set<std::string> indices = {
       "eig_min", "eig_max", "eig_t_min", "eig_t_max",     "eig_r_min",    "eig_r_max",
       "ksi",     "tlsi",    "tasi",      "asi_integrand", "csi_integrand"};
+  static const std::set<std::string> profile = {"path_asi", "path_csi", "path_tlsi", "path_tasi",
+                                                "path_ksi"};
   auto read_quantity = [&](const Field& q, Quantity& out, bool& is_index) {
-    is_index = indices.count(q.str()) > 0;
+    const std::string name = q.str();
+    const bool path = profile.count(name) > 0;
+    if (path && !s.has_profile())
+      q.fail("'" + name + "' is a path average per design value: it needs a design sweep " +
+             "with a trajectory");
+    is_index = path || indices.count(name) > 0;
     if (!is_index) out = quantity(q);
-    return q.str();
+    return name;
   };
   k.quantity = read_quantity(f["quantity"], k.q, k.is_index);
+  k.over_profile = profile.count(k.quantity) > 0;
+  const bool profile_kind = k.kind == K::rvr || k.kind == K::turning_point;
+  if (profile_kind && !k.over_profile)
+    f["quantity"].fail("a " + to_string(k.kind) +
+                       " check needs a profile quantity (path_asi, path_csi, path_tlsi, "
+                       "path_tasi, path_ksi)");
+  if (k.over_profile && !profile_kind && k.kind != K::monotonic && k.kind != K::extreme_at &&
+      k.kind != K::less_than_other)
+    f["kind"].fail(
+        "over a profile (path_*), the check kinds are monotonic, extreme_at, "
+        "less_than_other, rvr and turning_point");
+  // Over a profile the only axis is the design value.
+  const std::size_t n_axes = k.over_profile ? 1 : s.axes.size();
   auto axis_index = [&](const Field& a) {
     const std::string name = a.str();
-    for (std::size_t i = 0; i < s.axes.size(); ++i)
+    for (std::size_t i = 0; i < n_axes; ++i)
       if (s.axes[i].name == name) return name;
-    a.fail("the sweep has no axis '" + name + "'");
+    a.fail(k.over_profile ? "a profile check runs along the design axis '" + s.axes[0].name + "'"
+                          : "the sweep has no axis '" + name + "'");
   };
-  using K = SweepCheckSpec::Kind;
   if (k.kind == K::symmetric || k.kind == K::monotonic) k.axis = axis_index(f["axis"]);
   if (k.kind == K::monotonic) {
     const std::string d = f["direction"].str();
@@ -1241,8 +1362,11 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
     const std::string e = f["extreme"].str();
     if (e != "max" && e != "min") f["extreme"].fail("expected max or min");
     k.maximum = e == "max";
+  }
+  if (k.kind == K::extreme_at || k.kind == K::turning_point) {
     const Field at = f["at"];
-    for (const auto& ax : s.axes) {
+    for (std::size_t a = 0; a < n_axes; ++a) {
+      const SweepAxis& ax = s.axes[a];
       if (!at.has(ax.name)) at.fail("give the claimed location on axis '" + ax.name + "'");
       k.at.push_back(at[ax.name].num() * su.factor(ax.name));
     }
@@ -1262,34 +1386,39 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
     k.other_file = with.empty() || with[0] == '/' ? with : dir + "/" + with;
     k.other_sweep = o["sweep"].str();
   }
-  if (k.kind == K::equal_quantities || k.kind == K::less_than)
+  if (k.kind == K::equal_quantities || k.kind == K::less_than ||
+      (k.kind == K::rvr && f.has("quantity2"))) {
     k.quantity2 = read_quantity(f["quantity2"], k.q2, k.is_index2);
-  if (f.has("tolerance") == f.has("expect_deviation"))
-    f.fail(
-        "give exactly one of tolerance (the claim holds) and expect_deviation (stiffx "
-        "contradicts it by a measured amount)");
-  if (f.has("tolerance")) {
-    k.tolerance = f["tolerance"].num();
-    if (!(k.tolerance >= 0)) f["tolerance"].fail("expected a number >= 0");
-  } else {
-    const Field b = f["expect_deviation"];
-    if (b.size() != 2) b.fail("expected [low, high], the band of the check's statistic");
-    k.expected_deviation = true;
-    k.deviation_low = b.at(0).num();
-    k.deviation_high = b.at(1).num();
-    if (!(0 < k.deviation_low && k.deviation_low < k.deviation_high))
-      b.fail("expected 0 < low < high: a contradiction must fail when it vanishes");
+    if (profile.count(k.quantity2) != (k.over_profile ? 1u : 0u))
+      f["quantity2"].fail(k.over_profile
+                              ? "compare a profile quantity with another one (path_*)"
+                              : "a path_* quantity needs a path_* quantity to compare with");
   }
+  if (f.has("paper")) {
+    if (k.kind != K::rvr || f.has("quantity2"))
+      f["paper"].fail("paper (the paper's value [%]) belongs to an rvr check without quantity2");
+    // An RVR is a percentage of a positive minimum: at most 1e6 % (a 10^4-fold variation).
+    k.paper = f["paper"].in_range(1, 1e-6, 1e6, "%");
+  }
+  parse_check_band(f, k);
   return k;
 }
+
+// What a design sweep changes: a field of sections, of joints, or of the hydraulic block.
+struct DesignTarget {
+  std::vector<std::string> sections, joints;
+  bool hydraulic = false;
+  std::string field;
+  /// The sweep's `actuators: hydraulic`: every actuated P joint takes the case's hydraulic
+  /// cylinder (actuator_stiffness: hydraulic) in the sweep's cases.
+  bool hydraulic_actuators = false;
+};
 
 // One design-sweep case: the document with the parameter set to `value` (file units), parsed
 // like a variant (first pose only, no checks, comparisons, variants or sweeps of its own).
 std::shared_ptr<const Case> design_case(const Field& f, const YAML::Node& doc,
                                         const std::string& file, const std::string& name,
-                                        const std::vector<std::string>& sections,
-                                        const std::vector<std::string>& joints,
-                                        const std::string& field, double value,
+                                        const DesignTarget& t, double value,
                                         const Field* loads = nullptr) {
   YAML::Node copy = YAML::Clone(doc);
   for (const char* k : {"variants", "checks", "compare", "sweep", "paper"}) copy.remove(k);
@@ -1300,184 +1429,254 @@ std::shared_ptr<const Case> design_case(const Field& f, const YAML::Node& doc,
     only.push_back(copy["poses"][0]);
     copy["poses"] = only;
   }
-  for (const auto& s : sections) {
+  for (const auto& s : t.sections) {
     if (!copy["sections"][s].IsDefined()) f["sections"].fail("no section named '" + s + "'");
-    copy["sections"][s][field] = value;
+    copy["sections"][s][t.field] = value;
   }
-  for (const auto& j : joints) {
+  for (const auto& j : t.joints) {
     YAML::Node target = find_joint(copy, j);
     if (!target.IsDefined()) f["joints"].fail("no joint named '" + j + "' in the case's limbs");
-    target[field] = value;
+    target[t.field] = value;
   }
+  if (t.hydraulic) {
+    if (!copy["hydraulic"].IsMap()) f["hydraulic"].fail("the case has no hydraulic: block");
+    copy["hydraulic"][t.field] = value;
+  }
+  if (t.hydraulic_actuators && copy["limbs"].IsSequence())
+    for (YAML::Node limb : copy["limbs"])
+      if (limb["joints"].IsSequence())
+        for (YAML::Node j : limb["joints"])
+          if (j["type"].IsScalar() && j["type"].Scalar() == "P" && j["actuated"].IsScalar() &&
+              j["actuated"].as<bool>(false))
+            j["actuator_stiffness"] = "hydraulic";
   return std::make_shared<const Case>(parse_case(copy, file));
+}
+
+// The coordinates each point of a grid gives (row-major: the first axis varies slowest); the
+// axes into s.axes.
+std::vector<std::map<std::string, double>> grid_poses(const Field& g, const SweepUnits& su,
+                                                      const std::map<std::string, double>& fixed,
+                                                      SweepSpec& s) {
+  const auto keys = g.map_keys();
+  if (keys.empty() || keys.size() > 2) g.fail("a grid has one or two axes");
+  for (const auto& k : keys) {
+    SweepAxis ax;
+    ax.name = coordinate_key(g, k);
+    if (fixed.count(k)) g[k].fail("coordinate '" + k + "' is both swept and fixed");
+    ax.shown = parse_range(g[k]);
+    for (double v : ax.shown) ax.values.push_back(v * su.factor(k));
+    ax.unit = su.name(k);
+    s.axes.push_back(ax);
+  }
+  const std::size_t n0 = s.axes[0].values.size();
+  const std::size_t n1 = s.axes.size() > 1 ? s.axes[1].values.size() : 1;
+  if (n0 * n1 > kMaxSweepPoints)
+    g.fail("a grid of " + std::to_string(n0) + " x " + std::to_string(n1) +
+           " points: expected at most " + std::to_string(kMaxSweepPoints) + " points in one sweep");
+  std::vector<std::map<std::string, double>> out;
+  for (std::size_t i = 0; i < n0; ++i)
+    for (std::size_t j = 0; j < n1; ++j) {
+      std::map<std::string, double> given = fixed;
+      given[s.axes[0].name] = s.axes[0].values[i];
+      if (s.axes.size() > 1) given[s.axes[1].name] = s.axes[1].values[j];
+      out.push_back(given);
+    }
+  return out;
+}
+
+// The coordinates each point of a trajectory gives: listed points, or parametric
+// coordinate(t) = offset + slope t + amplitude sin(frequency t + phase), in the coordinate's
+// file unit (frequency and phase in rad per unit t and rad): Gu 2020 eq 39.
+std::vector<std::map<std::string, double>> trajectory_poses(
+    const Field& t, const SweepUnits& su, const std::map<std::string, double>& fixed,
+    SweepAxis& ax) {
+  std::vector<std::map<std::string, double>> out;
+  if (t.has("points")) {
+    t.keys({"points"});
+    ax.name = "point";
+    ax.unit = "-";
+    const Field ps = t["points"];
+    if (ps.size() > kMaxSweepPoints)
+      ps.fail("expected at most " + std::to_string(kMaxSweepPoints) + " points");
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      std::map<std::string, double> given = fixed;
+      for (const auto& [k, v] : parse_fixed(ps.at(i), su)) given[k] = v;
+      ax.values.push_back(static_cast<double>(i));
+      ax.shown.push_back(static_cast<double>(i));
+      out.push_back(given);
+    }
+  } else {
+    ax.name = "t";
+    ax.unit = "-";
+    ax.shown = parse_range(t["t"]);
+    ax.values = ax.shown;
+    struct Term {
+      std::string k;
+      double offset = 0, slope = 0, amplitude = 0, frequency = 0, phase = 0;
+    };
+    std::vector<Term> terms;
+    for (const auto& k : t.map_keys()) {
+      if (k == "t") continue;
+      const Field e = t[k];
+      coordinate_key(t, k);
+      e.keys({"offset", "slope", "amplitude", "frequency", "phase"});
+      Term term;
+      term.k = k;
+      if (e.has("offset")) term.offset = e["offset"].num();
+      if (e.has("slope")) term.slope = e["slope"].num();
+      if (e.has("amplitude")) term.amplitude = e["amplitude"].num();
+      if (e.has("frequency")) term.frequency = e["frequency"].num();
+      if (e.has("phase")) term.phase = e["phase"].num();
+      terms.push_back(term);
+    }
+    if (terms.empty()) t.fail("a parametric trajectory gives at least one coordinate of t");
+    for (double tv : ax.values) {
+      std::map<std::string, double> given = fixed;
+      for (const auto& term : terms)
+        given[term.k] = (term.offset + term.slope * tv +
+                         term.amplitude * std::sin(term.frequency * tv + term.phase)) *
+                        su.factor(term.k);
+      out.push_back(given);
+    }
+  }
+  if (out.empty()) t.fail("a trajectory needs at least one point");
+  return out;
+}
+
+// A design sweep's target and values (file units) into `t` and `ax`.
+void parse_design(const Field& d, DesignTarget& t, SweepAxis& ax) {
+  d.keys({"sections", "joints", "hydraulic", "field", "values", "range", "unit"});
+  if (d.has("sections"))
+    for (std::size_t i = 0; i < d["sections"].size(); ++i)
+      t.sections.push_back(d["sections"].at(i).str());
+  if (d.has("joints"))
+    for (std::size_t i = 0; i < d["joints"].size(); ++i)
+      t.joints.push_back(d["joints"].at(i).str());
+  t.hydraulic = d.has("hydraulic");
+  if (int(!t.sections.empty()) + int(!t.joints.empty()) + int(t.hydraulic) != 1)
+    d.fail(
+        "give the sections, the joints or the hydraulic block whose field the sweep changes "
+        "(one of them)");
+  if (t.hydraulic && d.has("field"))
+    d["field"].fail("a hydraulic design sweep names its field as hydraulic: <field>");
+  t.field = t.hydraulic ? d["hydraulic"].str() : d["field"].str();
+  ax.name = t.field;
+  ax.unit = d.has("unit") ? d["unit"].str() : "as in the case file";
+  if (d.has("values") == d.has("range")) d.fail("give exactly one of values and range");
+  if (d.has("values")) {
+    if (d["values"].size() > kMaxDesignValues)
+      d["values"].fail("expected at most " + std::to_string(kMaxDesignValues) + " values");
+    for (std::size_t i = 0; i < d["values"].size(); ++i)
+      ax.shown.push_back(d["values"].at(i).num());
+  } else {
+    ax.shown = parse_range(d["range"]);
+  }
+  if (ax.shown.empty()) d.fail("a design sweep needs at least one value");
+  if (ax.shown.size() > kMaxDesignValues)
+    d.fail("expected at most " + std::to_string(kMaxDesignValues) +
+           " values in a design sweep (each is the case re-parsed), found " +
+           std::to_string(ax.shown.size()));
+  ax.values = ax.shown;
+}
+
+// A design sweep: the case re-parsed per value, at its first pose (with `fixed`) or, with a
+// `trajectory:`, at every point of the trajectory (axes: the design value, then t).
+void design_points(const Field& f, const YAML::Node& doc, const std::string& file, const Case& c,
+                   const SweepUnits& su, const std::map<std::string, double>& fixed,
+                   const Field* loads, bool hydraulic_actuators, SweepSpec& s) {
+  s.kind = SweepSpec::Kind::design;
+  DesignTarget t;
+  t.hydraulic_actuators = hydraulic_actuators;
+  SweepAxis ax;
+  parse_design(f["design"], t, ax);
+  std::string what;
+  for (const auto& n : t.sections) what += (what.empty() ? "" : ", ") + ("section " + n);
+  for (const auto& n : t.joints) what += (what.empty() ? "" : ", ") + ("joint " + n);
+  if (t.hydraulic) what = "the hydraulic cylinder";
+  s.design_parameter = t.field + " of " + what;
+  s.axes.push_back(ax);
+  std::vector<std::map<std::string, double>> poses{fixed};
+  if (f.has("trajectory")) {
+    SweepAxis tr;
+    poses = trajectory_poses(f["trajectory"], su, fixed, tr);
+    s.axes.push_back(tr);
+    if (poses.size() * ax.shown.size() > kMaxSweepPoints)
+      f.fail("a design sweep of " + std::to_string(ax.shown.size()) + " values x " +
+             std::to_string(poses.size()) + " trajectory points: expected at most " +
+             std::to_string(kMaxSweepPoints) + " points in one sweep");
+  }
+  for (std::size_t i = 0; i < ax.shown.size(); ++i) {
+    s.design_cases.push_back(design_case(f["design"], doc, file,
+                                         c.name + "-" + s.name + "-" + std::to_string(i), t,
+                                         ax.shown[i], loads));
+    for (std::size_t j = 0; j < poses.size(); ++j) {
+      SweepPointSpec p;
+      p.grid.push_back(static_cast<int>(i));
+      if (f.has("trajectory")) p.grid.push_back(static_cast<int>(j));
+      p.design = static_cast<int>(i);
+      p.pose = sweep_pose(*s.design_cases.back(), poses[j],
+                          s.name + "#" + std::to_string(s.points.size()));
+      s.points.push_back(p);
+    }
+  }
 }
 
 SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& file, const Case& c,
                       const SweepUnits& su) {
-  f.keys({"name", "title", "grid", "trajectory", "design", "fixed", "loads", "checks"});
+  f.keys(
+      {"name", "title", "grid", "trajectory", "design", "fixed", "loads", "actuators", "checks"});
   SweepSpec s;
   s.name = file_name(f["name"], "the sweep's output folder");
   if (f.has("title")) s.title = f["title"].str();
-  const int n_kinds = int(f.has("grid")) + int(f.has("trajectory")) + int(f.has("design"));
-  if (n_kinds != 1) f.fail("give exactly one of grid, trajectory, design");
+  const int n_kinds =
+      int(f.has("grid")) + int(f.has("trajectory") && !f.has("design")) + int(f.has("design"));
+  if (n_kinds != 1 || (f.has("grid") && f.has("design")))
+    f.fail("give exactly one of grid, trajectory, design (a design sweep may add a trajectory)");
   std::map<std::string, double> fixed;
   if (f.has("fixed")) fixed = parse_fixed(f["fixed"], su);
   // `loads:` replaces the case's loads for this sweep (a gravity map of a case whose single-pose
   // checks use a unit wrench): the points then use the case re-parsed with those loads.
   std::unique_ptr<Field> loads;
   if (f.has("loads")) loads = std::make_unique<Field>(f["loads"]);
-  const Case* pose_case = &c;
-  if (loads && !f.has("design")) {
-    s.design_cases.push_back(
-        design_case(f, doc, file, c.name + "-" + s.name, {}, {}, "", 0, loads.get()));
-    s.design_parameter.clear();
-    pose_case = s.design_cases.back().get();
+  // `actuators: hydraulic`: the case's actuated P joints are its hydraulic cylinder in this sweep
+  // (the case's own poses keep their constant actuator stiffness).
+  bool hydraulic_actuators = false;
+  if (f.has("actuators")) {
+    if (f["actuators"].str() != "hydraulic")
+      f["actuators"].fail("expected hydraulic (the case's actuated P joints take its cylinder)");
+    if (!c.hydraulic.given)
+      f["actuators"].fail("actuators: hydraulic needs the case's hydraulic: block");
+    hydraulic_actuators = true;
   }
-  const int load_case_index = loads && !f.has("design") ? 0 : -1;
-  auto point_name = [&](std::size_t i) { return s.name + "#" + std::to_string(i); };
-  if (f.has("grid")) {
-    s.kind = SweepSpec::Kind::grid;
-    const Field g = f["grid"];
-    const auto keys = g.map_keys();
-    if (keys.empty() || keys.size() > 2) g.fail("a grid has one or two axes");
-    for (const auto& k : keys) {
+  if (f.has("design")) {
+    design_points(f, doc, file, c, su, fixed, loads.get(), hydraulic_actuators, s);
+  } else {
+    const Case* pose_case = &c;
+    if (loads || hydraulic_actuators) {
+      DesignTarget t;
+      t.hydraulic_actuators = hydraulic_actuators;
+      s.design_cases.push_back(design_case(f, doc, file, c.name + "-" + s.name, t, 0, loads.get()));
+      pose_case = s.design_cases.back().get();
+    }
+    std::vector<std::map<std::string, double>> poses;
+    if (f.has("grid")) {
+      s.kind = SweepSpec::Kind::grid;
+      poses = grid_poses(f["grid"], su, fixed, s);
+    } else {
+      s.kind = SweepSpec::Kind::trajectory;
       SweepAxis ax;
-      ax.name = coordinate_key(g, k);
-      if (fixed.count(k)) g[k].fail("coordinate '" + k + "' is both swept and fixed");
-      ax.shown = parse_range(g[k]);
-      for (double v : ax.shown) ax.values.push_back(v * su.factor(k));
-      ax.unit = su.name(k);
+      poses = trajectory_poses(f["trajectory"], su, fixed, ax);
       s.axes.push_back(ax);
     }
-    // Row-major: the first axis varies slowest.
-    const std::size_t n0 = s.axes[0].values.size();
     const std::size_t n1 = s.axes.size() > 1 ? s.axes[1].values.size() : 1;
-    if (n0 * n1 > kMaxSweepPoints)
-      g.fail("a grid of " + std::to_string(n0) + " x " + std::to_string(n1) +
-             " points: expected at most " + std::to_string(kMaxSweepPoints) +
-             " points in one sweep");
-    for (std::size_t i = 0; i < n0; ++i)
-      for (std::size_t j = 0; j < n1; ++j) {
-        std::map<std::string, double> given = fixed;
-        given[s.axes[0].name] = s.axes[0].values[i];
-        SweepPointSpec p;
-        p.grid.push_back(static_cast<int>(i));
-        if (s.axes.size() > 1) {
-          given[s.axes[1].name] = s.axes[1].values[j];
-          p.grid.push_back(static_cast<int>(j));
-        }
-        p.pose = sweep_pose(*pose_case, given, point_name(s.points.size()));
-        p.design = load_case_index;
-        s.points.push_back(p);
-      }
-  } else if (f.has("trajectory")) {
-    s.kind = SweepSpec::Kind::trajectory;
-    const Field t = f["trajectory"];
-    SweepAxis ax;
-    if (t.has("points")) {
-      t.keys({"points"});
-      ax.name = "point";
-      ax.unit = "-";
-      const Field ps = t["points"];
-      for (std::size_t i = 0; i < ps.size(); ++i) {
-        std::map<std::string, double> given = fixed;
-        for (const auto& [k, v] : parse_fixed(ps.at(i), su)) given[k] = v;
-        ax.values.push_back(static_cast<double>(i));
-        ax.shown.push_back(static_cast<double>(i));
-        SweepPointSpec p;
-        p.grid = {static_cast<int>(i)};
-        p.pose = sweep_pose(*pose_case, given, point_name(i));
-        p.design = load_case_index;
-        s.points.push_back(p);
-      }
-    } else {
-      // Parametric: coordinate(t) = offset + slope t + amplitude sin(frequency t + phase), in the
-      // coordinate's file unit (frequency and phase in rad per unit t and rad): Gu 2020 eq 39.
-      ax.name = "t";
-      ax.unit = "-";
-      ax.shown = parse_range(t["t"]);
-      ax.values = ax.shown;
-      struct Term {
-        std::string k;
-        double offset = 0, slope = 0, amplitude = 0, frequency = 0, phase = 0;
-      };
-      std::vector<Term> terms;
-      for (const auto& k : t.map_keys()) {
-        if (k == "t") continue;
-        const Field e = t[k];
-        coordinate_key(t, k);
-        e.keys({"offset", "slope", "amplitude", "frequency", "phase"});
-        Term term;
-        term.k = k;
-        if (e.has("offset")) term.offset = e["offset"].num();
-        if (e.has("slope")) term.slope = e["slope"].num();
-        if (e.has("amplitude")) term.amplitude = e["amplitude"].num();
-        if (e.has("frequency")) term.frequency = e["frequency"].num();
-        if (e.has("phase")) term.phase = e["phase"].num();
-        terms.push_back(term);
-      }
-      if (terms.empty()) t.fail("a parametric trajectory gives at least one coordinate of t");
-      for (std::size_t i = 0; i < ax.values.size(); ++i) {
-        const double tv = ax.values[i];
-        std::map<std::string, double> given = fixed;
-        for (const auto& term : terms)
-          given[term.k] = (term.offset + term.slope * tv +
-                           term.amplitude * std::sin(term.frequency * tv + term.phase)) *
-                          su.factor(term.k);
-        SweepPointSpec p;
-        p.grid = {static_cast<int>(i)};
-        p.pose = sweep_pose(*pose_case, given, point_name(i));
-        p.design = load_case_index;
-        s.points.push_back(p);
-      }
-    }
-    if (s.points.empty()) t.fail("a trajectory needs at least one point");
-    s.axes.push_back(ax);
-  } else {
-    s.kind = SweepSpec::Kind::design;
-    const Field d = f["design"];
-    d.keys({"sections", "joints", "field", "values", "range", "unit"});
-    std::vector<std::string> sections, joints;
-    if (d.has("sections"))
-      for (std::size_t i = 0; i < d["sections"].size(); ++i)
-        sections.push_back(d["sections"].at(i).str());
-    if (d.has("joints"))
-      for (std::size_t i = 0; i < d["joints"].size(); ++i)
-        joints.push_back(d["joints"].at(i).str());
-    if (sections.empty() == joints.empty())
-      d.fail("give the sections or the joints whose field the sweep changes (one of them)");
-    const std::string field = d["field"].str();
-    SweepAxis ax;
-    ax.name = field;
-    ax.unit = d.has("unit") ? d["unit"].str() : "as in the case file";
-    if (d.has("values") == d.has("range")) d.fail("give exactly one of values and range");
-    if (d.has("values")) {
-      for (std::size_t i = 0; i < d["values"].size(); ++i)
-        ax.shown.push_back(d["values"].at(i).num());
-    } else {
-      ax.shown = parse_range(d["range"]);
-    }
-    if (ax.shown.empty()) d.fail("a design sweep needs at least one value");
-    if (ax.shown.size() > kMaxDesignValues)
-      d.fail("expected at most " + std::to_string(kMaxDesignValues) +
-             " values in a design sweep (each is the case re-parsed), found " +
-             std::to_string(ax.shown.size()));
-    ax.values = ax.shown;
-    std::string what;
-    for (const auto& n : sections) what += (what.empty() ? "" : ", ") + ("section " + n);
-    for (const auto& n : joints) what += (what.empty() ? "" : ", ") + ("joint " + n);
-    s.design_parameter = field + " of " + what;
-    for (std::size_t i = 0; i < ax.shown.size(); ++i) {
-      s.design_cases.push_back(design_case(d, doc, file,
-                                           c.name + "-" + s.name + "-" + std::to_string(i),
-                                           sections, joints, field, ax.shown[i], loads.get()));
+    for (std::size_t i = 0; i < poses.size(); ++i) {
       SweepPointSpec p;
-      p.grid = {static_cast<int>(i)};
-      p.design = static_cast<int>(i);
-      p.pose = sweep_pose(*s.design_cases.back(), fixed, point_name(i));
+      p.grid.push_back(static_cast<int>(i / n1));
+      if (s.axes.size() > 1) p.grid.push_back(static_cast<int>(i % n1));
+      p.pose = sweep_pose(*pose_case, poses[i], s.name + "#" + std::to_string(i));
+      p.design = loads || hydraulic_actuators ? 0 : -1;
       s.points.push_back(p);
     }
-    s.axes.push_back(ax);
   }
   if (f.has("checks")) {
     const Field ch = f["checks"];
@@ -1551,6 +1750,10 @@ std::string to_string(SweepCheckSpec::Kind k) {
       return "less_than";
     case SweepCheckSpec::Kind::less_than_other:
       return "less_than_other";
+    case SweepCheckSpec::Kind::rvr:
+      return "rvr";
+    case SweepCheckSpec::Kind::turning_point:
+      return "turning_point";
   }
   return "?";
 }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "analytic/hydraulic.hpp"
 #include "core/types.hpp"
 #include "crossval/mesh_level.hpp"
 #include "crossval/model_kind.hpp"
@@ -92,6 +93,10 @@ struct JointSpec {
   bool u_link_normal = false;
   /// Actuator stiffness along the free component [N/m or N·m/rad]; <= 0 means rigid (locked).
   double actuator_stiffness = -1;
+  /// `actuator_stiffness: hydraulic`: the actuator is the case's hydraulic cylinder
+  /// (Case::hydraulic), its stiffness evaluated at each pose from the piston position
+  /// (placement, crossval/pose.cpp); `actuator_stiffness` is then unused.
+  bool hydraulic = false;
   /// Finite stiffness of otherwise rigid components in the joint frame, indexed
   /// [tx ty tz rx ry rz]; <= 0 entries mean rigid. (Guideways, compliant bearings.)
   Vec6 springs = Vec6::Constant(-1);
@@ -270,6 +275,29 @@ struct ModalSpec {
   SourceRef src;
 };
 
+/// A hydraulic cylinder whose axial stiffness follows its piston position (`hydraulic:`,
+/// docs/case-format.md; Gu 2020 App. A eqs A1–A2, Table A1, analytic/hydraulic.hpp): the
+/// actuator of every joint with `actuator_stiffness: hydraulic`.
+struct HydraulicSpec {
+  bool given = false;
+  /// Table A1 as written (stroke L), SI.
+  analytic::HydraulicCylinderParams printed;
+  /// The cylinder built for `stroke` (analytic::hydraulic_with_stroke: L = stroke, the rod
+  /// lengthened by stroke − L so its overhang is kept); = printed when stroke = L.
+  analytic::HydraulicCylinderParams cylinder;
+  double stroke = 0;  ///< [m], the swept "range of the hydraulic cylinder" (Gu 2020 Figs 11–13)
+  /// What the joint's spring is: the whole cylinder (rod, barrel and oil in series, eq A1: the
+  /// legs do not model the cylinder) or the oil columns only (eq A2: barrel and rod are segments).
+  enum class Spring { cylinder, oil };
+  Spring spring = Spring::cylinder;
+  /// Platform coordinates x y z [m] α β γ [rad] at which every piston is at mid-stroke.
+  Vec6 mid_stroke_pose = Vec6::Zero();
+  /// +1: the piston travels out as the joint's actuator coordinate grows (the leg length, or
+  /// the slide along a rail); −1: it travels in.
+  int travel_sign = 1;
+  SourceRef src;
+};
+
 /// The whole case.
 struct Case {
   std::string file;  ///< path it was loaded from
@@ -300,6 +328,7 @@ struct Case {
   std::vector<ComparisonSpec> comparisons;
   std::vector<VariantSpec> variants;  ///< what-if variants (each without variants of its own)
   ModalSpec modal;                    ///< mass and mode count for the modal analysis
+  HydraulicSpec hydraulic;            ///< the stroke-dependent actuator (`hydraulic:`)
   std::vector<SweepSpec> sweeps;      ///< workspace, trajectory and design sweeps (`sweep:`)
   std::vector<std::string> notes;     ///< interpretations stated by the case author
 };

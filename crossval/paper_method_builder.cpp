@@ -114,6 +114,13 @@ PaperMethodResult gu2020(const Case& c, const Placement& pl) {
                      << seg.section << "' is not a circle");
     p.leg_radius = 0.5 * sec.d;
   }
+  // The case's cylinder (`hydraulic:`) where it gives one: built for its stroke, with the layout
+  // of the stroke the case's points are placed for (Table A1's printed L), so a stroke sweep
+  // keeps the case's pivots (Gu2020Params::layout_cylinder).
+  if (c.hydraulic.given) {
+    p.cylinder = c.hydraulic.cylinder;
+    p.layout_cylinder = c.hydraulic.printed;
+  }
   const gu::Gu2020Model model = gu::make_model(
       type_I ? gu::MechanismType::type_I_4_2PRR : gu::MechanismType::type_II_4_2RPR, p);
   const gu::Pose pose{pl.coordinates[0], pl.coordinates[1], pl.coordinates[5]};
@@ -135,7 +142,8 @@ PaperMethodResult gu2020(const Case& c, const Placement& pl) {
                   gu::type_name(model.type) +
                   " on analytic/gu2020's layout (checked against the case's hinges to 1e-6 m), "
                   "E, G and the leg radius from the case, the paper's stroke-dependent hydraulic "
-                  "stiffness (App. A) and guideway (App. B)";
+                  "stiffness (App. A; the case's cylinder where it has a hydraulic: block) and "
+                  "guideway (App. B)";
   return r;
 }
 

@@ -1,6 +1,7 @@
 #include "crossval/pose.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "core/errors.hpp"
@@ -127,7 +128,10 @@ Mat3 rotation_zyx(double alpha, double beta, double gamma) {
          rotation_about(Vec3::UnitX(), alpha);
 }
 
-Placement place_at(const Case& c, const Vec6& q, const std::string& pose_name) {
+namespace {
+
+// place_at without the hydraulic actuators' stiffness (which needs a second placement).
+Placement place_geometry(const Case& c, const Vec6& q, const std::string& pose_name) {
   Placement pl;
   pl.pose_name = pose_name;
   pl.coordinates = q;
@@ -232,6 +236,48 @@ Placement place_at(const Case& c, const Vec6& q, const std::string& pose_name) {
     }
     pl.limbs.push_back(std::move(pli));
   }
+  return pl;
+}
+
+// The actuator coordinate of a limb whose P joint is hydraulic: the slide along its rail, or the
+// leg length.
+double actuator_coordinate(const PlacedLimb& l) {
+  return l.spec->has_rail ? l.rail_position : l.length;
+}
+
+// Every hydraulic actuator's stiffness at its piston travel (docs/case-format.md, "Hydraulic
+// actuators"); the mid-stroke placement is placed only when a joint needs it.
+void apply_hydraulic(const Case& c, Placement& pl) {
+  std::optional<Placement> mid;
+  const HydraulicSpec& h = c.hydraulic;
+  const analytic::HydraulicCylinderParams& cyl = h.cylinder;
+  for (std::size_t i = 0; i < pl.limbs.size(); ++i) {
+    for (PlacedJoint& pj : pl.limbs[i].joints) {
+      if (!pj.spec->hydraulic) continue;
+      if (!mid) mid = place_geometry(c, h.mid_stroke_pose, "mid-stroke");
+      const double x =
+          0.5 * (cyl.L - cyl.L1) +
+          h.travel_sign * (actuator_coordinate(pl.limbs[i]) - actuator_coordinate(mid->limbs[i]));
+      // Round-off margin of analytic/hydraulic (1e-12 m) at the ends of the stroke.
+      if (!(x >= -1e-12 && x <= cyl.L - cyl.L1 + 1e-12)) {
+        std::ostringstream os;
+        os << "joint '" << pj.spec->name << "': the pose needs piston travel " << x
+           << " m, outside the stroke [0, " << cyl.L - cyl.L1 << "] m of the hydraulic cylinder";
+        fail_at(pj.spec->src, os.str());
+      }
+      pj.piston_travel = x;
+      pj.actuator_stiffness = h.spring == HydraulicSpec::Spring::oil
+                                  ? analytic::hydraulic_oil_stiffness(cyl, x).K_oil
+                                  : analytic::hydraulic_axial_stiffness(cyl, x);
+    }
+  }
+}
+
+}  // namespace
+
+Placement place_at(const Case& c, const Vec6& q, const std::string& pose_name) {
+  Placement pl = place_geometry(c, q, pose_name);
+  if (c.hydraulic.given) apply_hydraulic(c, pl);
   return pl;
 }
 

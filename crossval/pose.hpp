@@ -24,6 +24,9 @@ struct PlacedJoint {
   /// Index of the actuated component (-1 if none) and its stiffness (<= 0 = rigid).
   int actuated_component = -1;
   double actuator_stiffness = -1;
+  /// A hydraulic actuator (JointSpec::hydraulic): its piston travel x at this pose [m] in
+  /// [0, L − L1], from which actuator_stiffness was evaluated; −1 otherwise.
+  double piston_travel = -1;
 };
 
 /// One straight link segment placed at the pose.
@@ -63,7 +66,12 @@ struct Placement {
 Mat3 rotation_zyx(double alpha, double beta, double gamma);
 
 /// Places the mechanism at the platform coordinates q = (x y z α β γ) without solving anything.
-/// \throws InputError if a leg is degenerate or a rail cannot reach the platform point.
+/// A hydraulic actuator (JointSpec::hydraulic) gets the stiffness of the case's cylinder at its
+/// piston travel x = (L − L1)/2 + sign (a − a_mid), a its limb's actuator coordinate (the slide
+/// along the rail of a rail limb, else the leg length) and a_mid the same at
+/// HydraulicSpec::mid_stroke_pose.
+/// \throws InputError if a leg is degenerate, a rail cannot reach the platform point or a
+/// piston would leave its stroke.
 Placement place_at(const Case& c, const Vec6& q, const std::string& pose_name = "pose");
 
 /// Solves the pose (given coordinates + leg lengths + limb closure: every R/C axis normal to its

@@ -80,18 +80,23 @@ double sweep_index(const std::string& name, const SweepPoint& p, ModelKind m) {
   throw InputError("unknown sweep index column '" + name + "'", "", 0, "");
 }
 
-SweepIntegrals sweep_integrals(const SweepRun& r, ModelKind m) {
+namespace {
+
+// The integrals of model m over `points`: the path average in arc length when `path` and the
+// points span a path, else the mean over the points.
+SweepIntegrals integrals_over(const std::vector<const SweepPoint*>& points, ModelKind m,
+                              bool path) {
   SweepIntegrals s;
   std::vector<Mat6> Ks;
   std::vector<Vec3> pts;
   std::vector<double> tl, ta, ks;
-  for (const auto& p : r.points) {
-    const SweepModelValue& v = p.model(m);
+  for (const SweepPoint* p : points) {
+    const SweepModelValue& v = p->model(m);
     if (!v.available) continue;
     try {
       const analytic::StiffnessIndices ix = analytic::compute_indices(v.K, 1.0);
       Ks.push_back(v.K);
-      pts.push_back(p.coordinates.head<3>());
+      pts.push_back(p->coordinates.head<3>());
       tl.push_back(ix.tlsi);
       ta.push_back(ix.tasi);
       ks.push_back(ix.ksi);
@@ -103,7 +108,7 @@ SweepIntegrals sweep_integrals(const SweepRun& r, ModelKind m) {
     s.asi = s.csi = s.tlsi = s.tasi = s.ksi = kNaN;
     return s;
   }
-  bool path = r.spec->kind == SweepSpec::Kind::trajectory && Ks.size() >= 2;
+  path = path && Ks.size() >= 2;
   if (path) {
     double length = 0;
     for (std::size_t i = 1; i < pts.size(); ++i) length += (pts[i] - pts[i - 1]).norm();
@@ -134,6 +139,70 @@ SweepIntegrals sweep_integrals(const SweepRun& r, ModelKind m) {
     s.ksi = k / n;
   }
   return s;
+}
+
+double rvr_or_nan(const std::vector<double>& v) {
+  for (double x : v)
+    if (!(std::isfinite(x) && x > 0)) return kNaN;
+  return analytic::rvr_percent(v);
+}
+
+}  // namespace
+
+SweepIntegrals sweep_integrals(const SweepRun& r, ModelKind m) {
+  std::vector<const SweepPoint*> all;
+  for (const auto& p : r.points) all.push_back(&p);
+  return integrals_over(all, m, r.spec->kind == SweepSpec::Kind::trajectory);
+}
+
+SweepProfile sweep_profile(const SweepRun& r, ModelKind m) {
+  const SweepSpec& s = *r.spec;
+  STIFFX_CHECK(s.has_profile(), InputError,
+               "sweep '" << s.name << "' has no profile (a design sweep with a trajectory)");
+  const std::size_t n = s.axes[0].values.size(), n_t = s.axes[1].values.size();
+  std::vector<std::vector<const SweepPoint*>> by_value(n);
+  for (const auto& p : r.points)
+    by_value[static_cast<std::size_t>(s.points.at(static_cast<std::size_t>(p.index)).grid[0])]
+        .push_back(&p);
+  SweepProfile out;
+  std::vector<double> a, c, tl, ta, k;
+  for (const auto& pts : by_value) {
+    SweepIntegrals g = integrals_over(pts, m, true);
+    if (static_cast<std::size_t>(g.n_points) != n_t) {
+      g.asi = g.csi = g.tlsi = g.tasi = g.ksi = kNaN;
+      g.how = "not every point of the trajectory has the model";
+    }
+    a.push_back(g.asi);
+    c.push_back(g.csi);
+    tl.push_back(g.tlsi);
+    ta.push_back(g.tasi);
+    k.push_back(g.ksi);
+    out.at.push_back(g);
+  }
+  out.rvr_asi = rvr_or_nan(a);
+  out.rvr_csi = rvr_or_nan(c);
+  out.rvr_tlsi = rvr_or_nan(tl);
+  out.rvr_tasi = rvr_or_nan(ta);
+  out.rvr_ksi = rvr_or_nan(k);
+  return out;
+}
+
+double profile_value(const SweepIntegrals& g, const std::string& name) {
+  if (name == "path_asi") return g.asi;
+  if (name == "path_csi") return g.csi;
+  if (name == "path_tlsi") return g.tlsi;
+  if (name == "path_tasi") return g.tasi;
+  if (name == "path_ksi") return g.ksi;
+  throw InputError("unknown profile quantity '" + name + "'", "", 0, "");
+}
+
+double rvr_of(const SweepProfile& p, const std::string& name) {
+  if (name == "path_asi") return p.rvr_asi;
+  if (name == "path_csi") return p.rvr_csi;
+  if (name == "path_tlsi") return p.rvr_tlsi;
+  if (name == "path_tasi") return p.rvr_tasi;
+  if (name == "path_ksi") return p.rvr_ksi;
+  throw InputError("unknown profile quantity '" + name + "'", "", 0, "");
 }
 
 }  // namespace stiffx::crossval

@@ -91,4 +91,24 @@ struct SweepIntegrals {
 /// The integrals of one model over a complete sweep.
 SweepIntegrals sweep_integrals(const SweepRun& r, ModelKind m);
 
+/// The profile of a design × trajectory sweep (SweepSpec::has_profile) for one model: at each
+/// design value the path averages over its trajectory (Gu 2020 eqs 41–42, as sweep_integrals
+/// over a trajectory), and the RVR of each over the design values (eq 43) — Gu 2020 Figs 11–13.
+struct SweepProfile {
+  /// By design value; NaN unless the model is available at every point of its trajectory (the
+  /// integral over W needs all of W).
+  std::vector<SweepIntegrals> at;
+  /// RVR [%] of each path average over the design values; NaN when a value is NaN.
+  double rvr_asi = 0, rvr_csi = 0, rvr_tlsi = 0, rvr_tasi = 0, rvr_ksi = 0;
+};
+
+/// The profile of one model over a complete design × trajectory sweep.
+/// \throws InputError when the sweep has no profile.
+SweepProfile sweep_profile(const SweepRun& r, ModelKind m);
+
+/// The value of a profile quantity ("path_asi", "path_csi", "path_tlsi", "path_tasi",
+/// "path_ksi") in `g`; its RVR in `p` with rvr_of. \throws InputError for another name.
+double profile_value(const SweepIntegrals& g, const std::string& name);
+double rvr_of(const SweepProfile& p, const std::string& name);
+
 }  // namespace stiffx::crossval

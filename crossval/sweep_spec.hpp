@@ -52,6 +52,14 @@ struct SweepCheckSpec {
     /// max_p q(p) / q_other(p): this case's q below the same quantity of the same model in a
     /// sweep of another case over the same points (Zhang Fig 8: one mechanism against another).
     less_than_other,
+    /// RVR = (max − min) / min × 100 (Gu 2020 eq 43) of a profile quantity (path_*) over the
+    /// design values [%]; with `paper` (the paper's RVR [%]), |RVR − paper| / paper; with
+    /// quantity2, RVR(q) / RVR(q2) (q varies less than q2 when < 1).
+    rvr,
+    /// distance along the design axis from the claimed location `at` to the nearest interior
+    /// extremum of a profile quantity (a change of sign of its slope); when it has none, the
+    /// swept span of the axis (no turning point anywhere in the range).
+    turning_point,
   };
   std::string name;
   Kind kind = Kind::symmetric;
@@ -63,6 +71,10 @@ struct SweepCheckSpec {
   std::string quantity;
   Quantity q;
   bool is_index = false;  ///< `quantity` names an index column
+  /// `quantity` is a profile quantity (path_asi, path_csi, path_tlsi, path_tasi, path_ksi: the
+  /// path average over the trajectory at each design value of a design × trajectory sweep,
+  /// Gu 2020 eqs 41–42); the check then runs over the design axis.
+  bool over_profile = false;
   std::string quantity2;  ///< equal_quantities, less_than: the other quantity
   Quantity q2;
   bool is_index2 = false;
@@ -73,6 +85,7 @@ struct SweepCheckSpec {
   int direction = 1;        ///< monotonic: +1 increasing, −1 decreasing
   bool maximum = true;      ///< extreme_at: max (true) or min
   std::vector<double> at;   ///< extreme_at: one value per axis, SI
+  std::optional<double> paper;  ///< rvr: the paper's value [%]
   double tolerance = 0;
   bool expected_deviation = false;
   double deviation_low = 0, deviation_high = 0;
@@ -96,6 +109,9 @@ struct SweepSpec {
   Kind kind = Kind::grid;
   std::vector<SweepAxis> axes;  ///< grid: 1 or 2 axes; trajectory and design: 1
   std::vector<SweepPointSpec> points;
+  /// True for a design sweep with a trajectory (axes: the design value, then t): each design
+  /// value has a profile of path averages (sweep_profile).
+  bool has_profile() const { return kind == Kind::design && axes.size() == 2; }
   /// Design sweeps: the case with the parameter set to each value (parsed like a variant).
   std::vector<std::shared_ptr<const Case>> design_cases;
   std::string design_parameter;  ///< what is changed, in words

@@ -72,6 +72,14 @@ void run_other_sweeps(SweepRun& r, const SweepOptions& opt,
   std::vector<const SweepRun*> others;
   for (const SweepCheckSpec& k : r.spec->checks) {
     if (k.kind != SweepCheckSpec::Kind::less_than_other) continue;
+    // Several checks may compare with the same sweep of the same case: run it once.
+    const SweepRun* done = nullptr;
+    for (const auto& run : runs)
+      if (run->spec->name == k.other_sweep && run->c->file == k.other_file) done = run.get();
+    if (done) {
+      if (std::find(others.begin(), others.end(), done) == others.end()) others.push_back(done);
+      continue;
+    }
     cases.push_back(std::make_unique<Case>(load_case(k.other_file)));
     const Case& oc = *cases.back();
     const SweepSpec* os = nullptr;
@@ -128,6 +136,15 @@ void print_summary(const SweepRun& r, const std::string& dir) {
               << (r.n_threads == 1 ? "" : "s") << " ("
               << fmt(static_cast<double>(r.points.size()) / r.seconds, 4) << " points/s)";
   std::cout << " → " << dir << "\n";
+  if (!r.complete() || !r.spec->has_profile()) return;
+  for (ModelKind m : kModelKinds) {
+    if (!r.models[index_of(m)]) continue;
+    const SweepProfile p = sweep_profile(r, m);
+    std::cout << "  " << to_string(m) << " RVR over " << r.spec->axes[0].name << " [%]: ASI "
+              << fmt(p.rvr_asi, 4) << ", CSI " << fmt(p.rvr_csi, 4) << ", TLSI "
+              << fmt(p.rvr_tlsi, 4) << ", TASI " << fmt(p.rvr_tasi, 4) << ", KSI "
+              << fmt(p.rvr_ksi, 4) << "\n";
+  }
 }
 
 int merge(const SweepCommand& cmd) {

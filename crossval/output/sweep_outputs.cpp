@@ -114,6 +114,25 @@ std::string sweep_csv(const SweepRun& r) {
   return os.str();
 }
 
+std::string sweep_profile_csv(const SweepRun& r) {
+  const SweepAxis& ax = r.spec->axes.at(0);
+  std::ostringstream os;
+  os << "row," << csv_field(ax.name + " [" + ax.unit + "]")
+     << ",model,trajectory_points,ASI [m/N],CSI [m/N],TLSI [N/m],TASI [N*m/rad],KSI [-]\n";
+  for (ModelKind m : requested(r)) {
+    const SweepProfile p = sweep_profile(r, m);
+    for (std::size_t i = 0; i < p.at.size(); ++i) {
+      const SweepIntegrals& g = p.at[i];
+      os << "value," << exact(ax.shown[i]) << "," << mname(m) << "," << g.n_points << ","
+         << exact(g.asi) << "," << exact(g.csi) << "," << exact(g.tlsi) << "," << exact(g.tasi)
+         << "," << exact(g.ksi) << "\n";
+    }
+    os << "rvr_percent,," << mname(m) << ",," << exact(p.rvr_asi) << "," << exact(p.rvr_csi) << ","
+       << exact(p.rvr_tlsi) << "," << exact(p.rvr_tasi) << "," << exact(p.rvr_ksi) << "\n";
+  }
+  return os.str();
+}
+
 std::string sweep_json(const SweepRun& r) {
   const SweepSpec& s = *r.spec;
   json j;
@@ -173,6 +192,28 @@ std::string sweep_json(const SweepRun& r) {
                       {"ksi", num(g.ksi)}};
     }
     j["integrals"] = in;
+    if (s.has_profile()) {
+      json pr = json::object();
+      for (ModelKind m : requested(r)) {
+        const SweepProfile p = sweep_profile(r, m);
+        json at = json::array();
+        for (const SweepIntegrals& g : p.at)
+          at.push_back({{"n_points", g.n_points},
+                        {"asi", num(g.asi)},
+                        {"csi", num(g.csi)},
+                        {"tlsi", num(g.tlsi)},
+                        {"tasi", num(g.tasi)},
+                        {"ksi", num(g.ksi)}});
+        pr[mname(m)] = {{"at", at},
+                        {"rvr_percent",
+                         {{"asi", num(p.rvr_asi)},
+                          {"csi", num(p.rvr_csi)},
+                          {"tlsi", num(p.rvr_tlsi)},
+                          {"tasi", num(p.rvr_tasi)},
+                          {"ksi", num(p.rvr_ksi)}}}};
+      }
+      j["profile"] = {{"axis", s.axes[0].name}, {"values", s.axes[0].shown}, {"models", pr}};
+    }
     json ch = json::array();
     for (const SweepCheckResult& c : r.checks) {
       const SweepCheckSpec& k = *c.spec;
@@ -405,6 +446,35 @@ std::vector<std::string> plotted_columns(const SweepRun& r) {
 
 }  // namespace
 
+namespace {
+
+// The profile of a design × trajectory sweep: per model the path averages at each design value
+// and their RVR (Gu 2020 Figs 11–13, eq 43), and a line plot of each index over the design axis.
+void html_profile(std::ostream& os, const SweepRun& r) {
+  const SweepAxis& ax = r.spec->axes[0];
+  os << "<h2>Path averages along the trajectory against " << html_escape(ax.name) << " ["
+     << html_escape(ax.unit)
+     << "] (Gu 2020 Figs 11–13, eqs 41–45) and their RVR (eq 43)</h2><table><tr><th>model</th><th>"
+     << html_escape(ax.name)
+     << "</th><th>ASI [m/N]</th><th>CSI [m/N]</th><th>TLSI [N/m]</th><th>TASI [N·m/rad]</th>"
+        "<th>KSI</th></tr>";
+  for (ModelKind m : requested(r)) {
+    const SweepProfile p = sweep_profile(r, m);
+    for (std::size_t i = 0; i < p.at.size(); ++i) {
+      const SweepIntegrals& g = p.at[i];
+      os << "<tr><td>" << mname(m) << "</td><td>" << fmt(ax.shown[i]) << "</td><td>" << fmt(g.asi)
+         << "</td><td>" << fmt(g.csi) << "</td><td>" << fmt(g.tlsi) << "</td><td>" << fmt(g.tasi)
+         << "</td><td>" << fmt(g.ksi) << "</td></tr>";
+    }
+    os << "<tr><th>" << mname(m) << "</th><th>RVR [%]</th><th>" << fmt(p.rvr_asi) << "</th><th>"
+       << fmt(p.rvr_csi) << "</th><th>" << fmt(p.rvr_tlsi) << "</th><th>" << fmt(p.rvr_tasi)
+       << "</th><th>" << fmt(p.rvr_ksi) << "</th></tr>";
+  }
+  os << "</table>";
+}
+
+}  // namespace
+
 std::string sweep_html(const SweepRun& r) {
   const SweepSpec& s = *r.spec;
   std::ostringstream os;
@@ -454,6 +524,7 @@ std::string sweep_html(const SweepRun& r) {
        << "</td><td>" << fmt(g.ksi) << "</td><td>" << html_escape(g.how) << "</td></tr>";
   }
   os << "</table>";
+  if (s.has_profile()) html_profile(os, r);
   const auto cols = plotted_columns(r);
   const bool grid2 = s.axes.size() == 2;
   const std::vector<ModelKind> models = requested(r);
@@ -560,6 +631,7 @@ std::string write_sweep_outputs(const SweepRun& r, const std::string& out_dir) {
     dir.write("sweep.csv", sweep_csv(r));
     dir.write("report.html", sweep_html(r));
     dir.write("sweep.vts", sweep_vts(r));
+    if (r.spec->has_profile()) dir.write("profile.csv", sweep_profile_csv(r));
   }
   return dir.commit();
 }

@@ -27,6 +27,11 @@ SweepRun read_sweep_json(const std::string& text, const Case& c, const std::stri
 /// The case file a sweep.json was written from (to load it before read_sweep_json).
 std::string sweep_json_case_file(const std::string& text, const std::string& file);
 
+/// profile.csv (design × trajectory sweeps, SweepSpec::has_profile): one row per design value
+/// and requested model with the path averages ASI, CSI, TLSI, TASI, KSI over its trajectory
+/// (Gu 2020 Figs 11–13), then one row per model with their RVR [%] (eq 43).
+std::string sweep_profile_csv(const SweepRun& r);
+
 /// report.html: the maps as inline SVG, the integrals and the checks.
 std::string sweep_html(const SweepRun& r);
 

@@ -14,6 +14,7 @@
 #include "core/errors.hpp"
 #include "crossval/stages/models.hpp"
 #include "crossval/stages/place.hpp"
+#include "crossval/stages/sweep_profile_checks.hpp"
 #include "fem/platform_stiffness.hpp"
 
 namespace stiffx::crossval {
@@ -387,6 +388,10 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out,
              << describe(s, s.points[*worst].grid);
       break;
     }
+    case K::rvr:
+    case K::turning_point:  // profile checks only (stages/sweep_profile_checks.cpp)
+      out.detail = "a profile check kind on a point quantity";
+      return;
   }
   out.evaluated = true;
   out.value = stat;
@@ -402,7 +407,10 @@ void evaluate_sweep_checks(SweepRun& r, const std::vector<const SweepRun*>& othe
   for (const SweepCheckSpec& k : r.spec->checks) {
     SweepCheckResult out;
     out.spec = &k;
-    evaluate_check(r, out, others);
+    if (k.over_profile)
+      evaluate_profile_check(r, out, others);
+    else
+      evaluate_check(r, out, others);
     r.checks.push_back(out);
   }
 }

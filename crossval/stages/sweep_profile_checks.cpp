@@ -1,0 +1,165 @@
+#include "crossval/stages/sweep_profile_checks.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace stiffx::crossval {
+
+namespace {
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code e1, e2;
+  const auto ca = std::filesystem::weakly_canonical(a, e1);
+  const auto cb = std::filesystem::weakly_canonical(b, e2);
+  return e1 || e2 ? a == b : ca == cb;
+}
+
+// The profile quantity of the check along the design axis.
+std::vector<double> profile_series(const SweepRun& r, const std::string& name, ModelKind m) {
+  std::vector<double> q;
+  for (const SweepIntegrals& g : sweep_profile(r, m).at) q.push_back(profile_value(g, name));
+  return q;
+}
+
+std::string at_value(const SweepAxis& ax, std::size_t i) {
+  std::ostringstream os;
+  os << ax.name << " = " << ax.shown[i] << " " << ax.unit;
+  return os.str();
+}
+
+// The statistic of a turning_point check: the distance from `at` to the nearest interior
+// extremum (a change of sign of the slope between neighbours), or the axis span without one.
+double turning_point(const std::vector<double>& q, const SweepAxis& ax, double at,
+                     std::ostringstream& detail) {
+  double best = -1;
+  std::size_t where = 0;
+  for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+    const double before = q[i] - q[i - 1], after = q[i + 1] - q[i];
+    if (!(before * after < 0)) continue;
+    const double d = std::abs(ax.values[i] - at);
+    if (best < 0 || d < best) {
+      best = d;
+      where = i;
+    }
+  }
+  if (best >= 0) {
+    detail << "nearest turning point at " << at_value(ax, where) << " (" << q[where] << ")";
+    return best;
+  }
+  detail << "no turning point: monotone over " << ax.name << " = " << ax.shown.front() << " .. "
+         << ax.shown.back() << " " << ax.unit << " (" << q.front() << " .. " << q.back()
+         << "); the statistic is the swept span";
+  return std::abs(ax.values.back() - ax.values.front());
+}
+
+}  // namespace
+
+void evaluate_profile_check(const SweepRun& r, SweepCheckResult& out,
+                            const std::vector<const SweepRun*>& others) {
+  const SweepCheckSpec& k = *out.spec;
+  const SweepAxis& ax = r.spec->axes[0];
+  using K = SweepCheckSpec::Kind;
+  const std::vector<double> q = profile_series(r, k.quantity, k.model);
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (!std::isfinite(q[i])) {
+      out.detail = k.quantity + " of model " + to_string(k.model) + " is not available at " +
+                   at_value(ax, i);
+      return;
+    }
+  if (q.size() < 2) {
+    out.detail = "a profile needs at least two design values";
+    return;
+  }
+  double scale = 0;
+  for (double v : q) scale = std::max(scale, std::abs(v));
+  std::ostringstream detail;
+  double stat = 0;
+  switch (k.kind) {
+    case K::monotonic: {
+      std::size_t worst = 0;
+      for (std::size_t i = 0; i + 1 < q.size(); ++i) {
+        const double against = -k.direction * (q[i + 1] - q[i]) / scale;
+        if (against > stat) {
+          stat = against;
+          worst = i;
+        }
+      }
+      detail << k.quantity << " " << q.front() << " .. " << q.back() << "; "
+             << (stat > 0 ? "largest step against the trend from " + at_value(ax, worst)
+                          : std::string("monotone"));
+      break;
+    }
+    case K::extreme_at: {
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < q.size(); ++i)
+        if (k.maximum ? q[i] > q[best] : q[i] < q[best]) best = i;
+      stat = std::abs(ax.values[best] - k.at[0]);
+      detail << (k.maximum ? "max " : "min ") << q[best] << " at " << at_value(ax, best);
+      break;
+    }
+    case K::rvr: {
+      const SweepProfile p = sweep_profile(r, k.model);
+      stat = rvr_of(p, k.quantity);
+      detail << "RVR " << k.quantity << " " << stat << " %";
+      if (!k.quantity2.empty()) {
+        const double r2 = rvr_of(p, k.quantity2);
+        detail << ", RVR " << k.quantity2 << " " << r2 << " %";
+        if (!(r2 > 0)) {
+          out.detail = detail.str() + ": the ratio is undefined";
+          return;
+        }
+        stat /= r2;
+      } else if (k.paper) {
+        detail << ", the paper's " << *k.paper << " %; statistic |RVR - paper| / paper";
+        stat = std::abs(stat - *k.paper) / *k.paper;
+      }
+      if (!std::isfinite(stat)) {
+        out.detail = detail.str() + ": undefined";
+        return;
+      }
+      break;
+    }
+    case K::turning_point:
+      stat = turning_point(q, ax, k.at[0], detail);
+      break;
+    case K::less_than_other: {
+      const SweepRun* o = nullptr;
+      for (const SweepRun* x : others)
+        if (x->spec->name == k.other_sweep && same_file(x->c->file, k.other_file)) o = x;
+      if (!o || !o->complete() || !o->spec->has_profile() || o->spec->axes[0].values != ax.values) {
+        out.detail = "sweep '" + k.other_sweep + "' of " + k.other_file +
+                     (o ? " has not the same design values" : " was not run");
+        return;
+      }
+      const std::vector<double> q2 = profile_series(*o, k.quantity, k.model);
+      bool first = true;
+      std::size_t worst = 0;
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        if (!std::isfinite(q2[i]) || q2[i] == 0) {
+          out.detail =
+              "the other sweep's " + k.quantity + " is not available at " + at_value(ax, i);
+          return;
+        }
+        if (first || q[i] / q2[i] > stat) {
+          stat = q[i] / q2[i];
+          worst = i;
+          first = false;
+        }
+      }
+      detail << "largest ratio to " << o->c->name << " at " << at_value(ax, worst) << " ("
+             << q[worst] << " / " << q2[worst] << ")";
+      break;
+    }
+    default:
+      out.detail = "not a profile check kind";
+      return;
+  }
+  out.evaluated = true;
+  out.value = stat;
+  out.detail = detail.str();
+  out.passed = k.expected_deviation ? (stat >= k.deviation_low && stat <= k.deviation_high)
+                                    : stat <= k.tolerance;
+}
+
+}  // namespace stiffx::crossval
