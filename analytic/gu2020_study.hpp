@@ -72,7 +72,9 @@ TrajectoryIndices compute_trajectory_indices(const Gu2020Model& model, int n_sam
                                              double d_c = 1.0);
 
 /// The indices for each cylinder stroke L (the model rebuilt with hydraulic_with_stroke, so the
-/// type II pivots move with the longer cylinder, see gu2020.hpp).
+/// type II pivots move with the longer cylinder, see gu2020.hpp — unless
+/// params.layout_cylinder is set, which keeps that cylinder's layout at every stroke, the case
+/// files' reading).
 /// \param strokes [m], each > L1 and large enough for the trajectory's piston travel.
 std::vector<TrajectoryIndices> sweep_cylinder_stroke(MechanismType type, const Gu2020Params& params,
                                                      const std::vector<double>& strokes,
