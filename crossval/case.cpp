@@ -1279,6 +1279,17 @@ SweepCheckSpec::Kind sweep_check_kind(const Field& f) {
   f.fail("unknown sweep check kind '" + kind + "' (expected " + list + ")");
 }
 
+// less_than_other: the other case's file (resolved against this one's folder) and sweep.
+void parse_other_sweep(const Field& o, SweepCheckSpec& k) {
+  o.keys({"case", "sweep"});
+  const std::string with = o["case"].str();
+  const std::string dir = k.src_file.find('/') == std::string::npos
+                              ? std::string(".")
+                              : k.src_file.substr(0, k.src_file.rfind('/'));
+  k.other_file = with.empty() || with[0] == '/' ? with : dir + "/" + with;
+  k.other_sweep = o["sweep"].str();
+}
+
 // The check's statistic band: a tolerance (the claim holds) or an expected deviation.
 void parse_check_band(const Field& f, SweepCheckSpec& k) {
   if (f.has("tolerance") == f.has("expect_deviation"))
@@ -1376,16 +1387,7 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Sweep
     r.keys({"model"});
     k.ref_model = model_kind(r["model"]);
   }
-  if (k.kind == K::less_than_other) {
-    const Field o = f["other"];
-    o.keys({"case", "sweep"});
-    const std::string with = o["case"].str();
-    const std::string dir = k.src_file.find('/') == std::string::npos
-                                ? std::string(".")
-                                : k.src_file.substr(0, k.src_file.rfind('/'));
-    k.other_file = with.empty() || with[0] == '/' ? with : dir + "/" + with;
-    k.other_sweep = o["sweep"].str();
-  }
+  if (k.kind == K::less_than_other) parse_other_sweep(f["other"], k);
   if (k.kind == K::equal_quantities || k.kind == K::less_than ||
       (k.kind == K::rvr && f.has("quantity2"))) {
     k.quantity2 = read_quantity(f["quantity2"], k.q2, k.is_index2);

@@ -133,6 +133,36 @@ std::string sweep_profile_csv(const SweepRun& r) {
   return os.str();
 }
 
+namespace {
+
+// sweep.json's `profile` of a design × trajectory sweep: the path averages per design value and
+// their RVR, per model.
+json profile_json(const SweepRun& r) {
+  const SweepSpec& s = *r.spec;
+  json pr = json::object();
+  for (ModelKind m : requested(r)) {
+    const SweepProfile p = sweep_profile(r, m);
+    json at = json::array();
+    for (const SweepIntegrals& g : p.at)
+      at.push_back({{"n_points", g.n_points},
+                    {"asi", num(g.asi)},
+                    {"csi", num(g.csi)},
+                    {"tlsi", num(g.tlsi)},
+                    {"tasi", num(g.tasi)},
+                    {"ksi", num(g.ksi)}});
+    pr[mname(m)] = {{"at", at},
+                    {"rvr_percent",
+                     {{"asi", num(p.rvr_asi)},
+                      {"csi", num(p.rvr_csi)},
+                      {"tlsi", num(p.rvr_tlsi)},
+                      {"tasi", num(p.rvr_tasi)},
+                      {"ksi", num(p.rvr_ksi)}}}};
+  }
+  return {{"axis", s.axes[0].name}, {"values", s.axes[0].shown}, {"models", pr}};
+}
+
+}  // namespace
+
 std::string sweep_json(const SweepRun& r) {
   const SweepSpec& s = *r.spec;
   json j;
@@ -192,28 +222,7 @@ std::string sweep_json(const SweepRun& r) {
                       {"ksi", num(g.ksi)}};
     }
     j["integrals"] = in;
-    if (s.has_profile()) {
-      json pr = json::object();
-      for (ModelKind m : requested(r)) {
-        const SweepProfile p = sweep_profile(r, m);
-        json at = json::array();
-        for (const SweepIntegrals& g : p.at)
-          at.push_back({{"n_points", g.n_points},
-                        {"asi", num(g.asi)},
-                        {"csi", num(g.csi)},
-                        {"tlsi", num(g.tlsi)},
-                        {"tasi", num(g.tasi)},
-                        {"ksi", num(g.ksi)}});
-        pr[mname(m)] = {{"at", at},
-                        {"rvr_percent",
-                         {{"asi", num(p.rvr_asi)},
-                          {"csi", num(p.rvr_csi)},
-                          {"tlsi", num(p.rvr_tlsi)},
-                          {"tasi", num(p.rvr_tasi)},
-                          {"ksi", num(p.rvr_ksi)}}}};
-      }
-      j["profile"] = {{"axis", s.axes[0].name}, {"values", s.axes[0].shown}, {"models", pr}};
-    }
+    if (s.has_profile()) j["profile"] = profile_json(r);
     json ch = json::array();
     for (const SweepCheckResult& c : r.checks) {
       const SweepCheckSpec& k = *c.spec;
