@@ -719,13 +719,14 @@ HydraulicSpec parse_hydraulic(const Field& f, const Units& u) {
     f["spring"].fail(
         "expected cylinder (rod, barrel and oil in series) or oil (the oil columns only)");
   h.spring = spring == "oil" ? HydraulicSpec::Spring::oil : HydraulicSpec::Spring::cylinder;
+  // Coordinates bounded as the poses' (lengths within 1 km, angles within +-100 rad).
   const Field m = f["mid_stroke_pose"];
   m.keys({"x", "y", "z", "alpha", "beta", "gamma"});
   const char* names[6] = {"x", "y", "z", "alpha", "beta", "gamma"};
   for (int k = 0; k < 6; ++k) {
     if (!m.has(names[k])) continue;
-    h.mid_stroke_pose[k] =
-        k < 3 ? m[names[k]].in_range(L, -kMaxLength, kMaxLength, "m") : m[names[k]].num() * u.angle;
+    h.mid_stroke_pose[k] = k < 3 ? m[names[k]].in_range(L, -kMaxLength, kMaxLength, "m")
+                                 : m[names[k]].in_range(u.angle, -100, 100, "rad");
   }
   const int sign = f["piston_travel_sign"].integer();
   if (sign != 1 && sign != -1)

@@ -479,7 +479,17 @@ void html_profile(std::ostream& os, const SweepRun& r) {
        << fmt(p.rvr_csi) << "</th><th>" << fmt(p.rvr_tlsi) << "</th><th>" << fmt(p.rvr_tasi)
        << "</th><th>" << fmt(p.rvr_ksi) << "</th></tr>";
   }
-  os << "</table>";
+  os << "</table><div class='maps'>";
+  for (const char* q : {"path_asi", "path_csi", "path_tlsi", "path_tasi", "path_ksi"}) {
+    std::vector<std::pair<std::string, std::vector<double>>> series;
+    for (ModelKind m : requested(r)) {
+      std::vector<double> v;
+      for (const SweepIntegrals& g : sweep_profile(r, m).at) v.push_back(profile_value(g, q));
+      series.emplace_back(mname(m), v);
+    }
+    os << line_svg(*r.spec, series, q);
+  }
+  os << "</div>";
 }
 
 }  // namespace

@@ -67,6 +67,8 @@ hyd("spring_air", "spring", "air", "hydraulic.spring", "expected cylinder")
 hyd("travel_sign_two", "piston_travel_sign", "2", "hydraulic.piston_travel_sign", "expected 1")
 hyd("mid_stroke_pose_far", "mid_stroke_pose", "{z: 2.0e7}", "hydraulic.mid_stroke_pose.z",
     "expected a value in [-1000, 1000] m")
+hyd("mid_stroke_pose_alpha_huge", "mid_stroke_pose", "{z: 853, alpha: 1.0e5}",
+    "hydraulic.mid_stroke_pose.alpha", "expected a value in [-100, 100] rad")
 hyd("mid_stroke_pose_unknown", "mid_stroke_pose", "{w: 1}", "hydraulic.mid_stroke_pose.w",
     "unknown key 'w'")
 hyd("barrel_thinner_than_bore", "b", "20", "hydraulic", "inconsistent cylinder", at_block=True)
