@@ -12,6 +12,7 @@
 #include "analytic/hydraulic.hpp"
 #include "core/errors.hpp"
 #include "crossval/case.hpp"
+#include "crossval/output/sweep_outputs.hpp"
 #include "crossval/pose.hpp"
 #include "crossval/stages/sweep.hpp"
 
@@ -244,4 +245,19 @@ TEST(GuStrokeSweep, LoaderRefusesProfileQuantitiesAndCheckKindsWhereTheyDoNotApp
   e = load_error(f, "paper: 23.5", "paper: -23.5");
   EXPECT_NE(std::string(e.what()).find("expected a value in [1e-06, 1e+06] %"), std::string::npos)
       << e.what();
+}
+
+TEST(GuStrokeSweep, ShardedProfileMergesToTheUnshardedProfileBitForBit) {
+  // The profile is derived from the points' K only, so shards joined back write the same bytes.
+  const Case c = gu_case("gu2020_type2_4_2rpr.yaml", stroke_sweep(5));
+  SweepOptions o = models({ModelKind::paper_method, ModelKind::analytic});
+  const SweepRun whole = run_sweep(c, c.sweeps[0], o);
+  std::vector<SweepRun> parts;
+  for (int i = 0; i < 3; ++i) {
+    o.shard = 2 - i;  // out of order
+    o.n_shards = 3;
+    parts.push_back(run_sweep(c, c.sweeps[0], o));
+  }
+  const SweepRun merged = merge_sweeps(parts);
+  EXPECT_EQ(sweep_profile_csv(merged), sweep_profile_csv(whole));
 }
