@@ -121,6 +121,13 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
   return bm;
 }
 
+BeamModel build_link_topology(const Case& c, const Placement& pl, bool joint_springs) {
+  BeamOptions bo;
+  bo.elements_per_segment = 1;
+  bo.joint_springs = joint_springs;
+  return build_beam_model(c, pl, bo);
+}
+
 BeamResult fe_result_from(const fem::PlatformStiffnessData& data) {
   BeamResult r;
   r.K = data.K;

@@ -29,6 +29,11 @@ struct BeamOptions {
 /// platform as one reference node rigidly coupled to its joint points.
 BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions& opt = {});
 
+/// The beam model with one element per segment: the exact joint, ground and platform topology
+/// that the solid and condensed builders keep, each swapping a segment's beam for its own body
+/// between the same end nodes. \param joint_springs finite joint stiffnesses (as BeamOptions)
+BeamModel build_link_topology(const Case& c, const Placement& pl, bool joint_springs);
+
 /// Result of the beam model at one pose.
 using BeamResult = FeResult;
 

@@ -85,12 +85,8 @@ Mat6 length_adjusted_stiffness(const CondensedSegment& e, const fem::Material& m
 
 CondensedSolidModel build_condensed_model(const Case& c, const Placement& pl,
                                           SuperElementCache& cache, const CondensedOptions& opt) {
-  // The beam model with one element per segment carries the exact joint, ground and platform
-  // topology (as the solid builder); its beams become superelements between the same nodes.
-  BeamOptions bo;
-  bo.elements_per_segment = 1;
-  bo.joint_springs = opt.joint_springs;
-  BeamModel bm = build_beam_model(c, pl, bo);
+  // Its beams become superelements between the same nodes.
+  BeamModel bm = build_link_topology(c, pl, opt.joint_springs);
   CondensedSolidModel cm;
   cm.reference_node = bm.reference_node;
   cm.connector_joints = bm.connector_joints;

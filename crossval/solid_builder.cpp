@@ -154,12 +154,8 @@ SolidEstimate estimate_solid_resources(const Case& c, const Placement& pl, doubl
 }
 
 SolidModel build_solid_model(const Case& c, const Placement& pl, const SolidOptions& opt) {
-  // The beam model with one element per segment carries the exact joint, ground and platform
-  // topology; its beams are then swapped for meshed solids between the same end nodes.
-  BeamOptions bo;
-  bo.elements_per_segment = 1;
-  bo.joint_springs = opt.joint_springs;
-  BeamModel bm = build_beam_model(c, pl, bo);
+  // Its beams are swapped for meshed solids between the same end nodes.
+  BeamModel bm = build_link_topology(c, pl, opt.joint_springs);
   SolidModel sm;
   sm.reference_node = bm.reference_node;
   sm.connector_joints = bm.connector_joints;

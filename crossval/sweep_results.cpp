@@ -8,6 +8,15 @@
 
 namespace stiffx::crossval {
 
+void SweepCheckResult::settle(double statistic, std::string where) {
+  evaluated = true;
+  value = statistic;
+  detail = std::move(where);
+  passed = spec->expected_deviation
+               ? (statistic >= spec->deviation_low && statistic <= spec->deviation_high)
+               : statistic <= spec->tolerance;
+}
+
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const char* kDof[6] = {"1", "2", "3", "4", "5", "6"};

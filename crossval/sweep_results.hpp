@@ -42,6 +42,10 @@ struct SweepCheckResult {
   double value = 0;        ///< the check's statistic
   bool passed = false;
   std::string detail;  ///< where the statistic was attained, in words
+
+  /// Records the evaluated statistic: passed when it lies in the check's expected-deviation
+  /// band [low, high], or (a claim that holds) is at most its tolerance.
+  void settle(double statistic, std::string where);
 };
 
 /// A sweep of one case (or one shard of it).

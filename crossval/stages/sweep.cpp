@@ -417,11 +417,7 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out,
       out.detail = "a profile check kind on a point quantity";
       return;
   }
-  out.evaluated = true;
-  out.value = stat;
-  out.detail = detail.str();
-  out.passed = k.expected_deviation ? (stat >= k.deviation_low && stat <= k.deviation_high)
-                                    : stat <= k.tolerance;
+  out.settle(stat, detail.str());
 }
 
 }  // namespace

@@ -155,11 +155,7 @@ void evaluate_profile_check(const SweepRun& r, SweepCheckResult& out,
       out.detail = "not a profile check kind";
       return;
   }
-  out.evaluated = true;
-  out.value = stat;
-  out.detail = detail.str();
-  out.passed = k.expected_deviation ? (stat >= k.deviation_low && stat <= k.deviation_high)
-                                    : stat <= k.tolerance;
+  out.settle(stat, detail.str());
 }
 
 }  // namespace stiffx::crossval

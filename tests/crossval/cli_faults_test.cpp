@@ -58,6 +58,22 @@ std::vector<std::string> leftovers(const fs::path& dir) {
   return out;
 }
 
+/// Starts `stiffx run CASE --out out --models analytic,beam --mesh quick --convergence 0` in
+/// `dir` with its output discarded, and returns its pid (-1 if fork failed).
+pid_t spawn_quick_run(const fs::path& dir, const std::string& case_file) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::chdir(dir.c_str()) != 0) ::_exit(126);
+    const int fd = ::open("/dev/null", O_WRONLY);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    ::execl(STIFFX_BIN, STIFFX_BIN, "run", case_file.c_str(), "--out", "out", "--models",
+            "analytic,beam", "--mesh", "quick", "--convergence", "0", (char*)nullptr);
+    ::_exit(127);
+  }
+  return pid;
+}
+
 }  // namespace
 
 TEST(CliFaults, EmptyOnlyCommasOrRepeatedModelListIsABadCommandLine) {
@@ -151,17 +167,8 @@ TEST(CliFaults, SigintAtEveryStageLeavesNothingBehindAndKeepsThePreviousOutput) 
   // soon as the staging folder exists (while writing).
   int n_signalled = 0, n_signalled_writing = 0;
   for (double delay : {0.0, 0.2, 0.5, -1.0, -1.0, -1.0}) {
-    const pid_t pid = ::fork();
+    const pid_t pid = spawn_quick_run(d, case_file);
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      ::chdir(d.c_str());
-      const int fd = ::open("/dev/null", O_WRONLY);
-      ::dup2(fd, 1);
-      ::dup2(fd, 2);
-      ::execl(STIFFX_BIN, STIFFX_BIN, "run", case_file.c_str(), "--out", "out", "--models",
-              "analytic,beam", "--mesh", "quick", "--convergence", "0", (char*)nullptr);
-      ::_exit(127);
-    }
     const auto t0 = std::chrono::steady_clock::now();
     if (delay >= 0) {
       std::this_thread::sleep_for(std::chrono::duration<double>(delay));
@@ -212,17 +219,8 @@ TEST(CliFaults, SigintOnAWorkerThreadWhileWritingLeavesNothingBehindAndKeepsTheP
   ASSERT_FALSE(before.empty());
   int n_on_worker = 0;
   for (int run = 0; run < 5; ++run) {
-    const pid_t pid = ::fork();
+    const pid_t pid = spawn_quick_run(d, case_file);
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      ::chdir(d.c_str());
-      const int fd = ::open("/dev/null", O_WRONLY);
-      ::dup2(fd, 1);
-      ::dup2(fd, 2);
-      ::execl(STIFFX_BIN, STIFFX_BIN, "run", case_file.c_str(), "--out", "out", "--models",
-              "analytic,beam", "--mesh", "quick", "--convergence", "0", (char*)nullptr);
-      ::_exit(127);
-    }
     const auto t0 = std::chrono::steady_clock::now();
     const fs::path staging = d / "out" / (".stewart_6sps.tmp." + std::to_string(pid));
     while (!fs::exists(staging) && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
