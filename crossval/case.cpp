@@ -1655,11 +1655,15 @@ void design_points(const Field& f, const YAML::Node& doc, const std::string& fil
 
 SweepSpec parse_sweep(const Field& f, const YAML::Node& doc, const std::string& file, const Case& c,
                       const SweepUnits& su) {
-  f.keys(
-      {"name", "title", "grid", "trajectory", "design", "fixed", "loads", "actuators", "checks"});
+  f.keys({"name", "title", "grid", "trajectory", "design", "fixed", "loads", "actuators",
+          "singularity_condition", "checks"});
   SweepSpec s;
   s.name = file_name(f["name"], "the sweep's output folder");
   if (f.has("title")) s.title = f["title"].str();
+  // A condition number: below 10 every pose would be "near a singularity", above 1e15 no double
+  // K could show one (its eigenvalues carry 1e-16 of relative round-off).
+  if (f.has("singularity_condition"))
+    s.singularity_condition = f["singularity_condition"].in_range(1.0, 10, 1e15, "(-)");
   const int n_kinds =
       int(f.has("grid")) + int(f.has("trajectory") && !f.has("design")) + int(f.has("design"));
   if (n_kinds != 1 || (f.has("grid") && f.has("design")))

@@ -6,6 +6,7 @@
 /// integrands of ASI and CSI, the deflection) is derived from these by sweep_columns, so a
 /// merged sweep (read back from its shards' JSON) writes the same files as an unsharded one.
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,15 @@ struct SweepModelValue {
 
 /// One point of a sweep.
 struct SweepPoint {
-  int index = -1;                   ///< into SweepSpec::points
-  bool placed = false;              ///< the pose was solved
-  std::string status;               ///< "ok", or why the mechanism cannot take the pose
+  int index = -1;       ///< into SweepSpec::points
+  bool placed = false;  ///< the pose was solved
+  std::string status;   ///< "ok", or why the mechanism cannot take the pose
+  /// Condition number of the exact model's dimensionless stiffness D K D, D = diag(1, 1, 1, 1/r,
+  /// 1/r, 1/r) with r the platform's radius (NaN when not computed: no singularity_condition, or
+  /// no exact model at the point); above the sweep's singularity_condition the point is near a
+  /// singularity (reported, and its models still evaluated).
+  double condition = std::numeric_limits<double>::quiet_NaN();
+  bool near_singular = false;
   Vec6 coordinates = Vec6::Zero();  ///< solved x y z [m] α β γ [rad]
   Wrench load = Wrench::Zero();     ///< case wrench plus platform gravity, about the ref. point
   std::array<SweepModelValue, kModelKindCount> models{};  ///< by ModelKind

@@ -115,6 +115,9 @@ struct SweepSpec {
   /// Design sweeps: the case with the parameter set to each value (parsed like a variant).
   std::vector<std::shared_ptr<const Case>> design_cases;
   std::string design_parameter;  ///< what is changed, in words
+  /// A point whose exact model's dimensionless stiffness (rotations scaled by the platform's
+  /// radius) has a condition number above this is reported near a singularity (0: not checked).
+  double singularity_condition = 0;
   std::vector<SweepCheckSpec> checks;
 };
 

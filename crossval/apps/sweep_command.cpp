@@ -120,11 +120,17 @@ bool print_checks(const SweepRun& r) {
 
 void print_summary(const SweepRun& r, const std::string& dir) {
   int unreached = 0;
-  for (const auto& p : r.points) unreached += p.placed ? 0 : 1;
+  int near_singular = 0;
+  for (const auto& p : r.points) {
+    unreached += p.placed ? 0 : 1;
+    near_singular += p.near_singular ? 1 : 0;
+  }
   std::cout << r.c->name << " sweep " << r.spec->name << " (" << to_string(r.spec->kind)
             << "): " << r.points.size() << " points";
   if (r.n_shards > 1) std::cout << " (shard " << r.shard << "/" << r.n_shards << ")";
   std::cout << ", " << unreached << " not reached";
+  if (r.spec->singularity_condition > 0)
+    std::cout << ", " << near_singular << " near a singularity";
   for (ModelKind m : kModelKinds) {
     if (!r.models[index_of(m)]) continue;
     int ok = 0;

@@ -210,6 +210,10 @@ std::string sweep_json(const SweepRun& r) {
     jp["grid"] = s.points[static_cast<std::size_t>(p.index)].grid;
     jp["placed"] = p.placed;
     jp["status"] = p.status;
+    if (s.singularity_condition > 0) {
+      jp["condition"] = num(p.condition);
+      jp["near_singular"] = p.near_singular;
+    }
     jp["coordinates"] = vec_json(p.coordinates);
     jp["load"] = vec_json(p.load);
     json jm = json::object();
@@ -310,6 +314,10 @@ SweepRun read_sweep_json(const std::string& text, const Case& c, const std::stri
         throw InputError("point index out of range", file, 0, "points");
       p.placed = jp.at("placed").get<bool>();
       p.status = jp.at("status").get<std::string>();
+      if (jp.contains("condition")) {
+        p.condition = num_of(jp.at("condition"));
+        p.near_singular = jp.at("near_singular").get<bool>();
+      }
       p.coordinates = vec_of(jp.at("coordinates"));
       p.load = vec_of(jp.at("load"));
       for (ModelKind m : kModelKinds) {
@@ -598,12 +606,13 @@ std::string sweep_html(const SweepRun& r) {
   }
   std::vector<const SweepPoint*> odd;
   for (const auto& p : r.points) {
-    bool bad = !p.placed;
+    bool bad = !p.placed || p.near_singular;
     for (ModelKind m : models) bad = bad || !p.model(m).available;
     if (bad) odd.push_back(&p);
   }
   if (!odd.empty()) {
-    os << "<h2>Points not reached or with a model unavailable</h2><table><tr><th>point</th><th>pose"
+    os << "<h2>Points not reached, near a singularity, or with a model "
+          "unavailable</h2><table><tr><th>point</th><th>pose"
           "</th>";
     for (ModelKind m : models) os << "<th>" << mname(m) << "</th>";
     os << "</tr>";

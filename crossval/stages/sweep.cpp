@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <iomanip>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -59,6 +60,21 @@ void guarded(PoseRun& pose, ModelKind m, F&& stage) {
     pose.model(m).available = false;
     pose.model(m).status = std::string("failed here: ") + e.what();
   }
+}
+
+// Condition number of D K D, D = diag(1, 1, 1, 1/r, 1/r, 1/r), r the largest distance of a
+// platform point from the reference point (so a rotation's stiffness counts as the translation
+// stiffness at the platform's rim); +inf when K is not positive definite.
+double dimensionless_condition(const Case& c, const Mat6& K) {
+  double r = 0;
+  for (const auto& [name, x] : c.platform_points) r = std::max(r, (x - c.reference_point).norm());
+  if (!(r > 0)) r = 1;
+  Vec6 d;
+  d << 1, 1, 1, 1 / r, 1 / r, 1 / r;
+  const Mat6 Kd = d.asDiagonal() * (0.5 * (K + K.transpose())) * d.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Mat6> eig(Kd, Eigen::EigenvaluesOnly);
+  const double lo = eig.eigenvalues().minCoeff(), hi = eig.eigenvalues().maxCoeff();
+  return lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
 }
 
 // A worker's solver workspaces (one per FE model topology) and the sweep's shared cache of
@@ -118,6 +134,17 @@ SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const
     });
   for (ModelKind m : kModelKinds)
     if (o.models[index_of(m)]) p.model(m) = value_of(pose.model(m));
+  if (s.singularity_condition > 0 && pose.analytic && pose.model(ModelKind::analytic).available) {
+    p.condition = dimensionless_condition(c, pose.analytic->K);
+    if (!(p.condition <= s.singularity_condition)) {
+      p.near_singular = true;
+      std::ostringstream os;
+      os << "near a singularity: condition number " << std::setprecision(4) << p.condition
+         << " of the exact model's dimensionless stiffness (above " << s.singularity_condition
+         << ")";
+      p.status = os.str();
+    }
+  }
   return p;
 }
 

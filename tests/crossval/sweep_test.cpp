@@ -4,6 +4,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -325,4 +326,60 @@ TEST(SweepCli, ShardsOfACommandLineSweepMergeToTheUnshardedOne) {
   // Only the declared sweep ran (the case file's fig8 sweep was not asked for).
   EXPECT_FALSE(
       std::ifstream(dir + "/whole/zhang2018_2rpu_spr_home_sweep_fig8_alpha_beta/sweep.json"));
+}
+
+TEST(Sweep, PointsAboveTheSingularityConditionAreReportedAndStillEvaluated) {
+  // singularity_condition flags the points whose exact model's dimensionless K (rotations scaled
+  // by the platform radius r = 0.278 m) has cond above it. A second computation of that number
+  // from each point's K (eigenvalues of D K D) must flag exactly the same points, and a flagged
+  // point keeps every model's K: the sweep goes on.
+  std::string text = read(kCases + "zhang2018_2rpu2spr_home.yaml");
+  text = text.substr(0, text.find("\nsweep:"));
+  const std::string grid =
+      "\nsweep:\n  - name: t\n    grid: {alpha: [-40, 40, 5], beta: [-40, 40, 5]}\n";
+  const Case probe = load_case_from_string(text + grid + "    singularity_condition: 10\n",
+                                           kCases + "zhang2018_2rpu2spr_home.yaml");
+  const SweepRun all = run_sweep(probe, probe.sweeps[0], three_models(1));
+  std::vector<double> cond;
+  for (const SweepPoint& p : all.points) {
+    const Mat6& K = p.model(ModelKind::analytic).K;
+    Vec6 d;
+    d << 1, 1, 1, 1 / 0.278, 1 / 0.278, 1 / 0.278;
+    const Eigen::SelfAdjointEigenSolver<Mat6> eig(d.asDiagonal() * K * d.asDiagonal());
+    cond.push_back(eig.eigenvalues().maxCoeff() / eig.eigenvalues().minCoeff());
+    // 1e-9: the same symmetric 6×6 eigenproblem solved twice (symmetrized or not).
+    EXPECT_NEAR(p.condition, cond.back(), 1e-9 * cond.back());
+    EXPECT_TRUE(p.near_singular);  // every pose of this mechanism has cond > 10
+  }
+  // A limit between the smallest and the largest condition over the grid flags some, not all.
+  std::vector<double> sorted = cond;
+  std::sort(sorted.begin(), sorted.end());
+  const double limit = std::sqrt(sorted.front() * sorted.back());
+  ASSERT_GT(sorted.back(), 1.5 * sorted.front());
+  std::ostringstream lim;
+  lim.precision(17);
+  lim << limit;
+  const Case c =
+      load_case_from_string(text + grid + "    singularity_condition: " + lim.str() + "\n",
+                            kCases + "zhang2018_2rpu2spr_home.yaml");
+  const SweepRun r = run_sweep(c, c.sweeps[0], three_models(1));
+  int flagged = 0;
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    const SweepPoint& p = r.points[i];
+    EXPECT_EQ(p.near_singular, cond[i] > limit) << i;
+    flagged += p.near_singular ? 1 : 0;
+    if (p.near_singular) {
+      EXPECT_EQ(p.status.rfind("near a singularity", 0), 0u) << p.status;
+    }
+    for (ModelKind m : {ModelKind::analytic, ModelKind::paper_method, ModelKind::beam})
+      EXPECT_TRUE(p.model(m).available) << i << " " << to_string(m);
+  }
+  EXPECT_GT(flagged, 0);
+  EXPECT_LT(flagged, static_cast<int>(r.points.size()));
+  // Read back through sweep.json (shards and --merge): the same flags and conditions.
+  const SweepRun back = read_sweep_json(sweep_json(r), c, "t.json");
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    EXPECT_EQ(back.points[i].near_singular, r.points[i].near_singular);
+    EXPECT_EQ(back.points[i].condition, r.points[i].condition);
+  }
 }
