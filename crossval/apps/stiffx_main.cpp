@@ -423,60 +423,117 @@ double physical_memory_bytes() {
 
 }  // namespace
 
+namespace {
+
+/// Every option of the command line, by subcommand.
+struct CliArgs {
+  std::vector<std::string> run_cases, check_cases;
+  std::string out_dir = "out", models = "analytic,beam,solid,paper_method,paper_matrix",
+              mesh = "default";
+  int convergence_levels = 3;
+  double convergence_ratio = RunOptions{}.convergence_ratio;
+  int modes = -1;
+  std::string check_mesh = "quick", junit, check_out;
+  bool allow_no_checks = false;
+  double max_memory_gb = 0;  ///< the solid model's estimated memory ceiling (0 = physical)
+  std::string export_case, format, export_out = "out", export_mesh = "default";
+  SweepCommand sweep;
+};
+
+const std::vector<std::string> kLevels{"quick", "default", "fine"};
+
+CLI::App* add_run_subcommand(CLI::App& app, CliArgs& a) {
+  auto* run = app.add_subcommand("run", "build and solve cases, write reports");
+  run->add_option("cases", a.run_cases, "case files (.yaml)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", a.out_dir, "output directory (one folder per case)");
+  run->add_option("--models", a.models,
+                  "comma-separated subset of analytic,beam,solid,paper_method,paper_matrix");
+  run->add_option("--mesh", a.mesh, "mesh level")->check(CLI::IsMember(kLevels));
+  run->add_option("--convergence", a.convergence_levels,
+                  "solid mesh convergence levels (0 = none, else >= 3; the finest is --mesh)")
+      ->check(CLI::Range(0, 6));
+  run->add_option("--convergence-ratio", a.convergence_ratio,
+                  "ratio of the target element sizes of successive convergence levels")
+      ->check(CLI::Range(1.05, 3.0));
+  run->add_option("--modes", a.modes,
+                  "natural modes per FE model (default: the case's modal.modes; 0 = none)")
+      ->check(CLI::Range(0, 500));
+  return run;
+}
+
+CLI::App* add_check_subcommand(CLI::App& app, CliArgs& a) {
+  auto* check = app.add_subcommand("check", "evaluate the checks of cases; exit 1 on failure");
+  check->add_option("cases", a.check_cases, "case files (.yaml)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  check->add_option("--mesh", a.check_mesh, "mesh level")->check(CLI::IsMember(kLevels));
+  check->add_option("--junit", a.junit, "write JUnit XML to this file");
+  check->add_option("--out", a.check_out, "also write the reports to this directory");
+  check->add_flag("--allow-no-checks", a.allow_no_checks,
+                  "exit 0 when the cases define no checks (by default that is an error)");
+  return check;
+}
+
+CLI::App* add_export_subcommand(CLI::App& app, CliArgs& a) {
+  auto* exp = app.add_subcommand("export", "export a case's FE model");
+  exp->add_option("case", a.export_case, "case file (.yaml)")->required()->check(CLI::ExistingFile);
+  exp->add_option("--format", a.format, "vtu | inp | msh")
+      ->required()
+      ->check(CLI::IsMember({"vtu", "inp", "msh"}));
+  exp->add_option("--out", a.export_out, "output directory (writes <out>/<case>_export/)");
+  exp->add_option("--mesh", a.export_mesh, "solid mesh level")->check(CLI::IsMember(kLevels));
+  return exp;
+}
+
+/// Checks the output directory and the cases' output folders before anything runs (sweeping
+/// what interrupted runs left there). \return an exit status on a bad command line.
+std::optional<int> prepare_outputs(const std::string& out, const std::vector<std::string>& cases) {
+  if (!out.empty()) {
+    if (const auto err = check_out_dir(out)) {
+      std::cerr << "error: --out: " << *err << "\n";
+      return 2;
+    }
+    for (const auto& p : sweep_stale_outputs(out))
+      std::cerr << "note: removed " << p << ", left by an interrupted run\n";
+  }
+  if (const auto err = duplicate_output_folders(cases)) {
+    std::cerr << "error: " << *err << "\n";
+    return 2;
+  }
+  return std::nullopt;
+}
+
+/// The run options of `stiffx run` and of the main job. \return an error message, if any.
+std::optional<std::string> run_options_of(const CliArgs& a, double max_memory, RunOptions& opt) {
+  if (const auto err = parse_models(a.models, opt)) return "--models: " + *err;
+  opt.mesh_level = *parse_mesh_level(a.mesh);
+  if (a.convergence_levels == 1 || a.convergence_levels == 2)
+    return "--convergence: need 0 or at least 3 levels, got " +
+           std::to_string(a.convergence_levels);
+  opt.convergence_levels = a.convergence_levels;
+  if (!std::isfinite(a.convergence_ratio))  // CLI::Range lets NaN through (NaN < x is false)
+    return "--convergence-ratio: expected a number in [1.05, 3], found nan";
+  opt.convergence_ratio = a.convergence_ratio;
+  opt.max_solid_memory_bytes = max_memory;
+  opt.modes = a.modes;
+  return std::nullopt;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{
       "stiffx: analytic vs beam FE vs solid FE platform stiffness of parallel manipulators"};
   app.require_subcommand(0, 1);
-  const std::vector<std::string> levels{"quick", "default", "fine"};
-  std::vector<std::string> run_cases, check_cases;
-  std::string out_dir = "out", models = "analytic,beam,solid,paper_method,paper_matrix",
-              mesh = "default";
-  std::string check_mesh = "quick", junit, check_out;
-  auto* run = app.add_subcommand("run", "build and solve cases, write reports");
-  run->add_option("cases", run_cases, "case files (.yaml)")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", out_dir, "output directory (one folder per case)");
-  run->add_option("--models", models,
-                  "comma-separated subset of analytic,beam,solid,paper_method,paper_matrix");
-  run->add_option("--mesh", mesh, "mesh level")->check(CLI::IsMember(levels));
-  int convergence_levels = 3;
-  run->add_option("--convergence", convergence_levels,
-                  "solid mesh convergence levels (0 = none, else >= 3; the finest is --mesh)")
-      ->check(CLI::Range(0, 6));
-  double convergence_ratio = RunOptions{}.convergence_ratio;
-  run->add_option("--convergence-ratio", convergence_ratio,
-                  "ratio of the target element sizes of successive convergence levels")
-      ->check(CLI::Range(1.05, 3.0));
-  int modes = -1;
-  run->add_option("--modes", modes,
-                  "natural modes per FE model (default: the case's modal.modes; 0 = none)")
-      ->check(CLI::Range(0, 500));
-  auto* check = app.add_subcommand("check", "evaluate the checks of cases; exit 1 on failure");
-  check->add_option("cases", check_cases, "case files (.yaml)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  check->add_option("--mesh", check_mesh, "mesh level")->check(CLI::IsMember(levels));
-  check->add_option("--junit", junit, "write JUnit XML to this file");
-  check->add_option("--out", check_out, "also write the reports to this directory");
-  bool allow_no_checks = false;
-  check->add_flag("--allow-no-checks", allow_no_checks,
-                  "exit 0 when the cases define no checks (by default that is an error)");
-  // The solid model's estimated memory ceiling [GB], for run and check (0 = the machine's
-  // physical memory).
-  double max_memory_gb = 0;
+  CliArgs a;
+  auto* run = add_run_subcommand(app, a);
+  auto* check = add_check_subcommand(app, a);
   for (auto* sub : {run, check})
-    sub->add_option("--max-memory", max_memory_gb,
+    sub->add_option("--max-memory", a.max_memory_gb,
                     "refuse a solid model whose estimated memory exceeds this many GB "
                     "(default: the machine's physical memory)");
-  std::string export_case, format, export_out = "out", export_mesh = "default";
-  auto* exp = app.add_subcommand("export", "export a case's FE model");
-  exp->add_option("case", export_case, "case file (.yaml)")->required()->check(CLI::ExistingFile);
-  exp->add_option("--format", format, "vtu | inp | msh")
-      ->required()
-      ->check(CLI::IsMember({"vtu", "inp", "msh"}));
-  exp->add_option("--out", export_out, "output directory (writes <out>/<case>_export/)");
-  exp->add_option("--mesh", export_mesh, "solid mesh level")->check(CLI::IsMember(levels));
-  SweepCommand sweep_cmd;
-  auto* sweep = add_sweep_subcommand(app, sweep_cmd);
+  auto* exp = add_export_subcommand(app, a);
+  auto* sweep = add_sweep_subcommand(app, a.sweep);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -485,63 +542,36 @@ int main(int argc, char** argv) {
   }
 
   install_output_signal_cleanup();
-  if (!(std::isfinite(max_memory_gb) && max_memory_gb >= 0)) {
+  if (!(std::isfinite(a.max_memory_gb) && a.max_memory_gb >= 0)) {
     std::cerr << "error: --max-memory: expected a non-negative number of GB, found "
-              << max_memory_gb << "\n";
+              << a.max_memory_gb << "\n";
     return 2;
   }
   // Default: 80 % of physical memory, the rest for the OS, gmsh's own peak and the other
   // models' data.
-  const double max_memory = max_memory_gb > 0 ? max_memory_gb * 1e9 : 0.8 * physical_memory_bytes();
-  const std::string& chosen_out = *check ? check_out : *exp ? export_out : out_dir;
-  if (!chosen_out.empty()) {
-    if (const auto err = check_out_dir(chosen_out)) {
-      std::cerr << "error: --out: " << *err << "\n";
-      return 2;
-    }
-    for (const auto& p : sweep_stale_outputs(chosen_out))
-      std::cerr << "note: removed " << p << ", left by an interrupted run\n";
-  }
-  {
-    const std::vector<std::string> all = *check ? check_cases
+  const double max_memory =
+      a.max_memory_gb > 0 ? a.max_memory_gb * 1e9 : 0.8 * physical_memory_bytes();
+  const std::string& chosen_out = *check ? a.check_out : *exp ? a.export_out : a.out_dir;
+  const std::vector<std::string> cases = *check ? a.check_cases
                                          : *exp ? std::vector<std::string>{}
-                                         : *run ? run_cases
+                                         : *run ? a.run_cases
                                                 : default_cases();
-    if (const auto err = duplicate_output_folders(all)) {
-      std::cerr << "error: " << *err << "\n";
-      return 2;
-    }
-  }
+  if (const auto rc = prepare_outputs(chosen_out, cases)) return *rc;
   if (*check)
-    return cmd_check(check_cases, *parse_mesh_level(check_mesh), junit, check_out, allow_no_checks,
-                     max_memory);
-  if (*sweep) return run_sweep_command(sweep_cmd);
-  if (*exp) return cmd_export(export_case, format, *parse_mesh_level(export_mesh), export_out);
+    return cmd_check(a.check_cases, *parse_mesh_level(a.check_mesh), a.junit, a.check_out,
+                     a.allow_no_checks, max_memory);
+  if (*sweep) return run_sweep_command(a.sweep);
+  if (*exp)
+    return cmd_export(a.export_case, a.format, *parse_mesh_level(a.export_mesh), a.export_out);
 
   // `stiffx run ...` or `stiffx` alone (every case into out/).
   RunOptions opt;
-  if (const auto err = parse_models(models, opt)) {
-    std::cerr << "error: --models: " << *err << "\n";
+  if (const auto err = run_options_of(a, max_memory, opt)) {
+    std::cerr << "error: " << *err << "\n";
     return 2;
   }
-  opt.mesh_level = *parse_mesh_level(mesh);
-  if (convergence_levels == 1 || convergence_levels == 2) {
-    std::cerr << "error: --convergence: need 0 or at least 3 levels, got " << convergence_levels
-              << "\n";
-    return 2;
-  }
-  opt.convergence_levels = convergence_levels;
-  if (!std::isfinite(convergence_ratio)) {  // CLI::Range lets NaN through (NaN < x is false)
-    std::cerr << "error: --convergence-ratio: expected a number in [1.05, 3], found "
-              << convergence_ratio << "\n";
-    return 2;
-  }
-  opt.convergence_ratio = convergence_ratio;
-  opt.max_solid_memory_bytes = max_memory;
-  opt.modes = modes;
-  if (*run) return cmd_run(run_cases, opt, out_dir);
+  if (*run) return cmd_run(a.run_cases, opt, a.out_dir);
   // The main job: every case, then every case's sweeps (modest grids, docs/case-format.md).
-  const std::vector<std::string> all = default_cases();
-  const int rc = cmd_run(all, opt, out_dir);
-  return std::max(rc, run_case_sweeps(all, out_dir));
+  const int rc = cmd_run(cases, opt, a.out_dir);
+  return std::max(rc, run_case_sweeps(cases, a.out_dir));
 }
