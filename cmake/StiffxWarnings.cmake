@@ -17,4 +17,9 @@ if(STIFFX_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # The sanitizer build runs at -O1 (CMakePresets.json, preset asan). There GCC 12's
+  # -Wmaybe-uninitialized fires inside libstdc++'s <regex> (std::function moved in
+  # _NFA::_M_insert_subexpr_end), a false positive GCC documents for instrumented code; the
+  # release build keeps the warning as an error.
+  add_compile_options(-Wno-maybe-uninitialized)
 endif()

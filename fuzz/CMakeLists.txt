@@ -15,11 +15,14 @@ add_subdirectory(${STIFFX_ROOT}/core ${CMAKE_BINARY_DIR}/core)
 add_subdirectory(${STIFFX_ROOT}/fem ${CMAKE_BINARY_DIR}/fem)
 
 # The schema and placement layers of crossval/ (docs/architecture.md, crossval layers): what a
-# case file reaches before any model is built. They include only core/.
+# case file reaches before any model is built. They include core/ and, for the hydraulic
+# cylinder's stiffness at a pose's piston travel (the `hydraulic:` block), analytic/hydraulic
+# with the component formulas it uses.
 add_library(stiffx_fuzz_loader STATIC
             ${STIFFX_ROOT}/crossval/case.cpp ${STIFFX_ROOT}/crossval/case_input.cpp
             ${STIFFX_ROOT}/crossval/quantity.cpp ${STIFFX_ROOT}/crossval/model_kind.cpp
-            ${STIFFX_ROOT}/crossval/mesh_level.cpp ${STIFFX_ROOT}/crossval/pose.cpp)
+            ${STIFFX_ROOT}/crossval/mesh_level.cpp ${STIFFX_ROOT}/crossval/pose.cpp
+            ${STIFFX_ROOT}/analytic/hydraulic.cpp ${STIFFX_ROOT}/analytic/components.cpp)
 target_link_libraries(stiffx_fuzz_loader PUBLIC stiffx::core yaml-cpp)
 stiffx_target_defaults(stiffx_fuzz_loader)
 
