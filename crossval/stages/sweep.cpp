@@ -222,13 +222,6 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
 
 namespace {
 
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code e1, e2;
-  const auto ca = std::filesystem::weakly_canonical(a, e1);
-  const auto cb = std::filesystem::weakly_canonical(b, e2);
-  return e1 || e2 ? a == b : ca == cb;
-}
-
 // Position of a point on the axes (SI), from its grid indices.
 std::vector<double> location(const SweepSpec& s, const SweepPointSpec& p) {
   std::vector<double> x;
@@ -271,18 +264,172 @@ double second_of(const SweepCheckSpec& k, const SweepPoint& p, ModelKind m) {
   return k.is_index2 ? sweep_index(k.quantity2, p, m) : sweep_quantity(k.q2, p, m);
 }
 
+// A point check's map: the check, its run and the quantity at every point (NaN where the model
+// is missing), with the largest |q| for relative statistics. Each kind below sets `stat` and
+// writes where it was attained to `detail`, or returns why it cannot be evaluated.
+struct CheckMap {
+  const SweepRun& r;
+  const SweepSpec& s;
+  const SweepCheckSpec& k;
+  std::vector<double> q;
+  double scale = 0;
+};
+using Verdict = std::optional<std::string>;  // the reason a check could not be evaluated
+
+// The largest q[i] / other(i) over the points where both are finite and other(i) ≠ 0, into
+// stat; its point, or nothing when no point has both.
+std::optional<std::size_t> largest_ratio(const CheckMap& m,
+                                         const std::function<double(std::size_t)>& other,
+                                         double& stat) {
+  std::optional<std::size_t> worst;
+  for (std::size_t i = 0; i < m.r.points.size(); ++i) {
+    const double q2 = other(i);
+    if (!std::isfinite(m.q[i]) || !std::isfinite(q2) || q2 == 0) continue;
+    const double ratio = m.q[i] / q2;
+    if (!worst || ratio > stat) {
+      stat = ratio;
+      worst = i;
+    }
+  }
+  return worst;
+}
+
+Verdict symmetric_stat(const CheckMap& m, double& stat, std::ostringstream& detail) {
+  const SweepSpec& s = m.s;
+  std::size_t a = 0;
+  while (s.axes[a].name != m.k.axis) ++a;
+  int n_pairs = 0;
+  std::vector<int> worst;
+  for (std::size_t i = 0; i < m.r.points.size(); ++i) {
+    std::vector<int> g = s.points[i].grid;
+    const int mi = mirror_index(s.axes[a], g[a]);
+    if (mi < 0) continue;
+    g[a] = mi;
+    const int j = point_at(s, g);
+    if (!std::isfinite(m.q[i]) || !std::isfinite(m.q[static_cast<std::size_t>(j)])) continue;
+    ++n_pairs;
+    const double d = std::abs(m.q[i] - m.q[static_cast<std::size_t>(j)]) / m.scale;
+    if (d >= stat) {
+      stat = d;
+      worst = s.points[i].grid;
+    }
+  }
+  if (n_pairs == 0) return "no mirrored pairs on axis " + m.k.axis;
+  detail << n_pairs << " mirrored pairs about " << m.k.axis << " = 0; largest difference at "
+         << describe(s, worst);
+  return std::nullopt;
+}
+
+Verdict extreme_at_stat(const CheckMap& m, double& stat, std::ostringstream& detail) {
+  const SweepCheckSpec& k = m.k;
+  std::size_t best = 0;
+  bool first = true;
+  for (std::size_t i = 0; i < m.q.size(); ++i) {
+    if (!std::isfinite(m.q[i])) continue;
+    if (first || (k.maximum ? m.q[i] > m.q[best] : m.q[i] < m.q[best])) best = i;
+    first = false;
+  }
+  const std::vector<double> x = location(m.s, m.s.points[best]);
+  double d2 = 0;
+  for (std::size_t a = 0; a < x.size(); ++a) d2 += (x[a] - k.at[a]) * (x[a] - k.at[a]);
+  stat = std::sqrt(d2);
+  detail << (k.maximum ? "max" : "min") << " " << m.q[best] << " at "
+         << describe(m.s, m.s.points[best].grid);
+  return std::nullopt;
+}
+
+Verdict monotonic_stat(const CheckMap& m, double& stat, std::ostringstream& detail) {
+  const SweepSpec& s = m.s;
+  std::size_t a = 0;
+  while (s.axes[a].name != m.k.axis) ++a;
+  std::vector<int> worst;
+  for (std::size_t i = 0; i < m.r.points.size(); ++i) {
+    std::vector<int> g = s.points[i].grid;
+    if (g[a] + 1 >= static_cast<int>(s.axes[a].values.size())) continue;
+    ++g[a];
+    const int j = point_at(s, g);
+    if (!std::isfinite(m.q[i]) || !std::isfinite(m.q[static_cast<std::size_t>(j)])) continue;
+    const double against = -m.k.direction * (m.q[static_cast<std::size_t>(j)] - m.q[i]) / m.scale;
+    if (against > stat) {
+      stat = against;
+      worst = s.points[i].grid;
+    }
+  }
+  detail << (stat > 0 ? "largest step against the trend from " + describe(s, worst)
+                      : std::string("monotone"));
+  return std::nullopt;
+}
+
+Verdict max_deviation_stat(const CheckMap& m, double& stat, std::ostringstream& detail) {
+  int n = 0;
+  std::size_t worst = 0;
+  for (std::size_t i = 0; i < m.r.points.size(); ++i) {
+    const double ref = first_of(m.k, m.r.points[i], *m.k.ref_model);
+    if (!std::isfinite(m.q[i]) || !std::isfinite(ref)) continue;
+    ++n;
+    const double d = relative_deviation(m.q[i], ref);
+    if (d >= stat) {
+      stat = d;
+      worst = i;
+    }
+  }
+  if (n == 0) return std::string("no point has both models");
+  detail << n << " points; largest at " << describe(m.s, m.s.points[worst].grid);
+  return std::nullopt;
+}
+
+Verdict equal_quantities_stat(const CheckMap& m, double& stat, std::ostringstream& detail) {
+  std::size_t worst = 0;
+  for (std::size_t i = 0; i < m.r.points.size(); ++i) {
+    const double q2 = second_of(m.k, m.r.points[i], m.k.model);
+    if (!std::isfinite(m.q[i]) || !std::isfinite(q2)) continue;
+    const double d = std::abs(m.q[i] - q2) / m.scale;
+    if (d >= stat) {
+      stat = d;
+      worst = i;
+    }
+  }
+  detail << "largest difference at " << describe(m.s, m.s.points[worst].grid);
+  return std::nullopt;
+}
+
+Verdict less_than_other_stat(const CheckMap& m, const std::vector<const SweepRun*>& others,
+                             double& stat, std::ostringstream& detail) {
+  const SweepCheckSpec& k = m.k;
+  const SweepRun* o = nullptr;
+  for (const SweepRun* x : others)
+    if (x->spec->name == k.other_sweep && same_file(x->c->file, k.other_file)) o = x;
+  if (!o) return "sweep '" + k.other_sweep + "' of " + k.other_file + " was not run";
+  if (!o->complete() || o->points.size() != m.r.points.size())
+    return "the other sweep has " + std::to_string(o->points.size()) + " points, not " +
+           std::to_string(m.r.points.size());
+  const auto worst = largest_ratio(
+      m, [&](std::size_t i) { return first_of(k, o->points[i], k.model); }, stat);
+  if (!worst) return std::string("no point has the model in both sweeps");
+  detail << "largest ratio to " << o->c->name << " at " << describe(m.s, m.s.points[*worst].grid);
+  return std::nullopt;
+}
+
+Verdict less_than_stat(const CheckMap& m, double& stat, std::ostringstream& detail) {
+  const SweepCheckSpec& k = m.k;
+  const auto worst = largest_ratio(
+      m, [&](std::size_t i) { return second_of(k, m.r.points[i], k.model); }, stat);
+  if (!worst) return std::string("no point has both quantities");
+  detail << "largest ratio " << k.quantity << " / " << k.quantity2 << " at "
+         << describe(m.s, m.s.points[*worst].grid);
+  return std::nullopt;
+}
+
 void evaluate_check(const SweepRun& r, SweepCheckResult& out,
                     const std::vector<const SweepRun*>& others) {
   const SweepCheckSpec& k = *out.spec;
-  const SweepSpec& s = *r.spec;
   using K = SweepCheckSpec::Kind;
-  std::vector<double> q(r.points.size(), kNaN);
-  double scale = 0;
+  CheckMap m{r, *r.spec, k, std::vector<double>(r.points.size(), kNaN), 0};
   int n_ok = 0;
   for (std::size_t i = 0; i < r.points.size(); ++i) {
-    q[i] = first_of(k, r.points[i], k.model);
-    if (std::isfinite(q[i])) {
-      scale = std::max(scale, std::abs(q[i]));
+    m.q[i] = first_of(k, r.points[i], k.model);
+    if (std::isfinite(m.q[i])) {
+      m.scale = std::max(m.scale, std::abs(m.q[i]));
       ++n_ok;
     }
   }
@@ -292,157 +439,37 @@ void evaluate_check(const SweepRun& r, SweepCheckResult& out,
   }
   std::ostringstream detail;
   double stat = 0;
-  // The largest q[i] / other(i) over the points where both are finite and other(i) ≠ 0, into
-  // stat; its point, or nothing when no point has both.
-  const auto largest_ratio =
-      [&](const std::function<double(std::size_t)>& other) -> std::optional<std::size_t> {
-    std::optional<std::size_t> worst;
-    for (std::size_t i = 0; i < r.points.size(); ++i) {
-      const double q2 = other(i);
-      if (!std::isfinite(q[i]) || !std::isfinite(q2) || q2 == 0) continue;
-      const double ratio = q[i] / q2;
-      if (!worst || ratio > stat) {
-        stat = ratio;
-        worst = i;
-      }
-    }
-    return worst;
-  };
+  Verdict failed;
   switch (k.kind) {
-    case K::symmetric: {
-      std::size_t a = 0;
-      while (s.axes[a].name != k.axis) ++a;
-      int n_pairs = 0;
-      std::vector<int> worst;
-      for (std::size_t i = 0; i < r.points.size(); ++i) {
-        std::vector<int> g = s.points[i].grid;
-        const int m = mirror_index(s.axes[a], g[a]);
-        if (m < 0) continue;
-        g[a] = m;
-        const int j = point_at(s, g);
-        if (!std::isfinite(q[i]) || !std::isfinite(q[static_cast<std::size_t>(j)])) continue;
-        ++n_pairs;
-        const double d = std::abs(q[i] - q[static_cast<std::size_t>(j)]) / scale;
-        if (d >= stat) {
-          stat = d;
-          worst = s.points[i].grid;
-        }
-      }
-      if (n_pairs == 0) {
-        out.detail = "no mirrored pairs on axis " + k.axis;
-        return;
-      }
-      detail << n_pairs << " mirrored pairs about " << k.axis << " = 0; largest difference at "
-             << describe(s, worst);
+    case K::symmetric:
+      failed = symmetric_stat(m, stat, detail);
       break;
-    }
-    case K::extreme_at: {
-      std::size_t best = 0;
-      bool first = true;
-      for (std::size_t i = 0; i < q.size(); ++i) {
-        if (!std::isfinite(q[i])) continue;
-        if (first || (k.maximum ? q[i] > q[best] : q[i] < q[best])) best = i;
-        first = false;
-      }
-      const std::vector<double> x = location(s, s.points[best]);
-      double d2 = 0;
-      for (std::size_t a = 0; a < x.size(); ++a) d2 += (x[a] - k.at[a]) * (x[a] - k.at[a]);
-      stat = std::sqrt(d2);
-      detail << (k.maximum ? "max" : "min") << " " << q[best] << " at "
-             << describe(s, s.points[best].grid);
+    case K::extreme_at:
+      failed = extreme_at_stat(m, stat, detail);
       break;
-    }
-    case K::monotonic: {
-      std::size_t a = 0;
-      while (s.axes[a].name != k.axis) ++a;
-      std::vector<int> worst;
-      for (std::size_t i = 0; i < r.points.size(); ++i) {
-        std::vector<int> g = s.points[i].grid;
-        if (g[a] + 1 >= static_cast<int>(s.axes[a].values.size())) continue;
-        ++g[a];
-        const int j = point_at(s, g);
-        if (!std::isfinite(q[i]) || !std::isfinite(q[static_cast<std::size_t>(j)])) continue;
-        const double against = -k.direction * (q[static_cast<std::size_t>(j)] - q[i]) / scale;
-        if (against > stat) {
-          stat = against;
-          worst = s.points[i].grid;
-        }
-      }
-      detail << (stat > 0 ? "largest step against the trend from " + describe(s, worst)
-                          : std::string("monotone"));
+    case K::monotonic:
+      failed = monotonic_stat(m, stat, detail);
       break;
-    }
-    case K::max_deviation: {
-      int n = 0;
-      std::size_t worst = 0;
-      for (std::size_t i = 0; i < r.points.size(); ++i) {
-        const double ref = first_of(k, r.points[i], *k.ref_model);
-        if (!std::isfinite(q[i]) || !std::isfinite(ref)) continue;
-        ++n;
-        const double d = relative_deviation(q[i], ref);
-        if (d >= stat) {
-          stat = d;
-          worst = i;
-        }
-      }
-      if (n == 0) {
-        out.detail = "no point has both models";
-        return;
-      }
-      detail << n << " points; largest at " << describe(s, s.points[worst].grid);
+    case K::max_deviation:
+      failed = max_deviation_stat(m, stat, detail);
       break;
-    }
-    case K::equal_quantities: {
-      std::size_t worst = 0;
-      for (std::size_t i = 0; i < r.points.size(); ++i) {
-        const double q2 = second_of(k, r.points[i], k.model);
-        if (!std::isfinite(q[i]) || !std::isfinite(q2)) continue;
-        const double d = std::abs(q[i] - q2) / scale;
-        if (d >= stat) {
-          stat = d;
-          worst = i;
-        }
-      }
-      detail << "largest difference at " << describe(s, s.points[worst].grid);
+    case K::equal_quantities:
+      failed = equal_quantities_stat(m, stat, detail);
       break;
-    }
-    case K::less_than_other: {
-      const SweepRun* o = nullptr;
-      for (const SweepRun* x : others)
-        if (x->spec->name == k.other_sweep && same_file(x->c->file, k.other_file)) o = x;
-      if (!o) {
-        out.detail = "sweep '" + k.other_sweep + "' of " + k.other_file + " was not run";
-        return;
-      }
-      if (!o->complete() || o->points.size() != r.points.size()) {
-        out.detail = "the other sweep has " + std::to_string(o->points.size()) + " points, not " +
-                     std::to_string(r.points.size());
-        return;
-      }
-      const auto worst =
-          largest_ratio([&](std::size_t i) { return first_of(k, o->points[i], k.model); });
-      if (!worst) {
-        out.detail = "no point has the model in both sweeps";
-        return;
-      }
-      detail << "largest ratio to " << o->c->name << " at " << describe(s, s.points[*worst].grid);
+    case K::less_than_other:
+      failed = less_than_other_stat(m, others, stat, detail);
       break;
-    }
-    case K::less_than: {
-      const auto worst =
-          largest_ratio([&](std::size_t i) { return second_of(k, r.points[i], k.model); });
-      if (!worst) {
-        out.detail = "no point has both quantities";
-        return;
-      }
-      detail << "largest ratio " << k.quantity << " / " << k.quantity2 << " at "
-             << describe(s, s.points[*worst].grid);
+    case K::less_than:
+      failed = less_than_stat(m, stat, detail);
       break;
-    }
     case K::rvr:
     case K::turning_point:  // profile checks only (stages/sweep_profile_checks.cpp)
-      out.detail = "a profile check kind on a point quantity";
-      return;
+      failed = "a profile check kind on a point quantity";
+      break;
+  }
+  if (failed) {
+    out.detail = *failed;
+    return;
   }
   out.settle(stat, detail.str());
 }

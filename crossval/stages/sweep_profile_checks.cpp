@@ -6,14 +6,14 @@
 
 namespace stiffx::crossval {
 
-namespace {
-
 bool same_file(const std::string& a, const std::string& b) {
   std::error_code e1, e2;
   const auto ca = std::filesystem::weakly_canonical(a, e1);
   const auto cb = std::filesystem::weakly_canonical(b, e2);
   return e1 || e2 ? a == b : ca == cb;
 }
+
+namespace {
 
 // The profile quantity of the check along the design axis.
 std::vector<double> profile_series(const SweepRun& r, const std::string& name, ModelKind m) {
