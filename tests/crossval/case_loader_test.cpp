@@ -6,18 +6,12 @@
 
 #include "core/errors.hpp"
 #include "crossval/case.hpp"
+#include "tests/crossval/case_mutation.hpp"
 
 using namespace stiffx;
 using namespace stiffx::crossval;
 
 namespace {
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 const std::string kStewart = std::string(STIFFX_SOURCE_DIR) + "/cases/stewart_6sps.yaml";
 
@@ -30,18 +24,7 @@ int line_of(const std::string& text, const std::string& needle) {
 
 /// Loads `text` with `from` replaced by `to` and returns the InputError it must throw.
 InputError load_error(const std::string& from, const std::string& to, std::string* mutated) {
-  std::string t = read(kStewart);
-  const auto pos = t.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  t.replace(pos, from.size(), to);
-  *mutated = t;
-  try {
-    load_case_from_string(t, "mutated.yaml");
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError for " << to;
-  return InputError("none");
+  return test_support::mutated_case_error(kStewart, from, to, mutated);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "crossval/output/sweep_outputs.hpp"
 #include "crossval/pose.hpp"
 #include "crossval/stages/sweep.hpp"
+#include "tests/crossval/case_mutation.hpp"
 
 using namespace stiffx;
 using namespace stiffx::crossval;
@@ -84,17 +85,7 @@ void expect_same_profile(const SweepRun& r, const std::vector<gu::TrajectoryIndi
 }
 
 InputError load_error(const std::string& file, const std::string& from, const std::string& to) {
-  std::string t = read(kCases + file);
-  const auto pos = t.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  t.replace(pos, from.size(), to);
-  try {
-    load_case_from_string(t, "mutated.yaml");
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError for " << to;
-  return InputError("none");
+  return test_support::mutated_case_error(kCases + file, from, to);
 }
 
 }  // namespace

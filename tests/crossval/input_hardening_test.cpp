@@ -13,6 +13,7 @@
 #include "core/errors.hpp"
 #include "crossval/case.hpp"
 #include "crossval/case_input.hpp"
+#include "tests/crossval/case_mutation.hpp"
 
 using namespace stiffx;
 using namespace stiffx::crossval;
@@ -38,18 +39,7 @@ int line_of(const std::string& text, const std::string& needle) {
 /// The InputError of the Stewart case with `from` replaced by `to` (the text in *mutated).
 InputError load_error(const std::string& from, const std::string& to, std::string* mutated,
                       const std::string& file = kStewart) {
-  std::string t = read(file);
-  const auto pos = t.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  t.replace(pos, from.size(), to);
-  *mutated = t;
-  try {
-    load_case_from_string(t, "mutated.yaml");
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no InputError for " << to;
-  return InputError("none");
+  return test_support::mutated_case_error(file, from, to, mutated);
 }
 
 bool has(const InputError& e, const std::string& s) {
