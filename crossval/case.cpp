@@ -6,7 +6,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/errors.hpp"
-#include "core/section.hpp"
 #include "crossval/case_input.hpp"
 #include "crossval/schema/blocks.hpp"
 #include "crossval/schema/limits.hpp"
@@ -264,21 +263,6 @@ Case load_case(const std::string& path, const std::vector<std::string>& defined_
     c.defined_sweeps.push_back(defined_sweeps[k]);
   }
   return c;
-}
-
-double shear_factor(const SectionSpec& s, double nu) {
-  if (s.kappa > 0) return s.kappa;
-  switch (s.shape) {
-    case SectionShape::circle:
-      return cowper_shear_factor(SectionShape::circle, nu);
-    case SectionShape::tube:
-      return cowper_shear_factor(SectionShape::tube, nu, s.d_in / s.d);
-    case SectionShape::rectangle:
-      return cowper_shear_factor(SectionShape::rectangle, nu);
-    case SectionShape::general:
-      break;
-  }
-  return cowper_shear_factor(SectionShape::general, nu);
 }
 
 namespace {

@@ -350,7 +350,8 @@ Case load_case(const std::string& path, const std::vector<std::string>& defined_
 /// Parses a case from YAML text (`file` is used in error messages only).
 Case load_case_from_string(const std::string& yaml_text, const std::string& file);
 
-/// Shear factor κ of a section for Poisson's ratio nu: the section's own `kappa` when given
+/// Shear factor κ of a section for Poisson's ratio nu (crossval/schema/materials.cpp): the
+/// section's own `kappa` when given
 /// (> 0), else Cowper's (1966) for its shape (core/section.hpp); 5/6 for a general section.
 double shear_factor(const SectionSpec& s, double nu);
 

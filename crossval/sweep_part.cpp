@@ -87,11 +87,18 @@ struct Reader {
     for (int i = 0; i < N; ++i) v[i] = real(a[static_cast<std::size_t>(i)], join(field, key));
     return v;
   }
+  // A 6×6 matrix as 6 rows of 6 numbers (crossval/output/json_values.hpp, the one encoding).
   Mat6 mat(const json& o, const char* key, const std::string& field) const {
-    const auto v = vec<36>(o, key, field);
+    const json& a = at(o, key, field);
+    const std::string f = join(field, key);
+    if (!a.is_array() || a.size() != 6) fail(f, "expected a 6×6 matrix as 6 rows of 6 numbers");
     Mat6 M;
-    for (int i = 0; i < 6; ++i)
-      for (int k = 0; k < 6; ++k) M(i, k) = v[6 * i + k];  // row-major in sweep.json
+    for (int i = 0; i < 6; ++i) {
+      const json& row = a[static_cast<std::size_t>(i)];
+      const std::string fr = f + "[" + std::to_string(i) + "]";
+      if (!row.is_array() || row.size() != 6) fail(fr, "expected a row of 6 numbers");
+      for (int k = 0; k < 6; ++k) M(i, k) = real(row[static_cast<std::size_t>(k)], fr);
+    }
     return M;
   }
 };

@@ -21,9 +21,10 @@
 
 namespace stiffx::crossval {
 
-/// Name of the sweep.json format (`format`). stiffx-sweep-2 added the identity fields; a part of
-/// format 1 has none and is refused (rerun its shard).
-inline constexpr const char* kSweepFormat = "stiffx-sweep-2";
+/// Name of the sweep.json format (`format`). stiffx-sweep-2 added the identity fields;
+/// stiffx-sweep-3 writes K and C as 6 rows of 6 numbers, as results.json does (they were 36
+/// numbers, row-major). A part of an older format is refused (rerun its shard).
+inline constexpr const char* kSweepFormat = "stiffx-sweep-3";
 
 /// Largest sweep.json read [bytes]. A point costs about 3.5 kB per model in sweep.json (K, C and
 /// 31 index columns at 17 digits; measured 3,476 bytes per point of the analytic model, Zhang

@@ -13,6 +13,13 @@ std::string fmt(double v, int digits) {
   return os.str();
 }
 
+std::string exact_text(double v) {
+  if (std::isnan(v)) return "nan";
+  std::ostringstream os;
+  os << std::setprecision(17) << v;
+  return os.str();
+}
+
 std::string pct(double fraction) {
   if (!std::isfinite(fraction)) return "—";
   std::ostringstream os;

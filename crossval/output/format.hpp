@@ -11,6 +11,10 @@ namespace stiffx::crossval {
 /// A number with `digits` significant digits ("—" for NaN or ±inf).
 std::string fmt(double v, int digits = 4);
 
+/// Round-trip text of a double (17 significant digits; "nan" for NaN), for the machine-read
+/// files (CSV, VTK ASCII).
+std::string exact_text(double v);
+
 /// A fraction as a percentage with two decimals ("1.23%"; "—" if not finite).
 std::string pct(double fraction);
 

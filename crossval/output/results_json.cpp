@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/dof_names.hpp"
+#include "crossval/output/json_values.hpp"
 #include "crossval/output/modal_json.hpp"
 
 namespace stiffx::crossval {
@@ -114,16 +115,6 @@ json convergence_json(const ConvergenceStudy& st) {
 }
 
 }  // namespace
-
-json matrix_json(const Mat6& M) {
-  json a = json::array();
-  for (int i = 0; i < 6; ++i) {
-    json r = json::array();
-    for (int j = 0; j < 6; ++j) r.push_back(M(i, j));
-    a.push_back(r);
-  }
-  return a;
-}
 
 json pose_json(const PoseRun& pose) {
   const Placement& pl = pose.placement;

@@ -19,7 +19,4 @@ nlohmann::json results_json(const CaseRun& run);
 /// attribution).
 nlohmann::json pose_json(const PoseRun& pose);
 
-/// A 6×6 matrix as a JSON array of 6 rows.
-nlohmann::json matrix_json(const Mat6& M);
-
 }  // namespace stiffx::crossval

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "crossval/output/json_values.hpp"
 #include "crossval/sweep_digest.hpp"
 #include "crossval/sweep_part.hpp"
 
@@ -12,23 +13,6 @@ namespace stiffx::crossval {
 namespace {
 
 using json = nlohmann::json;
-
-json num(double v) {
-  return std::isfinite(v) ? json(v) : json(nullptr);
-}
-
-json mat_json(const Mat6& M) {
-  json a = json::array();
-  for (int i = 0; i < 6; ++i)
-    for (int k = 0; k < 6; ++k) a.push_back(num(M(i, k)));
-  return a;
-}
-
-json vec_json(const Vec6& v) {
-  json a = json::array();
-  for (int i = 0; i < 6; ++i) a.push_back(num(v[i]));
-  return a;
-}
 
 // What the run is: the fields SweepIdentity reads back (crossval/sweep_part.hpp), then the axes
 // and the column names.
@@ -74,22 +58,23 @@ json point_json(const SweepRun& r, const SweepPoint& p) {
   jp["placed"] = p.placed;
   jp["status"] = p.status;
   if (s.singularity_condition > 0) {
-    jp["condition"] = num(p.condition);
+    jp["condition"] = number_json(p.condition);
     jp["near_singular"] = p.near_singular;
   }
-  jp["coordinates"] = vec_json(p.coordinates);
-  jp["load"] = vec_json(p.load);
+  jp["coordinates"] = vector_json(p.coordinates);
+  jp["load"] = vector_json(p.load);
   json jm = json::object();
   for (ModelKind m : requested_models(r)) {
     const SweepModelValue& v = p.model(m);
     json e;
     e["available"] = v.available();
     e["status"] = v.status.text();
-    e["K"] = mat_json(v.K);
-    e["C"] = mat_json(v.C);
+    e["K"] = matrix_json(v.K);
+    e["C"] = matrix_json(v.C);
     json ix = json::object();
     const auto vals = sweep_values(p, m);
-    for (std::size_t c = 0; c < vals.size(); ++c) ix[sweep_columns()[c].name] = num(vals[c]);
+    for (std::size_t c = 0; c < vals.size(); ++c)
+      ix[sweep_columns()[c].name] = number_json(vals[c]);
     e["indices"] = ix;
     jm[to_string(m)] = e;
   }
@@ -107,18 +92,18 @@ json profile_json(const SweepRun& r) {
     json at = json::array();
     for (const SweepIntegrals& g : p.at)
       at.push_back({{"n_points", g.n_points},
-                    {"asi", num(g.asi)},
-                    {"csi", num(g.csi)},
-                    {"tlsi", num(g.tlsi)},
-                    {"tasi", num(g.tasi)},
-                    {"ksi", num(g.ksi)}});
+                    {"asi", number_json(g.asi)},
+                    {"csi", number_json(g.csi)},
+                    {"tlsi", number_json(g.tlsi)},
+                    {"tasi", number_json(g.tasi)},
+                    {"ksi", number_json(g.ksi)}});
     pr[to_string(m)] = {{"at", at},
                         {"rvr_percent",
-                         {{"asi", num(p.rvr_asi)},
-                          {"csi", num(p.rvr_csi)},
-                          {"tlsi", num(p.rvr_tlsi)},
-                          {"tasi", num(p.rvr_tasi)},
-                          {"ksi", num(p.rvr_ksi)}}}};
+                         {{"asi", number_json(p.rvr_asi)},
+                          {"csi", number_json(p.rvr_csi)},
+                          {"tlsi", number_json(p.rvr_tlsi)},
+                          {"tasi", number_json(p.rvr_tasi)},
+                          {"ksi", number_json(p.rvr_ksi)}}}};
   }
   return {{"axis", s.axes[0].name}, {"values", s.axes[0].shown}, {"models", pr}};
 }
@@ -133,7 +118,7 @@ json checks_json(const SweepRun& r) {
               {"model", to_string(k.model)},
               {"quantity", k.quantity},
               {"evaluated", c.evaluated},
-              {"value", num(c.value)},
+              {"value", number_json(c.value)},
               {"passed", c.passed},
               {"expected_deviation", k.expected_deviation},
               {"detail", c.detail},
@@ -158,9 +143,10 @@ std::string sweep_json(const SweepRun& r) {
     json in = json::object();
     for (ModelKind m : requested_models(r)) {
       const SweepIntegrals g = sweep_integrals(r, m);
-      in[to_string(m)] = {{"n_points", g.n_points}, {"how", g.how},        {"asi", num(g.asi)},
-                          {"csi", num(g.csi)},      {"tlsi", num(g.tlsi)}, {"tasi", num(g.tasi)},
-                          {"ksi", num(g.ksi)}};
+      in[to_string(m)] = {{"n_points", g.n_points},      {"how", g.how},
+                          {"asi", number_json(g.asi)},   {"csi", number_json(g.csi)},
+                          {"tlsi", number_json(g.tlsi)}, {"tasi", number_json(g.tasi)},
+                          {"ksi", number_json(g.ksi)}};
     }
     j["integrals"] = in;
     if (r.spec->has_profile()) j["profile"] = profile_json(r);

@@ -1,6 +1,7 @@
 // The `materials` and `sections` blocks (docs/case-format.md, "Top level" and "Sections").
 #include <cmath>
 
+#include "core/section.hpp"
 #include "crossval/schema/blocks.hpp"
 #include "crossval/schema/limits.hpp"
 
@@ -180,3 +181,12 @@ SectionSpec parse_section(const Field& f, const std::string& name, const Units& 
 }
 
 }  // namespace stiffx::crossval::schema
+
+namespace stiffx::crossval {
+
+double shear_factor(const SectionSpec& s, double nu) {
+  if (s.kappa > 0) return s.kappa;
+  return cowper_shear_factor(s.shape, nu, s.shape == SectionShape::tube ? s.d_in / s.d : 0);
+}
+
+}  // namespace stiffx::crossval

@@ -12,7 +12,7 @@
 #include "analytic/hydraulic.hpp"
 #include "core/errors.hpp"
 #include "crossval/case.hpp"
-#include "crossval/output/sweep_outputs.hpp"
+#include "crossval/output/sweep_csv.hpp"
 #include "crossval/pose.hpp"
 #include "crossval/stages/sweep.hpp"
 #include "tests/crossval/case_mutation.hpp"

@@ -93,7 +93,7 @@ TEST(SweepPart, RecordsItsIdentity) {
   o.mesh_level = MeshLevel::quick;
   const std::string text = part_text(c, 1, 2, o);
   const SweepIdentity id = read_sweep_identity(text, "p.json");
-  EXPECT_EQ(id.format, "stiffx-sweep-2");
+  EXPECT_EQ(id.format, "stiffx-sweep-3");
   EXPECT_EQ(id.stiffx_version, stiffx_version());
   EXPECT_EQ(id.stiffx_commit, stiffx_commit());
   EXPECT_FALSE(id.stiffx_commit.empty());
@@ -169,7 +169,8 @@ TEST(SweepMerge, AnEditedValueIsRefused) {
   const std::string part = part_text(c, 0, 1);
   // K doubled, C unchanged: not inverse.
   const std::string doubled = edited(part, [](json& j) {
-    for (auto& v : j["points"][4]["models"]["analytic"]["K"]) v = 2 * v.get<double>();
+    for (auto& row : j["points"][4]["models"]["analytic"]["K"])
+      for (auto& v : row) v = 2 * v.get<double>();
   });
   const std::string m = error_of([&] { read_sweep_part(doubled, c, "p.json"); });
   EXPECT_PHRASE(m, "field 'points[4].models.analytic': expected K and C inverse to round-off");
@@ -249,9 +250,9 @@ TEST(SweepMerge, MeshLevelsModelsAndBuildsDoNotMix) {
                 "field 'stiffx_commit': expected " + std::string(stiffx_commit()) +
                     ", found 0000000: this part was written by another stiffx build");
   const std::string old_format =
-      edited(part_text(c, 0, 2), [](json& j) { j["format"] = "stiffx-sweep-1"; });
+      edited(part_text(c, 0, 2), [](json& j) { j["format"] = "stiffx-sweep-2"; });
   EXPECT_PHRASE(error_of([&] { read_sweep_identity(old_format, "p.json"); }),
-                "field 'format': expected stiffx-sweep-2, found 'stiffx-sweep-1'");
+                "field 'format': expected stiffx-sweep-3, found 'stiffx-sweep-2'");
 }
 
 TEST(SweepMerge, MalformedPartsAreInputErrors) {
@@ -266,8 +267,23 @@ TEST(SweepMerge, MalformedPartsAreInputErrors) {
                 "field 'points': missing");
   const std::string short_k =
       edited(part, [](json& j) { j["points"][0]["models"]["analytic"]["K"].erase(0); });
-  EXPECT_PHRASE(error_of([&] { read_sweep_part(short_k, c, "p.json"); }),
-                "field 'points[0].models.analytic.K': expected 36 numbers");
+  EXPECT_PHRASE(
+      error_of([&] { read_sweep_part(short_k, c, "p.json"); }),
+      "field 'points[0].models.analytic.K': expected a 6×6 matrix as 6 rows of 6 numbers");
+  const std::string short_row =
+      edited(part, [](json& j) { j["points"][0]["models"]["analytic"]["C"][2].erase(5); });
+  EXPECT_PHRASE(error_of([&] { read_sweep_part(short_row, c, "p.json"); }),
+                "field 'points[0].models.analytic.C[2]': expected a row of 6 numbers");
+  // The flat layout of stiffx-sweep-2 (36 numbers) is not read as a matrix.
+  const std::string flat = edited(part, [](json& j) {
+    json& k = j["points"][0]["models"]["analytic"]["K"];
+    json a = json::array();
+    for (const json& row : k)
+      for (const json& v : row) a.push_back(v);
+    k = a;
+  });
+  EXPECT_PHRASE(error_of([&] { read_sweep_part(flat, c, "p.json"); }),
+                "field 'points[0].models.analytic.K': expected a 6×6 matrix");
 }
 
 TEST(SweepMerge, PartFilesAreReadLikeCaseFiles) {

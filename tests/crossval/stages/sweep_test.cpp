@@ -12,7 +12,9 @@
 
 #include "core/errors.hpp"
 #include "crossval/case.hpp"
-#include "crossval/output/sweep_outputs.hpp"
+#include "crossval/output/sweep_csv.hpp"
+#include "crossval/output/sweep_json.hpp"
+#include "crossval/output/sweep_vts.hpp"
 #include "crossval/run.hpp"
 #include "crossval/stages/sweep.hpp"
 #include "crossval/sweep_part.hpp"
