@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// The command line's checks before any computation (docs/architecture.md, "Input validation";
-/// issue 25), shared by every subcommand (`run`, `check`, `export`, `sweep` and the main job), so
+/// The command line's checks before any computation (docs/architecture.md, "Input validation"),
+/// shared by every subcommand (`run`, `check`, `export`, `sweep` and the main job), so
 /// that one option is refused the same way wherever it appears: model lists, --max-memory,
 /// --modes, the output directory and the output folders in it, and the cases' `compare:` blocks.
 /// Each function returns the reason an input cannot be used (nullopt when it can); the caller

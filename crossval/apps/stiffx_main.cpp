@@ -59,7 +59,7 @@ std::vector<std::string> default_cases() {
 
 /// Every requested model that failed (CHOLMOD out of memory, a mesher error, a failed
 /// self-check) at a pose or variant of `run`, as "<model> at <where>: <status>"; and the modal
-/// analysis of a model that was built but whose modes failed (issue 25: `--modes 500` ended
+/// analysis of a model that was built but whose modes failed (`--modes 500` ended
 /// with "not available" and exit 0). A model that was not requested or does not
 /// apply (ModelStatus) is not a failure.
 std::vector<std::string> model_failures(const CaseRun& run, const std::string& where = "") {

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// `stiffx sweep`'s resource checks before the first point (issue 25): the memory and output
+/// `stiffx sweep`'s resource checks before the first point: the memory and output
 /// size of each sweep (output/sweep_size) and the solid model's estimated memory at every point
 /// (estimate_solid_resources, as `stiffx run` refuses a solid model), against `--max-memory`,
 /// `--max-output` and the free space of the output directory.

@@ -52,7 +52,7 @@ bool has_marker(const fs::path& dir) {
   return line == kOutputMarkerText;
 }
 
-// An output folder of stiffx from before the marker (issue 25): regular files only, each of a
+// An output folder of stiffx from before the marker: regular files only, each of a
 // kind the writers write (results/timings/sweep .json, report .md/.html, .vtu/.pvd/.vts, .inp,
 // .msh, .csv). A folder with anything else in it (a subfolder, a user's .tex) is not one.
 bool unmarked_stiffx_output(const fs::path& dir) {

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The a-priori size of a sweep (issue 25): the memory the process holds and the bytes the
+/// The a-priori size of a sweep: the memory the process holds and the bytes the
 /// sweep writers write (output/sweep_outputs), estimated from the sweep's point count, axes and
 /// models before any point is evaluated, so that `stiffx sweep` refuses a sweep beyond
 /// `--max-memory` or `--max-output` up front instead of meshing or writing until it fails. An

@@ -129,7 +129,7 @@ TEST(CliFaults, TwoCasesWithOneOutputFolderAreRefusedBeforeAnythingRuns) {
 
 TEST(CliFaults, StaleStagingFolderOfADeadProcessIsSweptAndALiveOneIsKept) {
   const fs::path d = scratch("sweep");
-  // A leftover is recognised by the marker stiffx writes into its folders (issue 25), not by
+  // A leftover is recognised by the marker stiffx writes into its folders, not by
   // its name: the marked folders of dead processes go, the live one and unmarked ones stay.
   const auto mark = [](const fs::path& dir) {
     fs::create_directories(dir);

@@ -1,4 +1,4 @@
-// Issue 25, messages: every option and output path is checked before any computation, the same
+// Messages: every option and output path is checked before any computation, the same
 // way in every subcommand (crossval/apps/cli_checks): each bad input below is refused with a
 // clear message and a non-zero exit, and nothing is computed.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 25, lost data: stiffx removes or replaces only folders it made (they hold its marker),
+// Lost data: stiffx removes or replaces only folders it made (they hold its marker),
 // in every subcommand and at the --out given; a file in the way of an output folder is an error.
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -158,7 +158,7 @@ TEST(OutputOwnership, SweepFromAReadOnlyWorkingFolderWritesIntoTheWritableOut) {
 }
 
 // A SIGKILL cannot be handled: the staging folder of a sweep killed while writing stays, marked,
-// and the next sweep into the same --out removes it (before issue 25 only `run` did).
+// and the next sweep into the same --out removes it (before the output marker only `run` did).
 TEST(OutputOwnership, StagingFolderOfASigkilledSweepIsRemovedByTheNextSweep) {
   const fs::path d = scratch_dir("own_sigkill");
   const std::string grid =

@@ -1,4 +1,4 @@
-// Issue 25: a sweep's memory and output are estimated before its first point
+// A sweep's memory and output are estimated before its first point
 // (crossval/output/sweep_size, crossval/apps/sweep_limits): the estimate bounds what a small
 // sweep really writes and holds, and a sweep beyond --max-memory or --max-output is refused up
 // front with its estimates.

@@ -1,4 +1,4 @@
-// Sweep parts and `stiffx sweep --merge` (issue 25): a part carries its identity (stiffx build,
+// Sweep parts and `stiffx sweep --merge`: a part carries its identity (stiffx build,
 // resolved case and sweep, models, mesh level, shard, points, a checksum of the values), and
 // --merge refuses every part that is not of the run being merged, each refusal with its phrase.
 #include <gtest/gtest.h>

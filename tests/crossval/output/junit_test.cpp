@@ -1,0 +1,27 @@
+// JUnit XML (crossval/output/junit.cpp).
+#include <gtest/gtest.h>
+
+#include "core/errors.hpp"
+#include "crossval/output/junit.hpp"
+#include "tests/crossval/output/writer_fixture.hpp"
+
+using namespace stiffx;
+using namespace stiffx::crossval;
+using namespace stiffx::test;
+
+TEST(Junit, JunitCountsEveryCheckFailureAndCaseError) {
+  const CaseRun& r = two_pose_run();
+  const int n = static_cast<int>(r.all_checks().size());
+  std::vector<CaseOutcome> outs{{"two_pose", "two_pose.yaml", &r, "", 1.0},
+                                {"broken", "broken.yaml", nullptr, "bad <input> & more", 0.1}};
+  const std::string x = junit_xml(outs);
+  int failed = 0;
+  for (const CheckResult* c : r.all_checks()) failed += c->passed ? 0 : 1;
+  EXPECT_NE(x.find("tests=\"" + std::to_string(n + 1) + "\" failures=\"" + std::to_string(failed) +
+                   "\" errors=\"1\""),
+            std::string::npos)
+      << x;
+  EXPECT_EQ(count(x, "<testcase "), n + 1);
+  EXPECT_NE(x.find("name=\"tilted_beam_K33_equals_analytic @ tilted\""), std::string::npos);
+  EXPECT_NE(x.find("bad &lt;input&gt; &amp; more"), std::string::npos);
+}
