@@ -37,17 +37,13 @@ const std::vector<SweepColumn>& sweep_columns() {
     for (int i = 0; i < 6; ++i) c.push_back({std::string("K") + kDof[i] + kDof[i], kStiffUnit[i]});
     for (int i = 0; i < 6; ++i)
       c.push_back({std::string("invC") + kDof[i] + kDof[i], kStiffUnit[i]});
-    c.push_back({"eig_min", "mixed (SI)"});
-    c.push_back({"eig_max", "mixed (SI)"});
-    c.push_back({"eig_t_min", "N/m"});
-    c.push_back({"eig_t_max", "N/m"});
-    c.push_back({"eig_r_min", "N*m/rad"});
-    c.push_back({"eig_r_max", "N*m/rad"});
-    c.push_back({"ksi", "-"});
-    c.push_back({"tlsi", "N/m"});
-    c.push_back({"tasi", "N*m/rad"});
-    c.push_back({"asi_integrand", "m/N (d_c = 1 m)"});
-    c.push_back({"csi_integrand", "m/N (d_c = 1 m)"});
+    // The index columns, named by SweepIndex (crossval/sweep_spec.hpp), in its order.
+    static const char* const units[kSweepIndexCount] = {
+        "mixed (SI)",     "mixed (SI)", "N/m", "N/m",     "N*m/rad",
+        "N*m/rad",        "-",          "N/m", "N*m/rad", "m/N (d_c = 1 m)",
+        "m/N (d_c = 1 m)"};
+    for (int i = 0; i < kSweepIndexCount; ++i)
+      c.push_back({to_string(static_cast<SweepIndex>(i)), units[i]});
     for (int i = 0; i < 6; ++i) c.push_back({std::string("d") + kDof[i], kDefUnit[i]});
     return c;
   }();
@@ -89,11 +85,16 @@ double sweep_quantity(const Quantity& q, const SweepPoint& p, ModelKind m) {
   return evaluate(q, r.K, r.C, p.load, p.coordinates);
 }
 
-double sweep_index(const std::string& name, const SweepPoint& p, ModelKind m) {
-  const auto& cols = sweep_columns();
-  for (std::size_t i = 0; i < cols.size(); ++i)
-    if (cols[i].name == name) return sweep_values(p, m)[i];
-  throw InputError("unknown sweep index column '" + name + "'", "", 0, "");
+// The index columns follow the 12 K_ii and 1/C_ii columns of sweep_columns(), in SweepIndex order.
+constexpr std::size_t kFirstIndexColumn = 12;
+
+double sweep_index(SweepIndex i, const SweepPoint& p, ModelKind m) {
+  return sweep_values(p, m)[kFirstIndexColumn + static_cast<std::size_t>(i)];
+}
+
+double sweep_value(const SweepQuantity& q, const SweepPoint& p, ModelKind m) {
+  if (q.profile) return kNaN;
+  return q.index ? sweep_index(*q.index, p, m) : sweep_quantity(q.q, p, m);
 }
 
 namespace {
@@ -203,22 +204,36 @@ SweepProfile sweep_profile(const SweepRun& r, ModelKind m) {
   return out;
 }
 
-double profile_value(const SweepIntegrals& g, const std::string& name) {
-  if (name == "path_asi") return g.asi;
-  if (name == "path_csi") return g.csi;
-  if (name == "path_tlsi") return g.tlsi;
-  if (name == "path_tasi") return g.tasi;
-  if (name == "path_ksi") return g.ksi;
-  throw InputError("unknown profile quantity '" + name + "'", "", 0, "");
+double profile_value(const SweepIntegrals& g, ProfileQuantity q) {
+  switch (q) {
+    case ProfileQuantity::asi:
+      return g.asi;
+    case ProfileQuantity::csi:
+      return g.csi;
+    case ProfileQuantity::tlsi:
+      return g.tlsi;
+    case ProfileQuantity::tasi:
+      return g.tasi;
+    case ProfileQuantity::ksi:
+      return g.ksi;
+  }
+  return kNaN;
 }
 
-double rvr_of(const SweepProfile& p, const std::string& name) {
-  if (name == "path_asi") return p.rvr_asi;
-  if (name == "path_csi") return p.rvr_csi;
-  if (name == "path_tlsi") return p.rvr_tlsi;
-  if (name == "path_tasi") return p.rvr_tasi;
-  if (name == "path_ksi") return p.rvr_ksi;
-  throw InputError("unknown profile quantity '" + name + "'", "", 0, "");
+double rvr_of(const SweepProfile& p, ProfileQuantity q) {
+  switch (q) {
+    case ProfileQuantity::asi:
+      return p.rvr_asi;
+    case ProfileQuantity::csi:
+      return p.rvr_csi;
+    case ProfileQuantity::tlsi:
+      return p.rvr_tlsi;
+    case ProfileQuantity::tasi:
+      return p.rvr_tasi;
+    case ProfileQuantity::ksi:
+      return p.rvr_ksi;
+  }
+  return kNaN;
 }
 
 }  // namespace stiffx::crossval

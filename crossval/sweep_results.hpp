@@ -93,9 +93,12 @@ std::vector<double> sweep_values(const SweepPoint& p, ModelKind m);
 /// Value of a case-file quantity for a model at a point (NaN where unavailable).
 double sweep_quantity(const Quantity& q, const SweepPoint& p, ModelKind m);
 
-/// Value of the index column `name` (sweep_columns()) for a model at a point (NaN where
-/// unavailable). \throws InputError for an unknown column.
-double sweep_index(const std::string& name, const SweepPoint& p, ModelKind m);
+/// Value of an index column for a model at a point (NaN where unavailable).
+double sweep_index(SweepIndex i, const SweepPoint& p, ModelKind m);
+
+/// Value of a sweep check's quantity, resolved at load (an index column or a case-file quantity;
+/// a profile quantity has no value at a point: NaN), for a model at a point.
+double sweep_value(const SweepQuantity& q, const SweepPoint& p, ModelKind m);
 
 /// Gu 2020 eqs 41–42 and the averages of the other indices over a sweep, for one model: over a
 /// trajectory the path average in arc length of the platform point (analytic::path_average),
@@ -124,9 +127,8 @@ struct SweepProfile {
 /// \throws InputError when the sweep has no profile.
 SweepProfile sweep_profile(const SweepRun& r, ModelKind m);
 
-/// The value of a profile quantity ("path_asi", "path_csi", "path_tlsi", "path_tasi",
-/// "path_ksi") in `g`; its RVR in `p` with rvr_of. \throws InputError for another name.
-double profile_value(const SweepIntegrals& g, const std::string& name);
-double rvr_of(const SweepProfile& p, const std::string& name);
+/// The value of a profile quantity in `g`; its RVR in `p` with rvr_of.
+double profile_value(const SweepIntegrals& g, ProfileQuantity q);
+double rvr_of(const SweepProfile& p, ProfileQuantity q);
 
 }  // namespace stiffx::crossval

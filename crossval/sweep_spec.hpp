@@ -32,6 +32,50 @@ struct SweepAxis {
 /// A sweep-level check of a claim about a map (docs/case-format.md, "Sweep checks"). Each kind
 /// reduces the map to one statistic; the check passes when it is ≤ tolerance, or, for a known
 /// contradiction, inside [deviation_low, deviation_high].
+/// The index columns of the sweep outputs that a sweep check may name, in the order of their
+/// columns in sweep_columns() (crossval/sweep_results.hpp): the eigenvalue extremes of K, of its
+/// translational and rotational blocks, the indices and the ASI and CSI integrands (Gu 2020).
+enum class SweepIndex {
+  eig_min,
+  eig_max,
+  eig_t_min,
+  eig_t_max,
+  eig_r_min,
+  eig_r_max,
+  ksi,
+  tlsi,
+  tasi,
+  asi_integrand,
+  csi_integrand,
+};
+inline constexpr int kSweepIndexCount = 11;
+
+/// Name of an index column as written in case files and output headers ("eig_min", ...).
+const char* to_string(SweepIndex i);
+/// The index column named `name` (nullopt if there is none).
+std::optional<SweepIndex> parse_sweep_index(const std::string& name);
+
+/// The profile quantities of a design × trajectory sweep: the path average of ASI, CSI, TLSI,
+/// TASI or KSI over the trajectory at each design value (Gu 2020 eqs 41–42), written
+/// path_asi, ...
+enum class ProfileQuantity { asi, csi, tlsi, tasi, ksi };
+inline constexpr int kProfileQuantityCount = 5;
+
+/// Name as written in case files ("path_asi", ...).
+const char* to_string(ProfileQuantity q);
+/// The profile quantity named `name` (nullopt if there is none).
+std::optional<ProfileQuantity> parse_profile_quantity(const std::string& name);
+
+/// A quantity of a sweep check, resolved at load: an index column, a profile quantity or a
+/// case-file quantity (`q`), with its name as written.
+struct SweepQuantity {
+  std::string name;                        ///< as written ("K[1,1]", "eig_min", "path_ksi")
+  Quantity q;                              ///< a case-file quantity, when neither below is set
+  std::optional<SweepIndex> index;         ///< an index column
+  std::optional<ProfileQuantity> profile;  ///< a profile quantity
+  bool empty() const { return name.empty(); }
+};
+
 struct SweepCheckSpec {
   enum class Kind {
     /// max_p |q(p) − q(mirror p)| / max |q| with mirror p = p with `axis` negated (grid points
@@ -66,18 +110,12 @@ struct SweepCheckSpec {
   std::string claim;  ///< the paper's claim in words
   std::string why;    ///< justification of the tolerance or band
   ModelKind model = ModelKind::analytic;
-  /// As written: a case-file quantity ("K[1,1]", "d[2]", ...) or the name of an index column
-  /// of the sweep outputs (eig_min, eig_max, ksi, tlsi, tasi, ...), then `q` is unused.
-  std::string quantity;
-  Quantity q;
-  bool is_index = false;  ///< `quantity` names an index column
-  /// `quantity` is a profile quantity (path_asi, path_csi, path_tlsi, path_tasi, path_ksi: the
-  /// path average over the trajectory at each design value of a design × trajectory sweep,
-  /// Gu 2020 eqs 41–42); the check then runs over the design axis.
-  bool over_profile = false;
-  std::string quantity2;  ///< equal_quantities, less_than: the other quantity
-  Quantity q2;
-  bool is_index2 = false;
+  /// The quantity checked: a case-file quantity ("K[1,1]", "d[2]", ...), an index column of the
+  /// sweep outputs (eig_min, ksi, ...) or a profile quantity (path_*: the check then runs over
+  /// the design axis of a design × trajectory sweep).
+  SweepQuantity quantity;
+  bool over_profile = false;           ///< quantity.profile is set
+  SweepQuantity quantity2;             ///< equal_quantities, less_than, rvr: the other quantity
   std::optional<ModelKind> ref_model;  ///< max_deviation
   std::string other_file;   ///< less_than_other: the other case file (resolved against this one)
   std::string other_sweep;  ///< less_than_other: the sweep of the other case

@@ -104,7 +104,7 @@ bool print_checks(const SweepRun& r) {
                   : k.expected_deviation ? "KNOWN "
                                          : "PASS ")
               << r.c->name << " sweep " << r.spec->name << " " << k.name << ": "
-              << to_string(k.kind) << " " << to_string(k.model) << " " << k.quantity << " = "
+              << to_string(k.kind) << " " << to_string(k.model) << " " << k.quantity.name << " = "
               << (c.evaluated ? fmt(c.value, 4) : "-") << " ("
               << (k.expected_deviation ? "known contradiction in [" + fmt(k.deviation_low) + ", " +
                                              fmt(k.deviation_high) + "]"

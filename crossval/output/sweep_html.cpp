@@ -39,14 +39,15 @@ void html_profile(std::ostream& os, const SweepRun& r) {
        << "</th><th>" << fmt(p.rvr_ksi) << "</th></tr>";
   }
   os << "</table><div class='maps'>";
-  for (const char* q : {"path_asi", "path_csi", "path_tlsi", "path_tasi", "path_ksi"}) {
+  for (int i = 0; i < kProfileQuantityCount; ++i) {
+    const auto q = static_cast<ProfileQuantity>(i);
     std::vector<std::pair<std::string, std::vector<double>>> series;
     for (ModelKind m : requested_models(r)) {
       std::vector<double> v;
       for (const SweepIntegrals& g : sweep_profile(r, m).at) v.push_back(profile_value(g, q));
       series.emplace_back(mname(m), v);
     }
-    os << line_svg(*r.spec, series, q);
+    os << line_svg(*r.spec, series, to_string(q));
   }
   os << "</div>";
 }
@@ -84,7 +85,7 @@ void html_checks(std::ostream& os, const SweepRun& r) {
     for (const auto& c : r.checks) {
       const auto& k = *c.spec;
       os << "<tr><td>" << html_escape(k.name) << "</td><td>" << html_escape(k.claim) << "</td><td>"
-         << to_string(k.model) << " " << html_escape(k.quantity) << " (" << to_string(k.kind)
+         << to_string(k.model) << " " << html_escape(k.quantity.name) << " (" << to_string(k.kind)
          << ")</td><td>" << (c.evaluated ? fmt(c.value, 4) : "-") << "</td><td>"
          << (k.expected_deviation ? "known contradiction, in [" + fmt(k.deviation_low) + ", " +
                                         fmt(k.deviation_high) + "]"

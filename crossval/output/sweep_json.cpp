@@ -116,7 +116,7 @@ json checks_json(const SweepRun& r) {
               {"kind", to_string(k.kind)},
               {"claim", k.claim},
               {"model", to_string(k.model)},
-              {"quantity", k.quantity},
+              {"quantity", k.quantity.name},
               {"evaluated", c.evaluated},
               {"value", number_json(c.value)},
               {"passed", c.passed},

@@ -25,23 +25,18 @@ constexpr double kMaxRatioBandWidth = 10, kMaxRatioBand = 1e6;
 // as a paper's RVR.
 constexpr double kMaxRvr = 1e6;
 
-// The index columns of the sweep outputs (crossval/sweep_results.hpp) and the profile
-// quantities (path averages of a design x trajectory sweep).
-const std::set<std::string>& index_names() {
-  static const std::set<std::string> s = {"eig_min",   "eig_max",       "eig_t_min",    "eig_t_max",
-                                          "eig_r_min", "eig_r_max",     "ksi",          "tlsi",
-                                          "tasi",      "asi_integrand", "csi_integrand"};
-  return s;
-}
-const std::set<std::string>& profile_names() {
-  static const std::set<std::string> s = {"path_asi", "path_csi", "path_tlsi", "path_tasi",
-                                          "path_ksi"};
-  return s;
-}
-
-std::string names_of(const std::set<std::string>& s) {
+// The names a sweep check may give as its quantity besides case-file quantities: the index
+// columns and the profile quantities (crossval/sweep_spec.hpp), listed for the key reference.
+std::string index_names() {
   std::string out;
-  for (const auto& n : s) out += (out.empty() ? "" : ", ") + n;
+  for (int i = 0; i < kSweepIndexCount; ++i)
+    out += (i ? ", " : "") + std::string(to_string(static_cast<SweepIndex>(i)));
+  return out;
+}
+std::string profile_names() {
+  std::string out;
+  for (int i = 0; i < kProfileQuantityCount; ++i)
+    out += (i ? ", " : "") + std::string(to_string(static_cast<ProfileQuantity>(i)));
   return out;
 }
 
@@ -62,8 +57,7 @@ const BlockDecl& sweep_check_block() {
         "the justification of the tolerance or band"},
        {"model", ValueType::choice, Need::required, "", "a model", "the model checked"},
        {"quantity", ValueType::string, Need::required, "",
-        "a quantity, " + names_of(index_names()) + " or " + names_of(profile_names()),
-        "what the statistic is of"},
+        "a quantity, " + index_names() + " or " + profile_names(), "what the statistic is of"},
        {"quantity2", ValueType::string, Need::conditional, "", "as quantity",
         "equal_quantities, less_than, rvr: the other quantity"},
        {"reference", ValueType::map, Need::conditional, "", "",
@@ -230,17 +224,18 @@ void parse_check_band(const Field& f, SweepCheckSpec& k) {
   }
 }
 
-// A quantity of a sweep check: an index column, a profile quantity (path_*, design x trajectory
-// sweeps only) or a case-file quantity; returns its name.
-std::string read_quantity(const Field& q, const SweepSpec& s, Quantity& out, bool& is_index) {
-  const std::string name = q.str();
-  const bool path = profile_names().count(name) > 0;
-  if (path && !s.has_profile())
-    q.fail("'" + name + "' is a path average per design value: it needs a design sweep " +
+// A quantity of a sweep check, resolved here: an index column, a profile quantity (path_*,
+// design x trajectory sweeps only) or a case-file quantity.
+SweepQuantity read_quantity(const Field& q, const SweepSpec& s) {
+  SweepQuantity out;
+  out.name = q.str();
+  out.profile = parse_profile_quantity(out.name);
+  if (out.profile && !s.has_profile())
+    q.fail("'" + out.name + "' is a path average per design value: it needs a design sweep " +
            "with a trajectory");
-  is_index = path || index_names().count(name) > 0;
-  if (!is_index) out = quantity(q);
-  return name;
+  if (!out.profile) out.index = parse_sweep_index(out.name);
+  if (!out.profile && !out.index) out.q = quantity(q);
+  return out;
 }
 
 // The kinds and quantities that go together: profile kinds over profile quantities.
@@ -295,8 +290,8 @@ void parse_kind_keys(const Field& f, const SweepSpec& s, const Units& u, std::si
   if (k.kind == K::less_than_other) parse_other_sweep(f["other"], k);
   if (k.kind == K::equal_quantities || k.kind == K::less_than ||
       (k.kind == K::rvr && f.has("quantity2"))) {
-    k.quantity2 = read_quantity(f["quantity2"], s, k.q2, k.is_index2);
-    if (profile_names().count(k.quantity2) != (k.over_profile ? 1u : 0u))
+    k.quantity2 = read_quantity(f["quantity2"], s);
+    if (k.quantity2.profile.has_value() != k.over_profile)
       f["quantity2"].fail(k.over_profile
                               ? "compare a profile quantity with another one (path_*)"
                               : "a path_* quantity needs a path_* quantity to compare with");
@@ -323,8 +318,8 @@ SweepCheckSpec parse_sweep_check(const Field& f, const SweepSpec& s, const Units
   k.why = f["why"].str();
   if (k.why.size() < 8) f["why"].fail("justify the tolerance in a sentence");
   k.model = model_kind(f["model"]);
-  k.quantity = read_quantity(f["quantity"], s, k.q, k.is_index);
-  k.over_profile = profile_names().count(k.quantity) > 0;
+  k.quantity = read_quantity(f["quantity"], s);
+  k.over_profile = k.quantity.profile.has_value();
   check_profile_use(f, k);
   // Over a profile the only axis is the design value.
   const std::size_t n_axes = k.over_profile ? 1 : s.axes.size();

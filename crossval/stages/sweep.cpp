@@ -250,10 +250,10 @@ int mirror_index(const SweepAxis& ax, int i) {
 
 // The check's first (second) quantity of model m at point p.
 double first_of(const SweepCheckSpec& k, const SweepPoint& p, ModelKind m) {
-  return k.is_index ? sweep_index(k.quantity, p, m) : sweep_quantity(k.q, p, m);
+  return sweep_value(k.quantity, p, m);
 }
 double second_of(const SweepCheckSpec& k, const SweepPoint& p, ModelKind m) {
-  return k.is_index2 ? sweep_index(k.quantity2, p, m) : sweep_quantity(k.q2, p, m);
+  return sweep_value(k.quantity2, p, m);
 }
 
 // A point check's map: the check, its run and the quantity at every point (NaN where the model
@@ -406,7 +406,7 @@ Verdict less_than_stat(const CheckMap& m, double& stat, std::ostringstream& deta
   const auto worst = largest_ratio(
       m, [&](std::size_t i) { return second_of(k, m.r.points[i], k.model); }, stat);
   if (!worst) return std::string("no point has both quantities");
-  detail << "largest ratio " << k.quantity << " / " << k.quantity2 << " at "
+  detail << "largest ratio " << k.quantity.name << " / " << k.quantity2.name << " at "
          << describe(m.s, m.s.points[*worst].grid);
   return std::nullopt;
 }

@@ -55,9 +55,9 @@ std::optional<std::string> points_differ(const SweepSpec& a, const SweepSpec& b)
 namespace {
 
 // The profile quantity of the check along the design axis.
-std::vector<double> profile_series(const SweepRun& r, const std::string& name, ModelKind m) {
+std::vector<double> profile_series(const SweepRun& r, ProfileQuantity pq, ModelKind m) {
   std::vector<double> q;
-  for (const SweepIntegrals& g : sweep_profile(r, m).at) q.push_back(profile_value(g, name));
+  for (const SweepIntegrals& g : sweep_profile(r, m).at) q.push_back(profile_value(g, pq));
   return q;
 }
 
@@ -105,7 +105,7 @@ double monotonic_stat(const std::vector<double>& q, const SweepAxis& ax, const S
       worst = i;
     }
   }
-  detail << k.quantity << " " << q.front() << " .. " << q.back() << "; "
+  detail << k.quantity.name << " " << q.front() << " .. " << q.back() << "; "
          << (stat > 0 ? "largest step against the trend from " + at_value(ax, worst)
                       : std::string("monotone"));
   return stat;
@@ -127,11 +127,11 @@ double extreme_at_stat(const std::vector<double>& q, const SweepAxis& ax, const 
 std::optional<double> rvr_stat(const SweepRun& r, const SweepCheckSpec& k, SweepCheckResult& out,
                                std::ostringstream& detail) {
   const SweepProfile p = sweep_profile(r, k.model);
-  double stat = rvr_of(p, k.quantity);
-  detail << "RVR " << k.quantity << " " << stat << " %";
+  double stat = rvr_of(p, *k.quantity.profile);
+  detail << "RVR " << k.quantity.name << " " << stat << " %";
   if (!k.quantity2.empty()) {
-    const double r2 = rvr_of(p, k.quantity2);
-    detail << ", RVR " << k.quantity2 << " " << r2 << " %";
+    const double r2 = rvr_of(p, *k.quantity2.profile);
+    detail << ", RVR " << k.quantity2.name << " " << r2 << " %";
     if (!(r2 > 0)) {
       out.detail = detail.str() + ": the ratio is undefined";
       return std::nullopt;
@@ -162,13 +162,14 @@ std::optional<double> less_than_other_stat(const std::vector<double>& q, const S
                  (o ? " has not the same design values" : " was not run");
     return std::nullopt;
   }
-  const std::vector<double> q2 = profile_series(*o, k.quantity, k.model);
+  const std::vector<double> q2 = profile_series(*o, *k.quantity.profile, k.model);
   double stat = 0;
   bool first = true;
   std::size_t worst = 0;
   for (std::size_t i = 0; i < q.size(); ++i) {
     if (!std::isfinite(q2[i]) || q2[i] == 0) {
-      out.detail = "the other sweep's " + k.quantity + " is not available at " + at_value(ax, i);
+      out.detail =
+          "the other sweep's " + k.quantity.name + " is not available at " + at_value(ax, i);
       return std::nullopt;
     }
     if (first || q[i] / q2[i] > stat) {
@@ -189,10 +190,10 @@ void evaluate_profile_check(const SweepRun& r, SweepCheckResult& out,
   const SweepCheckSpec& k = *out.spec;
   const SweepAxis& ax = r.spec->axes[0];
   using K = SweepCheckSpec::Kind;
-  const std::vector<double> q = profile_series(r, k.quantity, k.model);
+  const std::vector<double> q = profile_series(r, *k.quantity.profile, k.model);
   for (std::size_t i = 0; i < q.size(); ++i)
     if (!std::isfinite(q[i])) {
-      out.detail = k.quantity + " of model " + to_string(k.model) + " is not available at " +
+      out.detail = k.quantity.name + " of model " + to_string(k.model) + " is not available at " +
                    at_value(ax, i);
       return;
     }
