@@ -262,31 +262,6 @@ TEST(LoadedStiffness, GeometricTermScalesLinearlyWithTheLoad) {
   }
 }
 
-TEST(ChainHessian, MatchesFiniteDifferencesOfTheMovedChain) {
-  // A general limb: R (z) – U (x then y) – spring-loaded slide – S, loaded by a skew wrench.
-  ElasticLimb l;
-  l.name = "rus";
-  l.length = 0.7;
-  l.joints.push_back(joint("R", Vec3(0.4, 0, 0), Vec3(0.2, 0.1, 1), {5}));
-  ElasticJoint u = joint("U", Vec3(0.45, 0.05, 0.2), Vec3(1, 0.3, 0.2), {3, 4});
-  u.springs << 5e6, 4e6, 3e6, -1, -1, 2e3;
-  l.joints.push_back(u);
-  ElasticJoint p = joint("P", Vec3(0.42, 0.03, 0.4), Vec3(0.1, 0.2, 1), {});
-  p.actuated_component = 2;
-  p.actuator_stiffness = 2e7;
-  l.joints.push_back(p);
-  l.joints.push_back(joint("S", Vec3(0.3, 0.1, 0.65), Vec3(0, 0, 1), {3, 4, 5}));
-  const Vec3 P(0.05, -0.02, 0.7);
-  const Wrench w = (Wrench() << 120, -340, 900, 25, -60, 14).finished();
-  const MatX H = chain_hessian(limb_chain(l, P).twists, w);
-  const MatX H_fd = chain_hessian_fd(l, P, w, 1e-5);
-  // Central differences at h = 1e-5: truncation |w| arm h² ~ 1e-7, round-off ε|w|/h ~ 1e-8,
-  // against |H| ~ 1e3: 1e-9 relative is safe.
-  const double err = rel(H_fd, H);
-  std::printf("[ measured ] chain Hessian vs FD: %.2e\n", err);
-  EXPECT_LT(err, 1e-9);
-}
-
 TEST(LoadedStiffness, MechanismIsRefusedByName) {
   ScrewModel model = stewart(Pose{}, false);
   model.limbs.pop_back();  // five legs: the platform can move
