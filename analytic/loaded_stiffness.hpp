@@ -26,7 +26,8 @@
 ///
 /// Follower load (its components fixed in the platform frame, applied at P): the load turns with
 /// the platform, δf = δθ × f, δm = δθ × m, and the tangent of the loaded system is
-/// ∂(w_limbs − w_load)/∂x: K_load = [0 [f]×; 0 [m]×]. Its antisymmetric rotation part is +½[m]×.
+/// ∂(w_limbs − w_load)/∂x: K_load = [0 [f]×; 0 [m]×]; the skew part of K_t's rotation block
+/// is then −½[m]× + [m]× = +½[m]×.
 #include <vector>
 
 #include "analytic/screw_model.hpp"
