@@ -5,9 +5,10 @@
 ///  - uniform leg: P_E = π² EI / L²;
 ///  - stepped leg (a cylinder of EI₁ over L₁, a rod of EI₂ over L₂): the lowest root of
 ///    k₂ tan(k₁L₁) + k₁ tan(k₂L₂) = 0, k_i² = P/(E I_i) (Timoshenko & Gere, Theory of Elastic
-///    Stability, 2nd ed., §2.10, a bar of two sections; derived from y = A sin k₁x on one part,
-///    B sin k₂x' on the other, continuity of y and y′ at the step);
-///  - Engesser's shear correction P_E / (1 + P_E/(κGA)) (Timoshenko & Gere §2.16);
+///    Stability, 2nd ed., ch. 2, bars with a change in cross section; derived from y = A sin k₁x on
+///    one part, B sin k₂x' on the other, continuity of y and y′ at the step);
+///  - Engesser's shear correction P_E / (1 + P_E/(κGA)) (Timoshenko & Gere, ch. 2, the effect of
+///    shearing force on the critical load);
 ///  - margin = P_cr / compressive leg force (infinite for a leg in tension).
 /// The section data are the ones the analytic limbs carry: an ElasticSegment's compliances per
 /// unit length [1/EA, 1/κGA, 1/κGA, 1/GJ, 1/EIy, 1/EIz] (elastic_limb.hpp; shear factors from

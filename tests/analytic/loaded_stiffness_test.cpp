@@ -100,12 +100,14 @@ double actuator_k(int i) {
   return kActuator * (1 + 0.1 * i);
 }
 
-ScrewModel stewart(const Pose& x, bool segments) {
+/// The Stewart platform at x; `as_case`: every actuator 2e7 N/m as in the case, otherwise spread
+/// by 10% per leg (so that no symmetry hides an error).
+ScrewModel stewart(const Pose& x, bool segments, bool as_case = false) {
   ScrewModel m;
   m.reference_point = x.p;
   for (int i = 0; i < 6; ++i)
     m.limbs.push_back(sps_leg("leg" + std::to_string(i + 1), kBase[static_cast<std::size_t>(i)],
-                              x.joint(i), actuator_k(i), segments));
+                              x.joint(i), as_case ? kActuator : actuator_k(i), segments));
   return m;
 }
 
@@ -292,7 +294,7 @@ TEST(LoadedStiffness, ClosedFormRefusesALimbThatIsNotATwoForceLeg) {
 TEST(LoadedStiffness, StewartHomeUnderOneKilonewtonDown) {
   // The report's numbers: the case's legs (segments, shear), 1000 N down at P, home pose.
   const LoadedStiffness ls =
-      loaded_stiffness_two_force(stewart(Pose{}, true), Wrench::Unit(2) * -1000);
+      loaded_stiffness_two_force(stewart(Pose{}, true, true), Wrench::Unit(2) * -1000);
   std::printf("[ measured ] diag K      :");
   for (int i = 0; i < 6; ++i) std::printf(" %.6e", ls.K(i, i));
   std::printf("\n[ measured ] diag K_t - K:");
