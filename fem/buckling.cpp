@@ -62,51 +62,76 @@ void add_block(int r0, const Mat3& H, std::vector<Triplet>& out) {
     for (int j = 0; j < 3; ++j) out.emplace_back(r0 + i, r0 + j, H(i, j));
 }
 
-/// The node that node n's translation moves rigidly with (u_n = u_r − [x_n − x_r]× θ_r in T's
-/// rows), or −1.
-int rigid_master(const Model& model, const DofMap& dofs, const Reduction& red,
-                 const Eigen::SparseMatrix<double, Eigen::RowMajor>& Tr,
-                 const std::vector<int>& node_of_dof, int n) {
-  int r = -1;
-  Mat3 A = Mat3::Zero();
-  for (int k = 0; k < 3; ++k)
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Tr, dofs.first_dof[n] + k);
-         it; ++it) {
-      const int fd = red.full_of_reduced[it.col()];
-      const int owner = node_of_dof[fd];
-      if (owner == n || (r >= 0 && owner != r) || dofs.n_node_dofs[owner] != 6) return -1;
-      if (r < 0) {
-        r = owner;
-        A = -skew(model.nodes[n].x - model.nodes[r].x);
-      }
-      const int j = fd - dofs.first_dof[r];
-      const double expected = j < 3 ? (j == k ? 1.0 : 0.0) : A(k, j - 3);
-      const double scale = 1.0 + A.cwiseAbs().maxCoeff();
-      if (std::abs(it.value() - expected) > 1e-9 * scale) return -1;
+/// For every full translation dof, the translation dof whose force it passes on (−1: none): an
+/// RBE2 slave's u_s,k follows the reference's u_r,k; across a joint whose three translations are
+/// rigid, the side the elimination made the slave follows the other side. These links form a
+/// forest (the elimination refuses cycles).
+std::vector<int> translation_parents(const Model& model, const DofMap& dofs,
+                                     const ConstraintSet& set) {
+  std::vector<int> parent(dofs.n_dofs, -1);
+  for (const RigidCoupling& c : model.rigid_couplings)
+    for (int s : c.nodes)
+      for (int k = 0; k < 3; ++k)
+        parent[dofs.first_dof[s] + k] = dofs.first_dof[c.reference_node] + k;
+  const auto eliminated_by = [&](int dof, const std::string& name) {
+    const int ci = set.slave_constraint(dof);
+    return ci >= 0 && set.constraints()[ci].name == name;
+  };
+  for (const Connector& c : model.connectors) {
+    bool rigid = true;
+    for (int k = 0; k < 3; ++k)
+      rigid = rigid && c.components[k].kind == JointComponent::Kind::rigid;
+    if (!rigid) continue;
+    const int a0 = dofs.first_dof[c.node_a], b0 = dofs.first_dof[c.node_b];
+    for (int k = 0; k < 3; ++k) {
+      if (eliminated_by(b0 + k, c.name))
+        parent[b0 + k] = a0 + k;
+      else if (eliminated_by(a0 + k, c.name))
+        parent[a0 + k] = b0 + k;
     }
-  return r;
+  }
+  return parent;
 }
 
-/// Second-order terms of the rigid offsets: every node moving rigidly with a master node r
-/// passes its force g_n = (K u − f)_n through the arm d = x_n − x_r.
-void add_rigid_offset_triplets(const Model& model, const DofMap& dofs, const Reduction& red,
+/// The force each translation dof passes on: its own unbalanced force g = K u − f (what the
+/// elements and the load at it leave to the constraints) plus what its descendants pass on.
+VecX passed_forces(const std::vector<int>& parent, const VecX& g) {
+  const int n = static_cast<int>(parent.size());
+  std::vector<int> depth(n, -1);
+  for (int i = 0; i < n; ++i) {
+    int d = 0;
+    for (int j = parent[i]; j >= 0 && d <= n; j = parent[j]) ++d;
+    STIFFX_CHECK(d <= n, SolverError, "geometric stiffness: cyclic rigid links at dof " << i);
+    depth[i] = d;
+  }
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[a] > depth[b]; });
+  VecX F = g;
+  for (int i : order)
+    if (parent[i] >= 0) F(parent[i]) += F(i);
+  return F;
+}
+
+/// Second-order terms of the rigid arms: every RBE2 slave s passes the force F_s through its arm
+/// d = x_s − x_r and adds offset_hessian(F_s, d) to θ_r.
+void add_rigid_offset_triplets(const Model& model, const DofMap& dofs, const ConstraintSet& set,
                                const VecX& g, std::vector<Triplet>& out) {
-  const Eigen::SparseMatrix<double, Eigen::RowMajor> Tr(red.T);
-  std::vector<int> node_of_dof(dofs.n_dofs, -1);
-  for (std::size_t n = 0; n < dofs.first_dof.size(); ++n)
-    for (int k = 0; k < dofs.n_node_dofs[n]; ++k) node_of_dof[dofs.first_dof[n] + k] = int(n);
-  for (int n = 0; n < static_cast<int>(model.nodes.size()); ++n) {
-    const int r = rigid_master(model, dofs, red, Tr, node_of_dof, n);
-    if (r < 0) continue;
-    const Vec3 gn = g.segment<3>(dofs.first_dof[n]);
-    add_block(dofs.first_dof[r] + 3, offset_hessian(gn, model.nodes[n].x - model.nodes[r].x), out);
+  const VecX F = passed_forces(translation_parents(model, dofs, set), g);
+  for (const RigidCoupling& c : model.rigid_couplings) {
+    const int r = c.reference_node;
+    for (int s : c.nodes) {
+      const Vec3 Fs = F.segment<3>(dofs.first_dof[s]);
+      add_block(dofs.first_dof[r] + 3, offset_hessian(Fs, model.nodes[s].x - model.nodes[r].x),
+                out);
+    }
   }
 }
 
 }  // namespace
 
 SparseMatrix assemble_geometric_stiffness(const Model& model, const DofMap& dofs,
-                                          const Reduction& reduction, const VecX& u_full,
+                                          const ConstraintSet& constraints, const VecX& u_full,
                                           const VecX& f_full,
                                           const std::vector<BeamSectionForces>& section_forces,
                                           const std::vector<OffsetLoad>& offset_loads) {
@@ -123,7 +148,7 @@ SparseMatrix assemble_geometric_stiffness(const Model& model, const DofMap& dofs
       for (int j = 0; j < 12; ++j) trip.emplace_back(d[i / 6] + i % 6, d[j / 6] + j % 6, Kg(i, j));
   }
   const VecX g = assemble_stiffness(model, dofs) * u_full - f_full;
-  add_rigid_offset_triplets(model, dofs, reduction, g, trip);
+  add_rigid_offset_triplets(model, dofs, constraints, g, trip);
   for (const OffsetLoad& o : offset_loads)
     add_block(dofs.first_dof[o.node] + 3, -offset_hessian(o.force, o.offset), trip);
   SparseMatrix K_G(dofs.n_dofs, dofs.n_dofs);
@@ -392,8 +417,10 @@ void compute_buckling(const Model& model, const BucklingLoad& load, const Buckli
   // The static solve: mechanism diagnosis (SingularStiffness by name), elimination, factor of K.
   data.u = compute_static_response(model, data.load, so, data.statics).col(0);
   data.section_forces = all_section_forces(model, dofs, data.u, load.gravity);
-  const SparseMatrix KG_full = assemble_geometric_stiffness(
-      model, dofs, data.statics.reduction, data.u, data.load, data.section_forces, offsets);
+  // The constraints as solved (deterministic: the same set compute_static_response built).
+  const ConstraintSet set = build_model_constraints(model, dofs, data.statics.mechanisms.idle);
+  const SparseMatrix KG_full = assemble_geometric_stiffness(model, dofs, set, data.u, data.load,
+                                                            data.section_forces, offsets);
   data.K = full_from_upper(data.statics.assembly.K);
   data.K_G = reduce_matrix(data.statics.reduction, KG_full);
   data.K_G = 0.5 * (data.K_G + SparseMatrix(data.K_G.transpose()));

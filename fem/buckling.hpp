@@ -14,13 +14,15 @@
 /// u = exp([θ]×) d − d + u_r = θ×d + ½ θ×(θ×d) + u_r + O(θ³). The force g it passes on (∂Π/∂u: for
 /// a node, the elements' force K u minus the load on it) adds g·∂²u/∂θ² to the θ_r block:
 ///   K_G,θθ += ½ (g dᵀ + d gᵀ) − (g·d) I.
-/// Such nodes are found in T: a node whose translation rows are exactly u_r − [d]× θ_r of one
-/// independent node r, d = x − x_r (RBE2 slaves, and nodes tied to them by the rigid translations
-/// of a joint, e.g. a spherical joint at a platform joint point). A dead force F at an offset o
-/// from a node (OffsetLoad: a payload, a nodal mass's weight) adds the same with g = −F, d = o.
-/// Not included: the second-order terms of rigid *rotational* connector components (the moments
-/// carried by a revolute or universal joint) and of RBE3 couplings, and load stiffness of dead
-/// moments anywhere but at the platform reference node.
+/// The arms are the RBE2 slaves. The force an arm carries is the unbalanced force K u − f at its
+/// slave plus what reaches the slave through rigid translations: across joints whose three
+/// translations are rigid (a spherical joint at a platform joint point) and from the reference
+/// nodes of other rigid bodies (a chain of rigid links). A dead force F at an offset o from a
+/// node (OffsetLoad: a payload, a nodal mass's weight) adds the same with g = −F, d = o.
+/// Not included: the second-order terms of rigid *rotational* connector components (the
+/// moments carried by a revolute or universal joint), of joints with only some translations rigid
+/// (a prismatic joint at a platform), of RBE3 couplings, and load stiffness of
+/// dead moments anywhere but at the platform reference node.
 ///
 /// Convention of the platform tangent (shared with analytic/): K_t := ∂w/∂δx, w(x) the external
 /// wrench (force at the reference point P, moment about P, base frame, [Fx Fy Fz Mx My Mz]) that
@@ -111,9 +113,10 @@ void compute_buckling(const Model& model, const BucklingLoad& load, const Buckli
 
 /// Full geometric stiffness (n_full × n_full, both triangles) of `model` for the static
 /// displacement u_full and load f_full: the beams' K_G from section_forces plus the rigid-offset
-/// and offset-load terms (file comment); `reduction` locates the rigid offsets.
+/// and offset-load terms (file comment); `constraints` (build_model_constraints, as solved) give
+/// the rigid arms and the forces they carry.
 SparseMatrix assemble_geometric_stiffness(const Model& model, const DofMap& dofs,
-                                          const Reduction& reduction, const VecX& u_full,
+                                          const ConstraintSet& constraints, const VecX& u_full,
                                           const VecX& f_full,
                                           const std::vector<BeamSectionForces>& section_forces,
                                           const std::vector<OffsetLoad>& offset_loads);
