@@ -232,6 +232,85 @@ TEST(BeamBuckling, BucklingModeWithShiftAgreesWithTheFactorOfK) {
     EXPECT_NEAR(d1.load_factors[i] / d0.load_factors[i], 1.0, 1e-9);  // both Lanczos to 1e-12
 }
 
+/// Lowest load factor of a fork-supported beam (v = w = θx = 0 at both ends, u = 0 at x = 0)
+/// along x, n elements, under equal and opposite end moments M about local y = base y (uniform
+/// bending about the strong axis of a b × h rectangle, b along y, h along z).
+double lateral_torsional_load_factor(const Section& s, double L, int n, double M) {
+  Model m;
+  const int mat = m.add_material(kSteel);
+  const int sec = m.add_section(s);
+  const int a = m.add_node(Vec3::Zero()), b = m.add_node(Vec3(L, 0, 0));
+  m.add_beam_chain(a, b, n, mat, sec, Vec3::UnitY());
+  m.add_support({"fork_a", a, {true, true, true, true, false, false}});
+  m.add_support({"fork_b", b, {false, true, true, true, false, false}});
+  const DofMap dofs = build_dof_map(m);
+  BucklingLoad load;
+  load.nodal = VecX::Zero(dofs.n_dofs);
+  load.nodal(dofs.dof(a, 4)) = -M;
+  load.nodal(dofs.dof(b, 4)) = M;
+  BucklingOptions o;
+  o.n_modes = 2;  // the ± pair of lateral-torsional modes comes first
+  BucklingData d;
+  compute_buckling(m, load, o, d);
+  return d.load_factors.at(0);
+}
+
+TEST(BeamBuckling, UniformMomentLateralTorsionalBucklingConvergesToPiOverLSqrtEIzGJ) {
+  // The moment terms of McGuire et al. eq 9.18 carry this mode alone (N = 0): M_cr = (π/L)
+  // √(E I_z G J) (Timoshenko & Gere §6.2, prebuckling deflection neglected, as linear buckling
+  // does). Deep, narrow, shear-rigid section: I_y/I_z = 100.
+  const Section r = Section::rectangle(0.01, 0.1, kSteel.nu);
+  const Section s = Section::general(r.A, r.Iy, r.Iz, r.J, 0, 0);
+  const double L = 2.0;
+  const double ref = kPi / L * std::sqrt(kSteel.E * s.Iz * kSteel.G * s.J);
+  std::vector<double> dev;
+  for (int n : {16, 32, 64, 128}) {
+    dev.push_back((lateral_torsional_load_factor(s, L, n, 1.0) - ref) / ref);
+    RecordProperty("deviation_n" + std::to_string(n), sci(dev.back()));
+  }
+  // Converges from above at h² (the twist is interpolated linearly in eq 9.18's terms): ratio 4
+  // per halving (measured 4.00), 2.5e-5 at 128 elements.
+  for (std::size_t i = 1; i < dev.size(); ++i) EXPECT_NEAR(dev[i - 1] / dev[i], 4.0, 0.05);
+  EXPECT_GT(dev.back(), 0);
+  EXPECT_LT(dev.back(), 5e-5);
+}
+
+/// J_ν(x) by its power series (converges fast for the x ≈ 2 used here).
+double bessel_j(double nu, double x) {
+  double sum = 0;
+  for (int m = 0; m < 40; ++m)
+    sum += std::pow(-1.0, m) * std::pow(x / 2, 2 * m + nu) /
+           (std::tgamma(m + 1.0) * std::tgamma(m + nu + 1));
+  return sum;
+}
+
+TEST(BeamBuckling, SelfWeightCantileverBucklesAtGreenhillsLoad) {
+  // Greenhill (Timoshenko & Gere §2.13): a vertical cantilever under its own weight q per length
+  // buckles at q L³/EI = (3z/2)², z the first zero of J_{−1/3}. Gravity goes through
+  // timoshenko_gravity_load, and N varies linearly inside every element.
+  const double z = lowest_root([](double x) { return bessel_j(-1.0 / 3, x); }, 3.0);
+  const Section s = eb_circle(0.02);
+  Model m;
+  const int mat = m.add_material(kSteel);
+  const int sec = m.add_section(s);
+  const int a = m.add_node(Vec3::Zero()), b = m.add_node(Vec3(0, 0, kL));
+  m.add_beam_chain(a, b, 32, mat, sec, Vec3::UnitX());
+  m.add_clamp("root", a);
+  BucklingLoad load;
+  load.gravity = Vec3(0, 0, -9.81);
+  BucklingOptions o;
+  o.n_modes = 2;  // a round rod: the two bending planes buckle together
+  BucklingData d;
+  compute_buckling(m, load, o, d);
+  const double q = kSteel.rho * s.A * 9.81;
+  const double ref = 2.25 * z * z * kSteel.E * s.Iz / (q * kL * kL * kL);
+  const double dev = std::abs(d.load_factors.at(0) - ref) / ref;
+  RecordProperty("z", sci(z));
+  RecordProperty("deviation", sci(dev));
+  EXPECT_NEAR(2.25 * z * z, 7.837, 5e-4);  // the textbook's 7.837
+  EXPECT_LT(dev, 1e-6);                    // 32 Hermite elements; measured below
+}
+
 TEST(BeamBuckling, MechanismIsRefusedByName) {
   Column c = make_column({{kL, eb_circle(0.02), 4}}, true);
   c.model.supports[0].fixed[0] = false;  // nothing holds the column axially

@@ -203,5 +203,32 @@ TEST(GeometricStiffness, RigidArmTermEqualsSecondDerivativeOfAnExactRigidRotatio
   }
 }
 
+TEST(GeometricStiffness, NodalMassWeightUnderGravityIsAnOffsetLoadAtItsCentre) {
+  // A 40 kg payload with its centre 0.3 m above a spring-mounted node: under gravity its weight
+  // is a dead force at the centre, so the rotation block gets −offset_hessian(m g, c), the
+  // inverted-pendulum softening m g |c| about the horizontal axes.
+  const Vec3 c(0, 0, 0.3), g(0, 0, -9.81);
+  Model m;
+  const int gnd = m.add_node(Vec3::Zero()), p = m.add_node(Vec3::Zero());
+  m.add_clamp("ground", gnd);
+  Connector mount = Connector::fixed("mount", gnd, p);
+  for (int i = 0; i < 6; ++i)
+    mount = mount.with_component(i, JointComponent::spring(i < 3 ? 1e7 : 1e5));
+  m.add_connector(mount);
+  m.add_mass({"payload", p, 40.0, c, Mat3::Identity()});
+  BucklingLoad load;
+  load.reference_node = p;
+  load.gravity = g;
+  BucklingOptions o;
+  o.n_modes = 0;
+  BucklingData d;
+  compute_buckling(m, load, o, d);
+  const Mat3 fe = (d.K_t_symmetric - d.K_platform).bottomRightCorner<3, 3>();
+  Mat3 ref = Mat3::Zero();
+  ref(0, 0) = ref(1, 1) = -40.0 * 9.81 * 0.3;
+  // A 6×6 condensation of a 6-dof model: round-off of the two inverses only.
+  EXPECT_LT((fe - ref).cwiseAbs().maxCoeff(), 1e-9 * std::abs(ref(0, 0)));
+}
+
 }  // namespace
 }  // namespace stiffx::fem
