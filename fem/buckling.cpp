@@ -134,7 +134,8 @@ SparseMatrix assemble_geometric_stiffness(const Model& model, const DofMap& dofs
                                           const ConstraintSet& constraints, const VecX& u_full,
                                           const VecX& f_full,
                                           const std::vector<BeamSectionForces>& section_forces,
-                                          const std::vector<OffsetLoad>& offset_loads) {
+                                          const std::vector<OffsetLoad>& offset_loads,
+                                          bool rigid_offset_terms) {
   STIFFX_CHECK(section_forces.size() == model.beams.size(), InputError,
                "geometric stiffness: " << section_forces.size() << " section forces for "
                                        << model.beams.size() << " beams");
@@ -147,10 +148,12 @@ SparseMatrix assemble_geometric_stiffness(const Model& model, const DofMap& dofs
     for (int i = 0; i < 12; ++i)
       for (int j = 0; j < 12; ++j) trip.emplace_back(d[i / 6] + i % 6, d[j / 6] + j % 6, Kg(i, j));
   }
-  const VecX g = assemble_stiffness(model, dofs) * u_full - f_full;
-  add_rigid_offset_triplets(model, dofs, constraints, g, trip);
-  for (const OffsetLoad& o : offset_loads)
-    add_block(dofs.first_dof[o.node] + 3, -offset_hessian(o.force, o.offset), trip);
+  if (rigid_offset_terms) {
+    const VecX g = assemble_stiffness(model, dofs) * u_full - f_full;
+    add_rigid_offset_triplets(model, dofs, constraints, g, trip);
+    for (const OffsetLoad& o : offset_loads)
+      add_block(dofs.first_dof[o.node] + 3, -offset_hessian(o.force, o.offset), trip);
+  }
   SparseMatrix K_G(dofs.n_dofs, dofs.n_dofs);
   K_G.setFromTriplets(trip.begin(), trip.end());
   return K_G;
@@ -419,8 +422,8 @@ void compute_buckling(const Model& model, const BucklingLoad& load, const Buckli
   data.section_forces = all_section_forces(model, dofs, data.u, load.gravity);
   // The constraints as solved (deterministic: the same set compute_static_response built).
   const ConstraintSet set = build_model_constraints(model, dofs, data.statics.mechanisms.idle);
-  const SparseMatrix KG_full = assemble_geometric_stiffness(model, dofs, set, data.u, data.load,
-                                                            data.section_forces, offsets);
+  const SparseMatrix KG_full = assemble_geometric_stiffness(
+      model, dofs, set, data.u, data.load, data.section_forces, offsets, o.rigid_offset_terms);
   data.K = full_from_upper(data.statics.assembly.K);
   data.K_G = reduce_matrix(data.statics.reduction, KG_full);
   data.K_G = 0.5 * (data.K_G + SparseMatrix(data.K_G.transpose()));

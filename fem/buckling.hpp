@@ -76,6 +76,8 @@ struct BucklingOptions {
   int ncv = 0;  ///< Lanczos basis size (0: min(n, max(2·n_modes + 1, n_modes + 20)))
   /// Each mode's ‖(K + λK_G)φ‖∞ / ((‖K‖∞ + |λ|‖K_G‖∞)‖φ‖∞) must stay below this (SolverError).
   double residual_tolerance = 1e-8;
+  /// false: leave the rigid-arm and offset-load terms out of K_G (to measure their share).
+  bool rigid_offset_terms = true;
   PlatformStiffnessOptions statics;  ///< of the static solve (diagnosis, residual, threads)
 };
 
@@ -119,6 +121,7 @@ SparseMatrix assemble_geometric_stiffness(const Model& model, const DofMap& dofs
                                           const ConstraintSet& constraints, const VecX& u_full,
                                           const VecX& f_full,
                                           const std::vector<BeamSectionForces>& section_forces,
-                                          const std::vector<OffsetLoad>& offset_loads);
+                                          const std::vector<OffsetLoad>& offset_loads,
+                                          bool rigid_offset_terms = true);
 
 }  // namespace stiffx::fem

@@ -21,8 +21,8 @@ Eigen::Vector4d transverse_shape_slopes(double xi, double L, double phi) {
   return d;
 }
 
-/// ∫ N(x) (v'² + w'² + u'²) dx with N linear from N_a to N_b: 3-point Gauss is exact (the
-/// integrand is a quintic in x).
+/// ∫ N(x) (v'² + w'²) dx with N linear from N_a to N_b: 3-point Gauss is exact (the integrand is
+/// a quintic in x).
 void add_axial_force_terms(double L, double phi_y, double phi_z, double N_a, double N_b, Mat12& K) {
   const double g = std::sqrt(0.6) / 2;
   const std::array<double, 3> xi{0.5 - g, 0.5, 0.5 + g};
@@ -41,11 +41,6 @@ void add_axial_force_terms(double L, double phi_y, double phi_z, double N_a, dou
         K(xy[i], xy[j]) += c * dy(i) * dy(j);
         K(xz[i], xz[j]) += c * xz_sign[i] * xz_sign[j] * dz(i) * dz(j);
       }
-    const double ua = c / (L * L);  // u' = (u_b − u_a)/L
-    K(0, 0) += ua;
-    K(6, 6) += ua;
-    K(0, 6) -= ua;
-    K(6, 0) -= ua;
   }
 }
 

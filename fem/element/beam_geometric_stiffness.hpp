@@ -6,8 +6,12 @@
 ///
 /// K_G is the second variation of the work of the section forces on the rotations of the fibres
 /// (McGuire, Gallagher & Ziemian, "Matrix Structural Analysis", 2nd ed., §9.3, eq 9.18):
-///  - axial force N: K_G = ∫ N(x) (v'² + w'² + u'²) dx, with N varying linearly from end a to
-///    end b (a beam under its own weight), integrated exactly by 3-point Gauss;
+///  - axial force N: K_G = ∫ N(x) (v'² + w'²) dx, with N varying linearly from end a to end b (a
+///    beam under its own weight), integrated exactly by 3-point Gauss. Eq 9.18's N u'² term on
+///    the axial dofs (N/L against EA/L) is left out on purpose: it is the O(ε) difference between
+///    a Green-strain and an engineering-strain axial law, not a stability effect; without it a
+///    two-force member's tangent is k n nᵀ + (N/ℓ)(I − n nᵀ), the leg term of the analytic side
+///    (with it, (N/ℓ) I);
 ///  - torsion T and end bending moments M_y, M_z: the torsion–bending coupling terms of eq 9.18,
 ///    and the Wagner term N·I_p/(A L) on the twists, I_p = I_y + I_z.
 ///

@@ -28,7 +28,8 @@ TEST(GeometricStiffness, ShearRigidAxialTermIsTheTextbookHermiteMatrix) {
   BeamSectionForces f;
   f.at_a(0) = f.at_b(0) = N;
   const Mat12 K = beam_local_geometric_stiffness(s, L, 0, 0, f);
-  // Przemieniecki / McGuire et al. eq 9.18, axial part, both planes (θy = −dw/dx flips signs).
+  // Przemieniecki / McGuire et al. eq 9.18, axial part, both planes (θy = −dw/dx flips signs),
+  // without the N u'² term on the axial dofs (left out, see the header).
   Mat12 ref = Mat12::Zero();
   const double a = 6 * N / (5 * L), b = N / 10, c = 2 * N * L / 15, d = -N * L / 30;
   const auto plane = [&](int v1, int t1, int v2, int t2, double sg) {
@@ -41,8 +42,6 @@ TEST(GeometricStiffness, ShearRigidAxialTermIsTheTextbookHermiteMatrix) {
   };
   plane(1, 5, 7, 11, 1);
   plane(2, 4, 8, 10, -1);
-  ref(0, 0) = ref(6, 6) = N / L;
-  ref(0, 6) = ref(6, 0) = -N / L;
   const double wagner = N * (s.Iy + s.Iz) / (s.A * L);
   ref(3, 3) = ref(9, 9) = wagner;
   ref(3, 9) = ref(9, 3) = -wagner;

@@ -151,5 +151,107 @@ TEST(PlatformTangent, WholeTangentEqualsFiniteDifferencesOfTheExactHoldingWrench
   EXPECT_GT((r.fe.K_platform - r.fd).cwiseAbs().maxCoeff() / scale, 1e-4);
 }
 
+// A hexapod: six shear-rigid beam legs (one element each) between spherical joints, a rigid
+// platform (RBE2). Each leg is a two-force member, so its exact counterpart is an axial spring
+// k = EA/ℓ of the FE's length ℓ and pre-tension N (the FE's section force): the exact holding
+// wrench is w = Σ (N s/ℓ, (R a) × N s/ℓ), s = p + R a − b, N = k(|s| − ℓ₀), ℓ₀ = ℓ − N/k. The FE
+// tangent holds k n nᵀ + the leg's K_G (exactly (N/ℓ)(I − n nᵀ) across a leg with free end
+// rotations) + the platform's rigid-arm terms − ½[m]×, which is that wrench's exact derivative.
+struct Hexapod {
+  Model model;
+  int reference = -1;
+  std::array<Vec3, 6> base, arm;  ///< base points; platform points − P
+};
+
+Hexapod make_hexapod() {
+  Hexapod h;
+  const Vec3 P(0, 0, 0.6);
+  const int mat = h.model.add_material(Material::from_E_nu("steel", 210e9, 0.3, 7850));
+  const Section c = Section::circle(0.02, 0.3);
+  const int sec = h.model.add_section(Section::general(c.A, c.Iy, c.Iz, c.J, 0, 0));
+  h.reference = h.model.add_node(P);
+  RigidCoupling platform{"platform", h.reference, {}};
+  for (int i = 0; i < 6; ++i) {
+    const double tb = (i / 2) * 2.0944 + (i % 2 ? 0.25 : -0.25);
+    const double tp = (i / 2) * 2.0944 + 1.0472 + (i % 2 ? -0.8 : 0.8);
+    h.base[i] = Vec3(0.5 * std::cos(tb), 0.5 * std::sin(tb), 0);
+    h.arm[i] = Vec3(0.3 * std::cos(tp), 0.3 * std::sin(tp), 0.02 * (i % 2 ? 1 : -1));
+    const Vec3 top = P + h.arm[i];
+    const std::string n = "leg" + std::to_string(i);
+    const int g = h.model.add_node(h.base[i]), la = h.model.add_node(h.base[i]);
+    const int lb = h.model.add_node(top), pj = h.model.add_node(top);
+    h.model.add_clamp(n + ".ground", g);
+    h.model.add_connector(Connector::spherical(n + ".base", g, la));
+    h.model.add_beam(la, lb, mat, sec, (top - h.base[i]).cross(Vec3::UnitZ()), i);
+    h.model.add_connector(Connector::spherical(n + ".top", lb, pj));
+    platform.nodes.push_back(pj);
+  }
+  h.model.add_rigid_coupling(platform);
+  return h;
+}
+
+Vec6 hexapod_wrench(const Hexapod& h, const Vec3& dp, const Vec3& th,
+                    const std::array<double, 6>& N0) {
+  const double n = th.norm();
+  const Mat3 R = n > 0 ? Eigen::AngleAxisd(n, th / n).toRotationMatrix() : Mat3::Identity();
+  const double EA = 210e9 * Section::circle(0.02, 0.3).A;
+  Vec6 w = Vec6::Zero();
+  for (int i = 0; i < 6; ++i) {
+    const Vec3 P(0, 0, 0.6);
+    const double l = (P + h.arm[i] - h.base[i]).norm(), k = EA / l, l0 = l - N0[i] / k;
+    const Vec3 arm = R * h.arm[i], s = P + dp + arm - h.base[i];
+    const Vec3 f = k * (s.norm() - l0) * s / s.norm();
+    w.head<3>() += f;
+    w.tail<3>() += arm.cross(f);
+  }
+  return w;
+}
+
+TEST(PlatformTangent, BeamLegHexapodTangentEqualsExactTrussHexapod) {
+  const Hexapod h = make_hexapod();
+  Wrench w0;
+  w0 << 3e3, -2e3, -2e4, 1.5e3, 2e3, -1e3;  // leg strains ~1e-4
+  BucklingLoad load;
+  load.reference_node = h.reference;
+  load.reference_wrench = w0;
+  BucklingOptions o;
+  o.n_modes = 1;
+  BucklingData d, d_no_arms;
+  compute_buckling(h.model, load, o, d);
+  std::array<double, 6> N0;
+  for (int i = 0; i < 6; ++i) N0[i] = d.section_forces[i].at_b(0);
+  const auto central = [&](double step) {
+    Mat6 K;
+    for (int j = 0; j < 6; ++j) {
+      Vec6 dx = Vec6::Zero();
+      dx(j) = step;
+      K.col(j) = (hexapod_wrench(h, dx.head<3>(), dx.tail<3>(), N0) -
+                  hexapod_wrench(h, -dx.head<3>(), -dx.tail<3>(), N0)) /
+                 (2 * step);
+    }
+    return K;
+  };
+  const Mat6 fd = (4 * central(5e-5) - central(1e-4)) / 3;
+  EXPECT_LT((hexapod_wrench(h, Vec3::Zero(), Vec3::Zero(), N0) - w0).norm(), 1e-9 * w0.norm());
+  const double scale = fd.cwiseAbs().maxCoeff();
+  const double dev = (d.K_t_platform - fd).cwiseAbs().maxCoeff() / scale;
+  const Mat6 load_part = d.K_t_platform - d.K_platform;
+  const double load_rel = load_part.cwiseAbs().maxCoeff() / scale;
+  RecordProperty("deviation", sci(dev));
+  RecordProperty("load_part_relative", sci(load_rel));
+  // Exact up to the differences' error (Richardson, ~1e-12 of ‖K‖) and round-off; the load part
+  // (~1e-4 of ‖K‖) is thereby checked to ~1e-6 of itself.
+  EXPECT_LT(dev, 1e-10);
+  EXPECT_GT(load_rel, 1e-5);
+  // The share of the platform's rigid arms in the load-induced θy diagonal (the rest is the
+  // legs' K_G), recorded for the analytic side's comparison.
+  o.rigid_offset_terms = false;
+  compute_buckling(h.model, load, o, d_no_arms);
+  const double share = 1 - (d_no_arms.K_t_platform - d.K_platform)(4, 4) / load_part(4, 4);
+  RecordProperty("rigid_arm_share_theta_y", sci(share));
+  RecordProperty("first_load_factor", sci(d.load_factors.at(0)));
+  EXPECT_GT(share, 0.0);
+}
+
 }  // namespace
 }  // namespace stiffx::fem
