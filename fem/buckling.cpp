@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/errors.hpp"
 #include "core/spatial.hpp"
@@ -213,23 +214,23 @@ Mat6 condense_onto(CholmodSolver& solver, const std::vector<int>& r, int n, cons
   return 0.5 * (K + K.transpose());
 }
 
-/// K_t = K + K_G factored (refused when not positive definite: beyond the first buckling load),
-/// and the platform's 6×6 tangent.
-void compute_tangent(const BucklingLoad& load, BucklingData& data) {
-  data.K_t = data.K + data.K_G;
+/// The platform's 6×6 tangent: K + K_G factored (refused when not positive definite: at or beyond
+/// the first buckling load), condensed onto the reference node, plus the dead moment's −½[m]×.
+void compute_platform_tangent(const BucklingLoad& load, BucklingData& data) {
   const UpperMatrix Kt_upper = upper_of(data.K_t);
   data.tangent_solver.release();
   data.tangent_solver.analyze(Kt_upper);
   try {
     data.tangent_solver.factorize(Kt_upper);
   } catch (const SolverError& e) {
-    throw SolverError(std::string("buckling: the tangent K + K_G is not positive definite (the "
-                                  "load is at or beyond its first buckling load factor): ") +
-                      e.what());
+    std::ostringstream os;
+    os << "buckling: the tangent K + K_G is not positive definite: the load is at or beyond its "
+          "first buckling load";
+    if (!data.load_factors.empty()) os << " (lambda_1 = " << data.load_factors[0] << ")";
+    os << "; set BucklingOptions::platform_tangent = false for the modes alone (" << e.what()
+       << ")";
+    throw SolverError(os.str());
   }
-  data.K_platform = data.K_t_symmetric = data.K_t_platform = Mat6::Zero();
-  data.reference_moment.setZero();
-  if (load.reference_node < 0) return;
   const std::vector<int> r = reference_dofs(data, load.reference_node);
   const int n = data.statics.n_reduced_dofs;
   data.K_platform = condense_onto(data.statics.solver, r, n, "elastic");
@@ -427,17 +428,21 @@ void compute_buckling(const Model& model, const BucklingLoad& load, const Buckli
   data.K = full_from_upper(data.statics.assembly.K);
   data.K_G = reduce_matrix(data.statics.reduction, KG_full);
   data.K_G = 0.5 * (data.K_G + SparseMatrix(data.K_G.transpose()));
-  compute_tangent(load, data);
+  data.K_t = data.K + data.K_G;
   data.load_factors.clear();
   data.residual.clear();
   data.modes.resize(data.statics.n_full_dofs, 0);
   data.beam_energy_fraction.resize(static_cast<int>(model.beams.size()), 0);
   data.dominant_beam.clear();
-  if (o.n_modes == 0) return;
-  VecX lambda;
-  MatX Q;
-  solve_buckling_modes(o, data, lambda, Q);
-  finish_modes(model, o, lambda, Q, data);
+  if (o.n_modes > 0) {
+    VecX lambda;
+    MatX Q;
+    solve_buckling_modes(o, data, lambda, Q);
+    finish_modes(model, o, lambda, Q, data);
+  }
+  data.K_platform = data.K_t_symmetric = data.K_t_platform = Mat6::Zero();
+  data.reference_moment.setZero();
+  if (ref >= 0 && o.platform_tangent) compute_platform_tangent(load, data);
 }
 
 }  // namespace stiffx::fem

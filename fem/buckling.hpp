@@ -78,6 +78,10 @@ struct BucklingOptions {
   double residual_tolerance = 1e-8;
   /// false: leave the rigid-arm and offset-load terms out of K_G (to measure their share).
   bool rigid_offset_terms = true;
+  /// Factor K + K_G and condense it onto the reference node (when there is one). A load beyond
+  /// the first buckling load makes K + K_G indefinite: the tangent is then refused (SolverError);
+  /// false computes the modes alone.
+  bool platform_tangent = true;
   PlatformStiffnessOptions statics;  ///< of the static solve (diagnosis, residual, threads)
 };
 
@@ -108,8 +112,8 @@ struct BucklingData {
 /// Runs the analysis (see the file comment).
 /// \throws InputError for a bad model or load (no load at all, a bad node);
 ///         SingularStiffness for a mechanism (named, fem/mechanism.hpp); SolverError if K is
-///         not positive definite, K + K_G is not (the load exceeds the first buckling load: the
-///         tangent is then refused), Lanczos fails or a residual is too large.
+///         not positive definite, if the platform tangent is asked and K + K_G is not (the load
+///         is beyond the first buckling load), if Lanczos fails or a residual is too large.
 void compute_buckling(const Model& model, const BucklingLoad& load, const BucklingOptions& options,
                       BucklingData& data);
 

@@ -318,14 +318,18 @@ TEST(BeamBuckling, MechanismIsRefusedByName) {
   EXPECT_THROW(compute_buckling(c.model, c.load, BucklingOptions{}, d), SingularStiffness);
 }
 
-TEST(BeamBuckling, TangentBeyondTheFirstBucklingLoadIsRefused) {
+TEST(BeamBuckling, TangentBeyondTheFirstBucklingLoadIsRefusedButItsModesAreNot) {
   Column c = make_column({{kL, eb_circle(0.02), 8}}, true);
   const double lambda = first_load_factor(c);
   c.load.nodal *= 1.5 * lambda;
+  c.load.reference_node = c.nodes[c.nodes.size() / 2];
   BucklingOptions o;
-  o.n_modes = 0;
+  o.n_modes = 1;
   BucklingData d;
   EXPECT_THROW(compute_buckling(c.model, c.load, o, d), SolverError);
+  o.platform_tangent = false;
+  compute_buckling(c.model, c.load, o, d);
+  EXPECT_NEAR(d.load_factors.at(0) * 1.5, 1.0, 1e-10);  // linear in the load: round-off only
 }
 
 TEST(BeamBuckling, ZeroLoadIsRefused) {
