@@ -218,8 +218,11 @@ Mat6 condense_onto(CholmodSolver& solver, const std::vector<int>& r, int n, cons
 /// the first buckling load), condensed onto the reference node, plus the dead moment's −½[m]×.
 void compute_platform_tangent(const BucklingLoad& load, BucklingData& data) {
   const UpperMatrix Kt_upper = upper_of(data.K_t);
-  data.tangent_solver.release();
-  data.tangent_solver.analyze(Kt_upper);
+  // The pattern of K + K_G depends on the topology only: a pose sweep keeps its analysis.
+  if (!data.tangent_solver.has_pattern_of(Kt_upper)) {
+    data.tangent_solver.release();
+    data.tangent_solver.analyze(Kt_upper);
+  }
   try {
     data.tangent_solver.factorize(Kt_upper);
   } catch (const SolverError& e) {
@@ -326,8 +329,10 @@ void solve_buckling_modes(const BucklingOptions& o, BucklingData& data, VecX& la
       values(i) = values(i) > 0 ? 1.0 / values(i) : -1.0;
   } else {
     const UpperMatrix A = upper_of(SparseMatrix(data.K + o.shift * data.K_G));
-    data.tangent_solver.release();
-    data.tangent_solver.analyze(A);
+    if (!data.tangent_solver.has_pattern_of(A)) {
+      data.tangent_solver.release();
+      data.tangent_solver.analyze(A);
+    }
     data.tangent_solver.factorize(A);  // SolverError unless K + σK_G is positive definite
     ShiftedSolveOp op(data.tangent_solver, n, o.shift);
     ProductOp bop(data.K);

@@ -332,6 +332,27 @@ TEST(BeamBuckling, TangentBeyondTheFirstBucklingLoadIsRefusedButItsModesAreNot) 
   EXPECT_NEAR(d.load_factors.at(0) * 1.5, 1.0, 1e-10);  // linear in the load: round-off only
 }
 
+TEST(BeamBuckling, NonPositiveDefiniteStiffnessIsRefusedNotSolved) {
+  // A superelement of stiffness −2 K_beam in parallel with the column's beams: no mechanism
+  // (the diagnosis counts rigid motions only), but K is indefinite; CHOLMOD's factorization of
+  // the static solve refuses it before any K_G or mode is formed.
+  Column c = make_column({{kL, eb_circle(0.02), 1}}, true);
+  const BeamElement& b = c.model.beams[0];
+  SuperElement se;
+  se.name = "negative";
+  se.nodes = {b.node_a, b.node_b};
+  se.K_local = -2.0 * MatX(timoshenko_global_stiffness(c.model, b));
+  se.x_local = {c.model.nodes[b.node_a].x, c.model.nodes[b.node_b].x};
+  c.model.add_superelement(se);
+  BucklingData d;
+  try {
+    compute_buckling(c.model, c.load, BucklingOptions{}, d);
+    ADD_FAILURE() << "an indefinite K was solved";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BeamBuckling, ZeroLoadIsRefused) {
   Column c = make_column({{kL, eb_circle(0.02), 4}}, true);
   c.load.nodal.setZero();
