@@ -71,9 +71,9 @@ struct BucklingOptions {
   /// positive definite: 0 < σ < λ₁ for the positive modes). Spectra's buckling mode needs σ ≠ 0
   /// (its ν = λ/(λ − σ) is 1 for every mode at σ = 0).
   double shift = 0.0;
-  double tolerance = 1e-12;  ///< Lanczos tolerance on the Ritz values
-  int max_iterations = 1000;
-  int ncv = 0;  ///< Lanczos basis size (0: min(n, max(2·n_modes + 1, n_modes + 20)))
+  double tolerance = 1e-12;   ///< Lanczos tolerance on the Ritz values
+  int max_iterations = 1000;  ///< Lanczos restarts allowed (SolverError beyond)
+  int ncv = 0;                ///< Lanczos basis size (0: min(n, max(2·n_modes + 1, n_modes + 20)))
   /// Each mode's ‖(K + λK_G)φ‖∞ / ((‖K‖∞ + |λ|‖K_G‖∞)‖φ‖∞) must stay below this (SolverError).
   double residual_tolerance = 1e-8;
   /// false: leave the rigid-arm and offset-load terms out of K_G (to measure their share).
@@ -95,13 +95,16 @@ struct BucklingData {
   SparseMatrix K_G;  ///< reduced geometric stiffness Tᵀ K_G T, rigid-offset terms included
   SparseMatrix K_t;  ///< reduced tangent K + K_G (symmetric)
   /// Platform 6×6 about the reference node, base frame (zero without a reference node):
-  Mat6 K_platform = Mat6::Zero();        ///< elastic, condensed from K
-  Mat6 K_t_symmetric = Mat6::Zero();     ///< condensed from K + K_G
-  Mat6 K_t_platform = Mat6::Zero();      ///< K_t_symmetric − ½[m]× in the rotation block
-  Vec3 reference_moment = Vec3::Zero();  ///< m: dead moment at the reference node [N·m]
-  std::vector<double> load_factors;      ///< lowest positive λ, ascending
-  MatX modes;                            ///< full dofs (n_full × n), φᵀ K φ = 1
-  std::vector<double> residual;          ///< per mode (BucklingOptions::residual_tolerance)
+  Mat6 K_platform = Mat6::Zero();     ///< elastic, condensed from K
+  Mat6 K_t_symmetric = Mat6::Zero();  ///< condensed from K + K_G
+  Mat6 K_t_platform = Mat6::Zero();   ///< K_t_symmetric − ½[m]× in the rotation block
+  /// m [N·m]: the reference wrench's moment plus the nodal-load moment at the reference node
+  /// (an offset load's moment is a dead force's, conservative: it enters K_G instead).
+  Vec3 reference_moment = Vec3::Zero();
+  /// Lowest positive λ, ascending (at most n_modes; SolverError if none is positive).
+  std::vector<double> load_factors;
+  MatX modes;                    ///< full dofs (n_full × n), φᵀ K φ = 1
+  std::vector<double> residual;  ///< per mode (BucklingOptions::residual_tolerance)
   /// Per mode, the fraction of its strain energy ½φᵀKφ in each beam (n_beams × n_modes); the
   /// rest is in connector springs, superelements and solids.
   MatX beam_energy_fraction;
@@ -119,8 +122,9 @@ void compute_buckling(const Model& model, const BucklingLoad& load, const Buckli
 
 /// Full geometric stiffness (n_full × n_full, both triangles) of `model` for the static
 /// displacement u_full and load f_full: the beams' K_G from section_forces plus the rigid-offset
-/// and offset-load terms (file comment); `constraints` (build_model_constraints, as solved) give
-/// the rigid arms and the forces they carry.
+/// and offset-load terms (file comment; left out when rigid_offset_terms is false);
+/// `constraints` (build_model_constraints, as solved) tell which side of a joint passes its
+/// force to the other.
 SparseMatrix assemble_geometric_stiffness(const Model& model, const DofMap& dofs,
                                           const ConstraintSet& constraints, const VecX& u_full,
                                           const VecX& f_full,
