@@ -21,8 +21,9 @@
 /// node (OffsetLoad: a payload, a nodal mass's weight) adds the same with g = −F, d = o.
 /// Not included: the second-order terms of rigid *rotational* connector components (the
 /// moments carried by a revolute or universal joint), of joints with only some translations rigid
-/// (a prismatic joint at a platform), of RBE3 couplings, and load stiffness of
-/// dead moments anywhere but at the platform reference node.
+/// (a prismatic joint at a platform), of RBE3 couplings, the load stiffness of dead moments
+/// anywhere but at the platform reference node, and any K_G of solids and superelements (only
+/// beams carry one: the solid models' buckling is not covered).
 ///
 /// Convention of the platform tangent (shared with analytic/): K_t := ∂w/∂δx, w(x) the external
 /// wrench (force at the reference point P, moment about P, base frame, [Fx Fy Fz Mx My Mz]) that
