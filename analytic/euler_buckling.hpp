@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Euler buckling margin of a limb's leg as a pinned-pinned strut (an S…S, U…S or S-P-S leg
-/// between its end joints), for the loaded mechanism (issue #19):
+/// between its end joints), for the loaded mechanism:
 ///  - uniform leg: P_E = π² EI / L²;
 ///  - stepped leg (a cylinder of EI₁ over L₁, a rod of EI₂ over L₂): the lowest root of
 ///    k₂ tan(k₁L₁) + k₁ tan(k₂L₂) = 0, k_i² = P/(E I_i) (Timoshenko & Gere, Theory of Elastic

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The loaded (tangent) stiffness of the platform under an external wrench (issue #19):
+/// The loaded (tangent) stiffness of the platform under an external wrench:
 ///
 ///   K_t = Jᵀ k J + K_G (+ K_load for a follower load).
 ///

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The loaded structure (issue #19): geometric stiffness, tangent stiffness and linear buckling
+/// The loaded structure: geometric stiffness, tangent stiffness and linear buckling
 /// of an FE model under a load, on the same reduced dofs as its statics (u = T q, Tᵀ K T).
 ///
 /// Pipeline (compute_buckling): the linear static solve of the load (fem/platform_stiffness's
