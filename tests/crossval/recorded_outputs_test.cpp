@@ -13,10 +13,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "crossval/case.hpp"
 #include "crossval/output/results_json.hpp"
+#include "crossval/output/sweep_json.hpp"
 #include "crossval/run.hpp"
+#include "crossval/stages/sweep.hpp"
 #include "tests/crossval/test_files.hpp"
 
 using namespace stiffx;
@@ -28,18 +31,45 @@ namespace {
 
 const fs::path kSource = STIFFX_SOURCE_DIR;
 
+// The text with the checkout's path replaced (the path is the machine's, not the result's).
+json without_source_path(std::string text) {
+  const std::string src = kSource.string();
+  for (auto at = text.find(src); at != std::string::npos; at = text.find(src, at))
+    text.replace(at, src.size(), "<source>");
+  return json::parse(text);
+}
+
 // The run recorded: no solid model (its mesh is gmsh's and its cost the main job's), no modes.
 json run_json(const std::string& case_file) {
   RunOptions o;
   o.models = {true, true, false, true, true, false};
   o.modes = 0;
   o.coupling_attribution = false;
-  std::string text = results_json(run_case(load_case(case_file), o)).dump(1);
-  // The checkout's path is the machine's, not the result's.
-  const std::string src = kSource.string();
-  for (auto at = text.find(src); at != std::string::npos; at = text.find(src, at))
-    text.replace(at, src.size(), "<source>");
-  return json::parse(text);
+  return without_source_path(results_json(run_case(load_case(case_file), o)).dump(1));
+}
+
+// Every sweep of a case with the models that need no mesh (analytic and the paper's method), its
+// sweep.json without the build's identity (version and commit change with every commit).
+json sweeps_json(const std::string& case_file) {
+  const Case c = load_case(case_file);
+  json all = json::object();
+  for (const SweepSpec& s : c.sweeps) {
+    SweepOptions o;
+    o.models = {};
+    o.models[index_of(ModelKind::analytic)] = true;
+    o.models[index_of(ModelKind::paper_method)] = true;
+    o.n_threads = 1;
+    json j = without_source_path(sweep_json(run_sweep(c, s, o)));
+    j.erase("stiffx_version");
+    j.erase("stiffx_commit");
+    // K and C of every point are left out (4.4 MB for the 8 sweeps): each point's `indices` keep
+    // K_ii, 1/C_ii, the eigenvalue extremes, the indices and the deflections, and the full
+    // matrices are held by the results.json records and the merge tests.
+    for (json& p : j.at("points"))
+      for (auto& [model, v] : p.at("models").items()) v.erase("K"), v.erase("C");
+    all[s.name] = j;
+  }
+  return all;
 }
 
 // The largest |number| among the direct elements of an array (a matrix row's scale).
@@ -88,25 +118,49 @@ void expect_same(const json& a, const json& b, const std::string& path, double s
   }
 }
 
+// Compares `now` with the recorded file (or records it, with STIFFX_RECORD_OUTPUTS set).
+void check_recorded(const json& now, const fs::path& recorded, const std::string& name,
+                    int indent) {
+  if (std::getenv("STIFFX_RECORD_OUTPUTS") != nullptr) {
+    std::ofstream(recorded) << now.dump(indent) << "\n";
+    ADD_FAILURE() << "recorded " << recorded << ": commit it with the reason of the change";
+    return;
+  }
+  ASSERT_TRUE(fs::exists(recorded)) << recorded << " missing: run with STIFFX_RECORD_OUTPUTS=1";
+  int reported = 0;
+  expect_same(json::parse(stiffx::test::read_file(recorded)), now, name, 0, &reported);
+}
+
+// The six cases of cases/, by file stem.
+std::vector<fs::path> case_files() {
+  std::vector<fs::path> out;
+  for (const auto& entry : fs::directory_iterator(kSource / "cases"))
+    if (entry.path().extension() == ".yaml") out.push_back(entry.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace
 
 TEST(RecordedOutputs, EveryCaseWritesTheRecordedResultsJsonToRoundOff) {
-  const bool record = std::getenv("STIFFX_RECORD_OUTPUTS") != nullptr;
-  int n = 0;
-  for (const auto& entry : fs::directory_iterator(kSource / "cases")) {
-    if (entry.path().extension() != ".yaml") continue;
-    const std::string name = entry.path().stem().string();
-    const fs::path recorded = kSource / "tests/data/recorded" / (name + ".results.json");
-    const json now = run_json(entry.path().string());
-    ++n;
-    if (record) {
-      std::ofstream(recorded) << now.dump(1) << "\n";
-      ADD_FAILURE() << "recorded " << recorded << ": commit it with the reason of the change";
-      continue;
-    }
-    ASSERT_TRUE(fs::exists(recorded)) << recorded << " missing: run with STIFFX_RECORD_OUTPUTS=1";
-    int reported = 0;
-    expect_same(json::parse(stiffx::test::read_file(recorded)), now, name, 0, &reported);
+  const auto files = case_files();
+  EXPECT_EQ(files.size(), 6u);
+  for (const fs::path& f : files) {
+    const std::string name = f.stem().string();
+    check_recorded(run_json(f.string()), kSource / "tests/data/recorded" / (name + ".results.json"),
+                   name, 1);
   }
-  EXPECT_EQ(n, 6);  // the six cases of cases/
+}
+
+TEST(RecordedOutputs, EverySweepOfEveryCaseWritesTheRecordedSweepJsonToRoundOff) {
+  int n = 0;
+  for (const fs::path& f : case_files()) {
+    const std::string name = f.stem().string();
+    const json now = sweeps_json(f.string());
+    if (now.empty()) continue;  // a case without sweeps
+    n += static_cast<int>(now.size());
+    // One line: 2.1 MB for the 8 sweeps.
+    check_recorded(now, kSource / "tests/data/recorded" / (name + ".sweeps.json"), name, -1);
+  }
+  EXPECT_EQ(n, 8);  // the sweeps the cases declare
 }
