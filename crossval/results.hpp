@@ -116,11 +116,17 @@ struct ModelResult {
 struct CheckResult {
   const CheckSpec* spec = nullptr;
   bool evaluated = false;  ///< false when a model it needs is unavailable (counts as failed)
+  /// A model the check needs was not requested (`--models`): reported as SKIP, counted apart,
+  /// never a failure (docs/outputs.md, "Check kinds").
+  bool skipped = false;
   double value = 0, reference = 0;
   double deviation = 0;         ///< |v − r| / |r|
   double signed_deviation = 0;  ///< (v − r) / |r| (the quantity an expected deviation bands)
   bool passed = false;
   std::string message;  ///< reason when not evaluated
+  /// Failed: evaluated and outside its criterion, or not evaluated though its models were
+  /// requested (an unavailable model fails the check).
+  bool failed() const { return !passed && !skipped; }
 };
 
 /// What the paper's printed stiffness matrix says (Case::paper_matrix), at the pose it is

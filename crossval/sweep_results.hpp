@@ -48,9 +48,14 @@ struct SweepPoint {
 struct SweepCheckResult {
   const SweepCheckSpec* spec = nullptr;
   bool evaluated = false;  ///< false when too few points have the model (counts as failed)
-  double value = 0;        ///< the check's statistic
+  /// A model the check needs was not requested: SKIP, counted apart, never a failure.
+  bool skipped = false;
+  double value = 0;  ///< the check's statistic
   bool passed = false;
   std::string detail;  ///< where the statistic was attained, in words
+
+  /// Failed: evaluated and outside its criterion, or its requested models had too few points.
+  bool failed() const { return !passed && !skipped; }
 
   /// Records the evaluated statistic: passed when it lies in the check's expected-deviation
   /// band [low, high], or (a claim that holds) is at most its tolerance.

@@ -162,10 +162,11 @@ void print_status_table(const std::vector<Outcome>& outs) {
                     : ok == int(o.run->poses.size()) ? "ok"
                                                      : "some");
     }
-    const auto checks = o.run->all_checks();
-    int pass = 0;
-    for (const CheckResult* r : checks) pass += r->passed ? 1 : 0;
-    std::cout << std::setw(9) << (std::to_string(pass) + "/" + std::to_string(checks.size()))
+    // Passed of those evaluated or failed; a check skipped (its model not requested) is neither.
+    int pass = 0, counted = 0;
+    for (const CheckResult* r : o.run->all_checks())
+      pass += r->passed ? 1 : 0, counted += r->skipped ? 0 : 1;
+    std::cout << std::setw(9) << (std::to_string(pass) + "/" + std::to_string(counted))
               << std::setw(9) << fmt(o.seconds, 3)
               << (o.out_dir.empty() ? "" : o.out_dir + "/report.html") << "\n";
   }
@@ -225,6 +226,7 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
   const std::vector<Outcome> outs = run_all(files, opt, out);
   bool ok = true;
   std::vector<CaseOutcome> co;
+  CheckTally tally;
   std::size_t n_checks = 0;
   for (const auto& o : outs)
     if (o.run) n_checks += o.run->all_checks().size();
@@ -236,7 +238,9 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
     }
     for (const LabelledCheck& l : o.run->labelled_checks()) {
       const CheckResult& r = *l.result;
-      std::cout << (!r.passed                    ? "FAIL "
+      tally.add(r.skipped, r.passed, r.spec->expected_deviation);
+      std::cout << (r.skipped                    ? "SKIP "
+                    : !r.passed                  ? "FAIL "
                     : r.spec->expected_deviation ? "KNOWN "
                                                  : "PASS ")
                 << o.name << " " << r.spec->name;
@@ -249,9 +253,10 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
       else
         std::cout << ": " << r.message;
       std::cout << "\n";
-      ok = ok && r.passed;
+      ok = ok && !r.failed();
     }
   }
+  std::cout << tally.line() << "\n";
   if (!junit.empty()) {
     try {
       write_file_atomic(junit, junit_xml(co));

@@ -17,6 +17,7 @@
 #include "crossval/apps/cli_checks.hpp"
 #include "crossval/apps/sweep_limits.hpp"
 #include "crossval/case.hpp"
+#include "crossval/output/check_text.hpp"
 #include "crossval/output/format.hpp"
 #include "crossval/output/sweep_outputs.hpp"
 #include "crossval/stages/sweep.hpp"
@@ -95,12 +96,15 @@ void run_other_sweeps(SweepRun& r, const SweepOptions& opt,
   if (!others.empty()) evaluate_sweep_checks(r, others);
 }
 
-// Prints the checks; returns true when all pass.
-bool print_checks(const SweepRun& r) {
+// Prints the checks and counts them into *tally; returns true when none fails (a check whose model
+// was not requested is SKIP: neither).
+bool print_checks(const SweepRun& r, CheckTally* tally) {
   bool ok = true;
   for (const auto& c : r.checks) {
     const auto& k = *c.spec;
-    std::cout << (!c.passed              ? "FAIL "
+    tally->add(c.skipped, c.passed, k.expected_deviation);
+    std::cout << (c.skipped              ? "SKIP "
+                  : !c.passed            ? "FAIL "
                   : k.expected_deviation ? "KNOWN "
                                          : "PASS ")
               << r.c->name << " sweep " << r.spec->name << " " << k.name << ": "
@@ -110,7 +114,7 @@ bool print_checks(const SweepRun& r) {
                                              fmt(k.deviation_high) + "]"
                                        : "<= " + fmt(k.tolerance))
               << "); " << c.detail << "\n";
-    ok = ok && c.passed;
+    ok = ok && !c.failed();
   }
   return ok;
 }
@@ -206,6 +210,7 @@ int merge(const SweepCommand& cmd) {
   std::vector<MergedGroup> merged;
   for (const PartGroup& g : group_parts(cmd.merge)) merged.push_back(join_group(g));
   bool ok = true;
+  CheckTally tally;
   for (MergedGroup& m : merged) {
     std::vector<std::unique_ptr<Case>> oc;
     std::vector<std::unique_ptr<SweepRun>> orun;
@@ -216,8 +221,9 @@ int merge(const SweepCommand& cmd) {
     run_other_sweeps(m.r, opt, oc, orun);
     const std::string dir = write_sweep_outputs(m.r, cmd.out);
     print_summary(m.r, dir);
-    ok = print_checks(m.r) && ok;
+    ok = print_checks(m.r, &tally) && ok;
   }
+  std::cout << tally.line() << "\n";
   return ok ? 0 : 1;
 }
 
@@ -319,6 +325,7 @@ std::optional<std::string> chosen_sweeps(const SweepCommand& cmd, const Case& c,
 bool run_chosen(const SweepCommand& cmd, const Case& c, SweepOptions& opt,
                 const std::vector<const SweepSpec*>& chosen) {
   bool ok = true;
+  CheckTally tally;
   for (const SweepSpec* s : chosen) {
     opt.progress = progress_line(c.name + " sweep " + s->name);
     SweepRun r = run_sweep(c, *s, opt);
@@ -327,8 +334,9 @@ bool run_chosen(const SweepCommand& cmd, const Case& c, SweepOptions& opt,
     if (r.complete()) run_other_sweeps(r, opt, oc, orun);
     const std::string dir = write_sweep_outputs(r, cmd.out);
     print_summary(r, dir);
-    ok = print_checks(r) && ok;
+    ok = print_checks(r, &tally) && ok;
   }
+  std::cout << tally.line() << "\n";
   return ok;
 }
 

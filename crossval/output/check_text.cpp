@@ -29,6 +29,7 @@ std::string check_deviation(const CheckResult& r) {
 
 std::string check_verdict(const CheckResult& r) {
   const CheckSpec& c = *r.spec;
+  if (r.skipped) return "SKIP";
   if (!r.evaluated) return "FAIL";
   if (!c.expected_deviation) return r.passed ? "pass" : "FAIL";
   if (r.passed) return "known deviation (as measured)";
@@ -40,6 +41,23 @@ std::string check_verdict(const CheckResult& r) {
                : "FAIL: the known deviation changed sign";
   const bool grew = band_negative ? d < lo : d > hi;
   return grew ? "FAIL: the known deviation grew" : "FAIL: the known deviation shrank";
+}
+
+void CheckTally::add(bool skipped, bool passed, bool known_deviation) {
+  if (skipped)
+    ++skip;
+  else if (!passed)
+    ++fail;
+  else if (known_deviation)
+    ++known;
+  else
+    ++pass;
+}
+
+std::string CheckTally::line() const {
+  return std::to_string(pass + known + fail + skip) + " checks: " + std::to_string(pass) +
+         " PASS, " + std::to_string(known) + " KNOWN, " + std::to_string(fail) + " FAIL, " +
+         std::to_string(skip) + " SKIP";
 }
 
 }  // namespace stiffx::crossval

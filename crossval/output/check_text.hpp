@@ -15,8 +15,19 @@ std::string check_criterion(const CheckSpec& c);
 /// (v − r)/|r| for an expected deviation (as a percentage).
 std::string check_deviation(const CheckResult& r);
 
-/// "pass", "known deviation (as measured)", "FAIL" or, for an expected deviation outside its band,
-/// "FAIL: the known deviation vanished|changed sign|grew|shrank".
+/// "SKIP" (a model it needs was not requested), "pass", "known deviation (as measured)", "FAIL" or,
+/// for an expected deviation outside its band, "FAIL: the known deviation vanished|changed
+/// sign|grew|shrank".
 std::string check_verdict(const CheckResult& r);
+
+/// The one-line tally that `stiffx check` and `stiffx sweep` end with:
+/// "72 checks: 39 PASS, 33 KNOWN, 0 FAIL, 0 SKIP". PASS and KNOWN (a known deviation as measured)
+/// pass, FAIL fails, SKIP (a model it needs was not requested) is neither.
+struct CheckTally {
+  int pass = 0, known = 0, fail = 0, skip = 0;
+  /// Counts one check: skipped, else passed (a known deviation when `known_deviation`) or failed.
+  void add(bool skipped, bool passed, bool known_deviation);
+  std::string line() const;
+};
 
 }  // namespace stiffx::crossval

@@ -32,7 +32,7 @@ std::string junit_xml(const std::vector<CaseOutcome>& outcomes) {
     }
     for (const CheckResult* r : o.run->all_checks()) {
       ++n_tests;
-      if (!r->passed) ++n_fail;
+      if (r->failed()) ++n_fail;
     }
   }
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"stiffx check\" tests=\""
@@ -48,15 +48,17 @@ std::string junit_xml(const std::vector<CaseOutcome>& outcomes) {
       continue;
     }
     const auto checks = o.run->all_checks();
-    int f = 0;
-    for (const CheckResult* r : checks) f += r->passed ? 0 : 1;
+    int f = 0, skipped = 0;
+    for (const CheckResult* r : checks) f += r->failed() ? 1 : 0, skipped += r->skipped ? 1 : 0;
     os << "  <testsuite name=\"" << suite << "\" tests=\"" << checks.size() << "\" failures=\"" << f
-       << "\" errors=\"0\" time=\"" << o.seconds << "\">\n";
+       << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << o.seconds << "\">\n";
     for (const LabelledCheck& l : o.run->labelled_checks()) {
       const CheckResult& r = *l.result;
       const std::string name = r.spec->name + l.where;
       os << "    <testcase classname=\"" << suite << "\" name=\"" << html_escape(name) << "\">\n";
-      if (!r.passed) {
+      if (r.skipped) {
+        os << "      <skipped message=\"" << html_escape(r.message) << "\"/>\n";
+      } else if (!r.passed) {
         const std::string msg = html_escape(outcome_message(r));
         os << "      <failure message=\"" << msg << "\">" << msg << "</failure>\n";
       } else if (r.spec->expected_deviation) {

@@ -76,6 +76,7 @@ json check_json(const CheckResult& r, const std::string& pose_name) {
   jc["why"] = r.spec->why;
   jc["evaluated"] = r.evaluated;
   jc["passed"] = r.passed;
+  if (r.skipped) jc["skipped"] = true;  // a model it needs was not requested: never a failure
   if (r.evaluated) {
     jc["value"] = r.value;
     jc["reference"] = r.reference;

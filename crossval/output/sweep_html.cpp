@@ -90,9 +90,12 @@ void html_checks(std::ostream& os, const SweepRun& r) {
          << (k.expected_deviation ? "known contradiction, in [" + fmt(k.deviation_low) + ", " +
                                         fmt(k.deviation_high) + "]"
                                   : "≤ " + fmt(k.tolerance))
-         << "</td><td class='" << (c.passed ? "pass" : "fail") << "'>"
-         << (c.passed ? (k.expected_deviation ? "KNOWN" : "PASS") : "FAIL") << "</td><td>"
-         << html_escape(c.detail) << "</td><td>" << html_escape(k.why) << "</td></tr>";
+         << "</td><td class='" << (c.failed() ? "fail" : "pass") << "'>"
+         << (c.skipped  ? "SKIP"
+             : c.passed ? (k.expected_deviation ? "KNOWN" : "PASS")
+                        : "FAIL")
+         << "</td><td>" << html_escape(c.detail) << "</td><td>" << html_escape(k.why)
+         << "</td></tr>";
     }
     os << "</table>";
   }

@@ -123,6 +123,7 @@ json checks_json(const SweepRun& r) {
               {"expected_deviation", k.expected_deviation},
               {"detail", c.detail},
               {"why", k.why}};
+    if (c.skipped) e["skipped"] = true;  // a model it needs was not requested
     if (k.expected_deviation)
       e["band"] = {k.deviation_low, k.deviation_high};
     else

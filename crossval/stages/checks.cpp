@@ -1,6 +1,7 @@
 #include "crossval/stages/checks.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "core/errors.hpp"
 
@@ -22,6 +23,16 @@ double reference_of(const Case& c, const CheckSpec& ch, const PoseRun& pose) {
   return *ch.ref_value;
 }
 
+// The first model the check needs (its own, its reference model) that the run did not request.
+std::optional<ModelKind> unrequested_model(const CheckSpec& ch, const PoseRun& pose) {
+  const auto not_requested = [&](ModelKind m) {
+    return pose.model(m).status.state() == ModelStatus::State::not_requested;
+  };
+  if (not_requested(ch.model)) return ch.model;
+  if (ch.ref_model && not_requested(*ch.ref_model)) return *ch.ref_model;
+  return std::nullopt;
+}
+
 }  // namespace
 
 bool check_passes(const CheckSpec& c, double value, double reference) {
@@ -36,6 +47,12 @@ void evaluate_checks(const Case& c, PoseRun& pose) {
     if (ch.pose != pose.index) continue;
     CheckResult r;
     r.spec = &ch;
+    if (const auto m = unrequested_model(ch, pose)) {
+      r.skipped = true;
+      r.message = std::string("model '") + to_string(*m) + "' not requested";
+      pose.checks.push_back(r);
+      continue;
+    }
     try {
       const ModelResult& m = pose.model(ch.model);
       if (!m.available())

@@ -472,6 +472,16 @@ void evaluate_sweep_checks(SweepRun& r, const std::vector<const SweepRun*>& othe
   for (const SweepCheckSpec& k : r.spec->checks) {
     SweepCheckResult out;
     out.spec = &k;
+    // A model the check needs that this sweep did not compute: SKIP, not FAIL.
+    std::optional<ModelKind> missing;
+    for (const std::optional<ModelKind>& m : {std::optional<ModelKind>(k.model), k.ref_model})
+      if (m && !missing && !r.models[index_of(*m)]) missing = m;
+    if (missing) {
+      out.skipped = true;
+      out.detail = std::string("model '") + to_string(*missing) + "' not requested";
+      r.checks.push_back(out);
+      continue;
+    }
     if (k.over_profile)
       evaluate_profile_check(r, out, others);
     else

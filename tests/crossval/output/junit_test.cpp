@@ -16,7 +16,7 @@ TEST(Junit, JunitCountsEveryCheckFailureAndCaseError) {
                                 {"broken", "broken.yaml", nullptr, "bad <input> & more", 0.1}};
   const std::string x = junit_xml(outs);
   int failed = 0;
-  for (const CheckResult* c : r.all_checks()) failed += c->passed ? 0 : 1;
+  for (const CheckResult* c : r.all_checks()) failed += c->failed() ? 1 : 0;
   EXPECT_NE(x.find("tests=\"" + std::to_string(n + 1) + "\" failures=\"" + std::to_string(failed) +
                    "\" errors=\"1\""),
             std::string::npos)
@@ -24,4 +24,19 @@ TEST(Junit, JunitCountsEveryCheckFailureAndCaseError) {
   EXPECT_EQ(count(x, "<testcase "), n + 1);
   EXPECT_NE(x.find("name=\"tilted_beam_K33_equals_analytic @ tilted\""), std::string::npos);
   EXPECT_NE(x.find("bad &lt;input&gt; &amp; more"), std::string::npos);
+}
+
+TEST(Junit, ACheckOfAnUnrequestedModelIsASkippedTestcaseNotAFailure) {
+  RunOptions o;
+  o.models = {true, false, false, false, false, false};  // analytic only: the beam check skips
+  const CaseRun r = run_case(two_pose_case(), o);
+  const std::string x = junit_xml({{"two_pose", "two_pose.yaml", &r, "", 1.0}});
+  int skipped = 0, failed = 0;
+  for (const CheckResult* c : r.all_checks()) skipped += c->skipped, failed += c->failed();
+  EXPECT_GE(skipped, 1);
+  EXPECT_EQ(count(x, "<skipped message=\"model 'beam' not requested\"/>"), skipped) << x;
+  EXPECT_NE(x.find("failures=\"" + std::to_string(failed) + "\" errors=\"0\" skipped=\"" +
+                   std::to_string(skipped) + "\""),
+            std::string::npos)
+      << x;
 }
