@@ -18,3 +18,8 @@ add_executable(stiffx ${STIFFX_CROSSVAL_APP_SOURCES})
 target_link_libraries(stiffx PRIVATE stiffx::crossval CLI11::CLI11)
 stiffx_target_defaults(stiffx)
 target_compile_definitions(stiffx PRIVATE STIFFX_SOURCE_DIR="${STIFFX_ROOT}")
+
+# `cmake --install <build> [--prefix P] [--component stiffx]` installs the CLI as P/bin/stiffx
+# (tests/crossval/apps/cli_test.cpp installs it into a temporary prefix and runs --version).
+include(GNUInstallDirs)
+install(TARGETS stiffx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT stiffx)

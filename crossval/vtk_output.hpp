@@ -13,6 +13,7 @@
 
 #include "fem/io/vtk.hpp"
 
+#include "crossval/built_models.hpp"
 #include "crossval/results.hpp"
 
 namespace stiffx::crossval {
@@ -23,9 +24,27 @@ namespace stiffx::crossval {
 int write_vtk_outputs(const Case& c, const PoseRun& pose, const std::string& dir,
                       const std::string& prefix = "");
 
-/// Writes `<prefix><Fx..Mz>.vtu`, the solid model deformed by each unit wrench with its stresses,
-/// into `dir`; appends part-1 entries to `entries` when given. Returns the number of files.
-int write_solid_vtus(const SolidModel& sm, const FeResult& sr, const std::string& dir,
-                     const std::string& prefix, std::vector<fem::PvdEntry>* entries = nullptr);
+/// Writes `<prefix><Fx..Mz>.vtu`, the solid model of `pose` deformed by each unit wrench with its
+/// stresses, into `dir`; appends part-1 entries to `entries` when given. Returns the number of
+/// files. \throws Error when the pose has no solid model or its result no displacements.
+int write_solid_vtus(const PoseRun& pose, const std::string& dir, const std::string& prefix,
+                     std::vector<fem::PvdEntry>* entries = nullptr);
+
+/// The FieldData of every .vtu of `pose` (docs/outputs.md, "Opening the results in ParaView"):
+/// `model`, `pose`, `units` ("SI: m, N, Pa"), `stiffx_version`, `stiffx_commit` (strings).
+std::vector<fem::VtkFieldValue> vtu_identity(const PoseRun& pose, ModelKind model);
+
+/// FieldData `platform_twist`: the 6 dofs (v; ω) of `reference_node` in `u` (zeros without u),
+/// the twist the platform cells move by.
+fem::VtkFieldValue platform_twist_field(const fem::DofMap& dofs, int reference_node, const VecX& u);
+
+/// What a beam model's .vtu carries besides its displacement: cell arrays `limb` (−1 at
+/// connectors and the platform), `part` (the limb's name; a connector's: its joint's limb;
+/// "platform"), `joint_axis_z` / `joint_axis_x` at the connectors, and the rigid platform drawn
+/// through the limbs' platform joint points (fem::VtkRigidBody).
+fem::VtuContent beam_vtu_content(const Placement& pl, const BeamModel& bm);
+
+/// The same for the solid model (`limb` per tet10 element, −1 elsewhere).
+fem::VtuContent solid_vtu_content(const Placement& pl, const SolidModel& sm);
 
 }  // namespace stiffx::crossval

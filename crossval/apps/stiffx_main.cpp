@@ -8,6 +8,7 @@
 //   stiffx sweep CASE [--models ...] [--out DIR] [--shard i/N] [--max-memory GB] [--max-output GB]
 //                                        stiffness maps (sweep_command)
 //   stiffx sweep --merge PARTS... [--out DIR]
+//   stiffx --version                     version and commit (cli_help)
 //
 // Every option and output path is checked before any computation (apps/cli_checks).
 // Exit status: 0 success, 1 a check failed or a case could not be run, 2 bad command line.
@@ -26,6 +27,7 @@
 
 #include "core/errors.hpp"
 #include "crossval/apps/cli_checks.hpp"
+#include "crossval/apps/cli_help.hpp"
 #include "crossval/apps/paper_table.hpp"
 #include "crossval/apps/sweep_command.hpp"
 #include "crossval/case.hpp"
@@ -461,6 +463,8 @@ int main(int argc, char** argv) {
     sub->add_option("--max-memory", a.max_memory_gb,
                     "refuse a solid model whose estimated memory exceeds this many GB "
                     "(default: 80 % of the machine's physical memory)");
+  app.set_version_flag("--version", version_text(), "print the version and commit, then exit");
+  show_defaults(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

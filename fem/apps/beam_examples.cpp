@@ -113,7 +113,7 @@ void gough_stewart(std::vector<Row>& rows, const std::string& vtu_dir) {
     for (int lc = 0; lc < 6; ++lc) {
       const std::string f = "gough_stewart_" + std::to_string(lc) + ".vtu";
       write_vtu(vtu_dir + "/" + f, b.model, data.dofs, data.displacements.col(lc));
-      entries.push_back({static_cast<double>(lc), 0, f});
+      entries.push_back({static_cast<double>(lc), 0, f, "load case " + std::to_string(lc)});
     }
     write_pvd(vtu_dir + "/gough_stewart.pvd", entries);
   }

@@ -16,7 +16,9 @@ stiffx_target_defaults(crossval_heavy_tests)
 target_compile_definitions(crossval_heavy_tests PRIVATE STIFFX_SOURCE_DIR="${STIFFX_ROOT}")
 gtest_discover_tests(crossval_heavy_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS heavy)
 add_dependencies(crossval_tests stiffx)
-target_compile_definitions(crossval_tests PRIVATE STIFFX_BIN="$<TARGET_FILE:stiffx>")
+target_compile_definitions(
+  crossval_tests PRIVATE STIFFX_BIN="$<TARGET_FILE:stiffx>" STIFFX_CMAKE="${CMAKE_COMMAND}"
+                         STIFFX_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
 # Every case in cases/ is checked at the quick mesh level (this is how CI gates on the cases).
 file(GLOB _cases CONFIGURE_DEPENDS ${STIFFX_ROOT}/cases/*.yaml)

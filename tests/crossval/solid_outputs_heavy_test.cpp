@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include <vtkCellData.h>
@@ -120,7 +121,11 @@ TEST(SolidVtu, VtkReaderFindsTet10CellsDisplacementAndVonMisesPerLoadCase) {
   const Stewart& s = stewart();
   const fs::path d = scratch("vtu");
   std::vector<fem::PvdEntry> entries;
-  ASSERT_EQ(write_solid_vtus(s.sm, s.sr, d.string(), "solid_", &entries), 6);
+  PoseRun pose;
+  pose.placement = s.pl;
+  pose.solid_model = std::make_shared<const SolidModel>(s.sm);
+  pose.solid = std::make_shared<const FeResult>(s.sr);
+  ASSERT_EQ(write_solid_vtus(pose, d.string(), "solid_", &entries), 6);
   ASSERT_EQ(entries.size(), 6u);
   const auto& names = kLoadNames;
   for (int k = 0; k < 6; ++k) {

@@ -123,12 +123,12 @@ TEST(Cli, VtuAndPvdOutputsLoadInVtkWithDisplacementEqualToComplianceColumn) {
   const nlohmann::json j = nlohmann::json::parse(read_file(cd / "results.json"));
   const auto& C = j["models"]["beam"]["C"];
   // The .pvd lists 6 load cases of the beam model, 6 of the solid model and the eigenscrew
-  // axes; every file loads.
+  // axes at each of the 6 load cases; every file loads.
   const std::string pvd = read_file(cd / "stewart_6sps.pvd");
   int n_sets = 0;
   for (auto p = pvd.find("<DataSet"); p != std::string::npos; p = pvd.find("<DataSet", p + 1))
     ++n_sets;
-  EXPECT_EQ(n_sets, 13);
+  EXPECT_EQ(n_sets, 18);
   EXPECT_NE(pvd.find("part=\"1\" file=\"solid_Fx.vtu\""), std::string::npos) << pvd;
   // results.json carries the solid model, the CalculiX deck is written, and the skipped
   // convergence study says why.

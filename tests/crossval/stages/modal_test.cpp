@@ -136,7 +136,7 @@ modal: {modes: 3}
   EXPECT_THROW(load_case_from_string(yaml, "t.yaml"), InputError);
 }
 
-TEST(Modal, CaseOutputsHoldTheModalReportSectionAndAModeShapePvdTimedByFrequency) {
+TEST(Modal, CaseOutputsHoldTheModalReportSectionAndAModeShapePvdTimedByModeNumber) {
   const Case c = load_case(kCases + "stewart_6sps.yaml");
   RunOptions opt;
   opt.models = {true, true, false, false};
@@ -150,14 +150,15 @@ TEST(Modal, CaseOutputsHoldTheModalReportSectionAndAModeShapePvdTimedByFrequency
   std::stringstream ss;
   ss << pvd.rdbuf();
   const std::string text = ss.str();
-  // One DataSet per mode, its timestep the mode's frequency [Hz] (ParaView's Animate Modes).
+  // One DataSet per mode, its timestep the mode number 1, 2, … (degenerate modes share a
+  // frequency; tests/crossval/output/paraview_outputs_test.cpp checks the names and FieldData).
   const std::regex ds("timestep=\"([^\"]+)\"[^>]*file=\"(modes_beam_[0-9]+\\.vtu)\"");
   const auto& modes = run.first().modal->model(ModelKind::beam).modes;
   std::size_t i = 0;
   for (auto it = std::sregex_iterator(text.begin(), text.end(), ds); it != std::sregex_iterator();
        ++it, ++i) {
     ASSERT_LT(i, modes.size());
-    EXPECT_NEAR(std::stod((*it)[1]), modes[i].frequency_hz, 1e-5 * modes[i].frequency_hz);
+    EXPECT_EQ(std::stod((*it)[1]), static_cast<double>(i + 1));
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + std::string((*it)[2])));
   }
   EXPECT_EQ(i, modes.size());
