@@ -229,6 +229,49 @@ TEST(ParaView, LoadCasePlatformCellsMoveByExactlyTheRigidMotionOfThePlatformTwis
   EXPECT_LE(worst_c, 1e-9);  // as Cli.VtuAndPvdOutputs...: C is symmetrized before results.json
 }
 
+// An independent path: the FE model's own nodes at the platform joint points (the rigid
+// coupling's slaves, whose displacements come from the solver's elimination u = T q) move as the
+// drawn platform does. 1e-12 of the largest platform displacement: T q is a product of a few
+// terms per entry (rounding ~1e-16 each), far below that.
+TEST(ParaView, PlatformCellsMoveWithTheFeModelsOwnNodesAtThePlatformJoints) {
+  double worst = 0;
+  for (const std::string model : {"beam", "solid"})
+    for (int k = 0; k < 6; ++k) {
+      const auto g = read_vtu(stewart_out() / (model + "_" + kLoadNames[k] + ".vtu"));
+      auto* part = vtkStringArray::SafeDownCast(g->GetCellData()->GetAbstractArray("part"));
+      vtkDataArray* disp = g->GetPointData()->GetArray("displacement");
+      ASSERT_TRUE(part && disp);
+      std::set<vtkIdType> drawn;  // the platform cells' points
+      for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c) {
+        if (part->GetValue(c) != "platform") continue;
+        vtkIdType np;
+        const vtkIdType* ids;
+        g->GetCellPoints(c, np, ids);
+        drawn.insert(ids, ids + np);
+      }
+      int n_matched = 0;
+      double largest = 0, err = 0;
+      for (vtkIdType p : drawn) {
+        double x[3], u[3];
+        g->GetPoint(p, x);
+        disp->GetTuple(p, u);
+        largest = std::max(largest, Vec3(u[0], u[1], u[2]).norm());
+        for (vtkIdType q = 0; q < *drawn.begin(); ++q) {  // the model's own nodes come first
+          double y[3], v[3];
+          g->GetPoint(q, y);
+          if ((Vec3(x[0], x[1], x[2]) - Vec3(y[0], y[1], y[2])).norm() > 1e-9) continue;
+          disp->GetTuple(q, v);
+          err = std::max(err, (Vec3(u[0], u[1], u[2]) - Vec3(v[0], v[1], v[2])).norm());
+          ++n_matched;
+        }
+      }
+      EXPECT_GE(n_matched, 7) << model << " " << kLoadNames[k];  // reference and six joints
+      worst = std::max(worst, err / largest);
+    }
+  ::testing::Test::RecordProperty("max_rel_platform_vs_fe_nodes", sci(worst));
+  EXPECT_LE(worst, 1e-12);
+}
+
 TEST(ParaView, ConnectorCellsAreMarkedAsConnectorsWithTheirJointsLimbAndNoLimbIndex) {
   for (const std::string file : {"beam_Fz.vtu", "solid_Fz.vtu", "modes_solid_1.vtu"}) {
     const auto g = read_vtu(stewart_out() / file);
