@@ -134,7 +134,9 @@ TEST(SolidVtu, VtkReaderFindsTet10CellsDisplacementAndVonMisesPerLoadCase) {
     r->SetFileName((d / (std::string("solid_") + names[k] + ".vtu")).c_str());
     r->Update();
     vtkUnstructuredGrid* g = r->GetOutput();
-    ASSERT_EQ(g->GetNumberOfPoints(), static_cast<vtkIdType>(s.sm.model.nodes.size()));
+    // The model's nodes, then the drawn platform's: its reference point and one per limb.
+    ASSERT_EQ(g->GetNumberOfPoints(),
+              static_cast<vtkIdType>(s.sm.model.nodes.size() + 1 + s.pl.limbs.size()));
     int n_tet10 = 0;
     for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c)
       n_tet10 += g->GetCellType(c) == VTK_QUADRATIC_TETRA ? 1 : 0;
