@@ -6,8 +6,12 @@
 /// `pitch` and `direction`), per unit wrench the deformed solid model (`solid_<dof>.vtu`: tet10
 /// cells (VTK 24) with point arrays `displacement` and `rotation`, cell arrays `von_mises`,
 /// `von_mises_max`, `stress` [Pa] and `limb`; connectors as vertices), and `<case>.pvd`
-/// collecting them (timestep = load case 0..5, part 0 = beam, 1 = solid, 2 = eigenscrews).
-/// Further poses of a run write the same files prefixed by the pose name, and `<case>_<pose>.pvd`.
+/// collecting them (timestep = load case 0..5, part 0 = beam, 1 = solid, 2 = eigenscrews listed at
+/// every load case; blocks named "beam Fx", "solid Fx", "eigenscrews"). The beam and solid files
+/// draw the rigid platform (cells with `part` "platform", moved by the platform twist) and mark
+/// every cell's `kind` and `part`; every file has FieldData (vtu_identity, the load case, the
+/// platform twist). Further poses of a run write the same files prefixed by the pose name, and
+/// `<case>_<pose>.pvd`.
 #include <string>
 #include <vector>
 

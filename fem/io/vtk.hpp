@@ -29,8 +29,9 @@ struct VtkArray {
   std::string name;
   int n_components = 1;
   Location location = Location::points;
-  /// Row-major values: n_components per point (Points) or per item of the given kind (one per
-  /// beam, solid or connector, in model order); cells of other kinds get `fill`.
+  /// Row-major values: n_components per model node (Points) or per item of the given kind (one
+  /// per beam, solid or connector, in model order); cells of other kinds (rigid-body cells too)
+  /// get `fill`, the rigid bodies' points get 0.
   std::vector<double> values;
   /// Value of every component at the cells of the other kinds (cell arrays only), e.g. −1 for a
   /// per-beam index that connectors do not have.
