@@ -73,7 +73,7 @@ void write_eigenscrews(const PoseRun& pose, const std::string& path) {
 int limb_of_joint(const Placement& pl, const PlacedJoint* j) {
   for (std::size_t l = 0; j && l < pl.limbs.size(); ++l)
     for (const PlacedJoint& pj : pl.limbs[l].joints)
-      if (pj.spec == j->spec) return static_cast<int>(l);
+      if (j->spec && pj.spec == j->spec) return static_cast<int>(l);
   return -1;
 }
 
