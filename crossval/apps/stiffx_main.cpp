@@ -29,6 +29,7 @@
 #include "crossval/apps/cli_checks.hpp"
 #include "crossval/apps/cli_help.hpp"
 #include "crossval/apps/paper_table.hpp"
+#include "crossval/apps/run_summary.hpp"
 #include "crossval/apps/sweep_command.hpp"
 #include "crossval/case.hpp"
 #include "crossval/output/case_outputs.hpp"
@@ -82,17 +83,6 @@ std::vector<std::string> model_failures(const CaseRun& run, const std::string& w
   return out;
 }
 
-/// One case file's outcome in this invocation.
-struct Outcome {
-  std::string file;
-  std::string name;
-  std::unique_ptr<Case> c;
-  std::unique_ptr<CaseRun> run;
-  std::string error;
-  std::string out_dir;
-  double seconds = 0;
-};
-
 Outcome run_one(const std::string& file, const RunOptions& base, int idx, int n,
                 const std::string& out_dir) {
   Outcome o;
@@ -138,81 +128,6 @@ std::vector<Outcome> run_all(const std::vector<std::string>& files, const RunOpt
   for (const auto& f : files)
     outs.push_back(run_one(f, opt, ++i, static_cast<int>(files.size()), out_dir));
   return outs;
-}
-
-void print_status_table(const std::vector<Outcome>& outs) {
-  std::cout << std::left << std::setw(34) << "case" << std::setw(7) << "poses";
-  // A column per model, at least 14 wide and one wider than its name.
-  const auto width = [](ModelKind m) {
-    return std::max<int>(14, static_cast<int>(std::string(to_string(m)).size()) + 1);
-  };
-  for (ModelKind m : kModelKinds) std::cout << std::setw(width(m)) << to_string(m);
-  std::cout << std::setw(9) << "checks" << std::setw(9) << "seconds"
-            << "report\n";
-  for (const auto& o : outs) {
-    std::cout << std::left << std::setw(34) << o.name;
-    if (!o.run) {
-      std::cout << "ERROR: " << o.error << "\n";
-      continue;
-    }
-    std::cout << std::setw(7) << o.run->poses.size();
-    for (ModelKind m : kModelKinds) {
-      int ok = 0;
-      for (const auto& p : o.run->poses) ok += p.model(m).available() ? 1 : 0;
-      std::cout << std::setw(width(m))
-                << (ok == 0                          ? "-"
-                    : ok == int(o.run->poses.size()) ? "ok"
-                                                     : "some");
-    }
-    // Passed of those evaluated or failed; a check skipped (its model not requested) is neither.
-    int pass = 0, counted = 0;
-    for (const CheckResult* r : o.run->all_checks())
-      pass += r->passed ? 1 : 0, counted += r->skipped ? 0 : 1;
-    std::cout << std::setw(9) << (std::to_string(pass) + "/" + std::to_string(counted))
-              << std::setw(9) << fmt(o.seconds, 3)
-              << (o.out_dir.empty() ? "" : o.out_dir + "/report.html") << "\n";
-  }
-}
-
-// The headline comparison per case: the paper table rows at the first pose.
-void print_paper_tables(const std::vector<Outcome>& outs) {
-  for (const auto& o : outs)
-    if (o.run && !o.c->paper.empty()) print_paper_table(o.name, *o.c, *o.run);
-}
-
-std::string canonical(const std::string& f) {
-  std::error_code ec;
-  const fs::path p = fs::weakly_canonical(f, ec);
-  return ec ? f : p.string();
-}
-
-// Every `compare:` block whose other case ran in this invocation: printed and written to
-// <out>/<name>.md. Returns false when a page could not be written.
-bool write_comparisons(const std::vector<Outcome>& outs, const std::string& out_dir) {
-  bool ok = true;
-  for (const auto& a : outs) {
-    if (!a.run) continue;
-    for (const auto& spec : a.c->comparisons) {
-      const Outcome* b = nullptr;
-      for (const auto& o : outs)
-        if (o.run && canonical(o.file) == canonical(spec.other_file)) b = &o;
-      if (!b) {
-        std::cerr << "note: comparison '" << spec.name << "' of " << a.name
-                  << " skipped: " << spec.other_file << " was not run in this invocation\n";
-        continue;
-      }
-      const std::string text = comparison_markdown(compare_cases(spec, *a.run, *b->run));
-      std::cout << "\n" << text;
-      if (out_dir.empty()) continue;
-      try {
-        write_file_atomic((fs::path(out_dir) / (spec.name + ".md")).string(), text);
-      } catch (const stiffx::Error& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        ok = false;
-      }
-    }
-  }
-  return ok;
 }
 
 int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::string& junit,
