@@ -106,6 +106,16 @@ loads:
   wrench: [100, 0, -500, 0, 0, 10000]   # N and N*mm (10 N*m about z)
 mesh:
   beam_elements_per_segment: 4
+# The loaded state (the `loaded:` block, docs/case-format.md; issue #19): a 10 kN payload hanging
+# below the reference point plus a 200 N*m moment about x (an overhanging tool), held as a dead
+# load. Reading: every leg is compressed (about 1.7-2.4 kN, the moment shifting the share
+# between the legs), so K_t = K + K_G is softened by t/L (I - u u^T) per leg and the dead moment
+# makes it non-symmetric (-1/2 [m]x); the pistons' rods (d 25 mm) buckle first, at a load factor
+# near the weakest leg's pinned-pinned Euler margin.
+loaded:
+  wrench: [0, 0, -10000, 200000, 0, 0]   # N and N*mm (200 N*m about x)
+  following: dead
+  buckling_modes: 3
 # Natural modes (the `modal:` block, docs/case-format.md). A synthetic case: the platform is ASSUMED to be a steel disc of radius
 # 300 mm (the joint circle) and thickness 20 mm, centre of mass at the reference point:
 # m = 7850 pi 0.3^2 0.02 = 44.39 kg, Ixx = Iyy = m (3 r^2 + t^2)/12 = 1.0003 kg m^2,

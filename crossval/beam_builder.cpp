@@ -78,8 +78,10 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
       const int end = m.add_node(seg.end);
       m.add_beam_chain(cur, end, opt.elements_per_segment, mat_index.at(seg.spec->material), si,
                        l.section_frame.col(1), static_cast<int>(li));
-      for (int e = 0; e < opt.elements_per_segment; ++e)
+      for (int e = 0; e < opt.elements_per_segment; ++e) {
         bm.beam_limb.push_back(static_cast<int>(li));
+        bm.beam_segment.push_back(s);
+      }
       cur = end;
       joints_at(s + 1, seg.end);
     }
@@ -92,7 +94,10 @@ BeamModel build_beam_model(const Case& c, const Placement& pl, const BeamOptions
       const Vec3 y = (helper - helper.dot(e) * e).normalized();
       m.add_beam_chain(bm.reference_node, cur, opt.elements_per_segment, spider_material,
                        spider_section, y, -1);
-      for (int e2 = 0; e2 < opt.elements_per_segment; ++e2) bm.beam_limb.push_back(-1);
+      for (int e2 = 0; e2 < opt.elements_per_segment; ++e2) {
+        bm.beam_limb.push_back(-1);
+        bm.beam_segment.push_back(-1);
+      }
     } else {
       platform.nodes.push_back(cur);
     }

@@ -31,6 +31,9 @@ struct BeamModel {
   std::vector<const PlacedJoint*> connector_joints;
   /// Per beam element: limb index (for output).
   std::vector<int> beam_limb;
+  /// Per beam element: its segment in the limb (0-based, base → platform); −1 for a
+  /// platform-spider element (buckling modes name the segment that buckles).
+  std::vector<int> beam_segment;
 };
 
 /// The solid FE model and the bookkeeping needed to report on it.

@@ -38,6 +38,8 @@ const BlockDecl& case_block() {
        {"poses", ValueType::list, Need::required, "", "1 to " + std::to_string(kMaxPoses),
         "block poses[]; every pose is evaluated, the first in full"},
        {"loads", ValueType::map, Need::optional, "", "", "block loads"},
+       {"loaded", ValueType::map, Need::optional, "", "",
+        "block loaded; the tangent stiffness and buckling under a preload"},
        {"mesh", ValueType::map, Need::optional, "", "", "block mesh"},
        {"analytic", ValueType::map, Need::optional, "", "", "block analytic"},
        {"paper", ValueType::list, Need::optional, "", "at most " + std::to_string(kMaxPaperValues),
@@ -114,6 +116,7 @@ void parse_lists(const Field& root, const Units& u, Case& c) {
 // The blocks after the mechanism and the poses, which name them.
 void parse_studies(const Field& root, const Units& u, Case& c) {
   if (root.has("loads")) c.load = parse_loads(root["loads"], u);
+  if (root.has("loaded")) c.loaded = parse_loaded(root["loaded"], u);
   if (root.has("modal")) c.modal = parse_modal(root["modal"], u, c);
   if (root.has("mesh")) c.mesh = parse_mesh(root["mesh"]);
   if (root.has("analytic")) c.analytic = parse_analytic(root["analytic"]);

@@ -142,6 +142,23 @@ struct LoadSpec {
   bool given = false;
 };
 
+/// The loaded state (`loaded:` block, docs/case-format.md; issue #19): a preload held at the
+/// reference point under which every pose's tangent stiffness K_t = ∂w/∂δx and the beam
+/// model's linear buckling load factors are computed (crossval/stages/loaded.hpp).
+struct LoadedSpec {
+  /// How the preload behaves when the platform moves (analytic::LoadFollowing).
+  enum class Following {
+    dead,      ///< fixed in the base frame
+    follower,  ///< fixed in the platform frame
+  };
+  bool given = false;              ///< the case has a `loaded:` block
+  Wrench wrench = Wrench::Zero();  ///< (f; m) [N, N·m], base frame, about the reference point
+  Following following = Following::dead;
+  int buckling_modes = 3;       ///< lowest buckling load factors asked of the beam model
+  Vec3 gravity = Vec3::Zero();  ///< [m/s²], base frame: the beam links' self-weight (FE only)
+  SourceRef src;
+};
+
 /// A value published by the paper the case reproduces, in SI.
 struct PaperValue {
   std::string name;                ///< e.g. "k_x"
@@ -322,6 +339,7 @@ struct Case {
   std::vector<LimbSpec> limbs;
   std::vector<PoseSpec> poses;
   LoadSpec load;
+  LoadedSpec loaded;  ///< the preload of the loaded state (`loaded:`), if given
   MeshSpec mesh;
   AnalyticSpec analytic;
   std::vector<PaperValue> paper;

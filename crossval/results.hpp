@@ -14,6 +14,7 @@
 
 #include "crossval/case.hpp"
 #include "crossval/convergence.hpp"
+#include "crossval/loaded_results.hpp"
 #include "crossval/modal_results.hpp"
 #include "crossval/model_kind.hpp"
 #include "crossval/model_status.hpp"
@@ -52,6 +53,9 @@ struct RunOptions {
   /// Natural modes per FE model (crossval/stages/modal.hpp): −1 = the case's `modal.modes`
   /// (none without a `modal:` block), 0 = no modal analysis, N > 0 = N modes.
   int modes = -1;
+  /// The loaded state (crossval/stages/loaded.hpp) at every pose of a case with `loaded:`; the
+  /// what-if variants run without it.
+  bool loaded = true;
   /// Keep the solid model in the PoseRun (for VTK output and the CalculiX deck).
   bool keep_solid_model = true;
   /// Progress callback (stage description); may be empty. The library never prints.
@@ -183,6 +187,8 @@ struct PoseRun {
   PaperMatrixAnalysis paper_matrix;         ///< the printed matrix, at its pose
   std::vector<CheckResult> checks;          ///< the case's checks that belong to this pose
   std::shared_ptr<const PoseModal> modal;   ///< natural modes (first pose only), if asked
+  /// The tangent stiffness and buckling under the case's preload (only with `loaded:`).
+  std::shared_ptr<const PoseLoaded> loaded;
 
   /// The result of model `m`.
   const ModelResult& model(ModelKind m) const { return models[index_of(m)]; }

@@ -3,6 +3,7 @@
 #include "crossval/stages/attribution.hpp"
 #include "crossval/stages/checks.hpp"
 #include "crossval/stages/convergence_study.hpp"
+#include "crossval/stages/loaded.hpp"
 #include "crossval/stages/modal.hpp"
 #include "crossval/stages/models.hpp"
 #include "crossval/stages/place.hpp"
@@ -32,6 +33,7 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
     }
     if (opt.wants(ModelKind::solid_condensed)) compute_solid_condensed_model(c, opt, pose);
     if (studies) compute_modal(c, opt, pose);
+    if (c.loaded.given && opt.loaded) compute_loaded_state(c, opt, pose);
     evaluate_checks(c, pose);
     if (!opt.keep_solid_model) pose.solid_model.reset();
   }
@@ -43,6 +45,7 @@ CaseRun run_case(const Case& c, const RunOptions& opt) {
     vo.convergence_levels = 0;
     vo.keep_solid_model = false;
     vo.modes = 0;
+    vo.loaded = false;
     // A paper's own equations are written for its mechanism: they apply to a load variant only.
     // So does a matrix it prints.
     if (v.changes_mechanism) {

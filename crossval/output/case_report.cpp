@@ -1,6 +1,7 @@
 #include "crossval/output/case_report.hpp"
 
 #include "crossval/output/format.hpp"
+#include "crossval/output/loaded_report.hpp"
 #include "crossval/output/modal_report.hpp"
 #include "crossval/output/report_tables.hpp"
 #include "crossval/output/svg_plots.hpp"
@@ -164,6 +165,7 @@ void first_pose(const Case& c, Document& d, const PoseRun& pose) {
   model_matrices(d, pose, 2);
   eigen_section(d, pose, 2);
   modal_section(d, pose, 2);
+  loaded_section(d, pose, 2);
   convergence_section(d, pose, 2);
   attribution_section(c, d, pose, 2);
   checks_section(d, pose, 2);
@@ -183,6 +185,7 @@ void further_pose(const Case& c, Document& d, const PoseRun& pose) {
   deflection_section(d, pose, 3);
   model_matrices(d, pose, 3);
   eigen_section(d, pose, 3);
+  loaded_section(d, pose, 3);
   if (!pose.attribution.empty()) attribution_section(c, d, pose, 3);
   checks_section(d, pose, 3);
 }

@@ -4,6 +4,7 @@
 
 #include "core/dof_names.hpp"
 #include "crossval/output/json_values.hpp"
+#include "crossval/output/loaded_json.hpp"
 #include "crossval/output/modal_json.hpp"
 
 namespace stiffx::crossval {
@@ -161,6 +162,7 @@ json pose_json(const PoseRun& pose) {
           {"p95", arr(a.band[2])},
           {"share_indefinite", a.share_indefinite}}}};
   }
+  if (pose.loaded) j["loaded"] = loaded_json(*pose.loaded);
   return j;
 }
 

@@ -79,6 +79,10 @@ double bounded_coordinate(const Field& f, const std::string& k, double value);
 const BlockDecl& loads_block();
 LoadSpec parse_loads(const Field& f, const Units& u);
 
+// loaded.cpp
+const BlockDecl& loaded_block();
+LoadedSpec parse_loaded(const Field& f, const Units& u);
+
 // modal.cpp
 const BlockDecl& modal_block();
 const BlockDecl& modal_platform_block();

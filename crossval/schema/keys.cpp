@@ -27,6 +27,7 @@ const std::vector<const BlockDecl*>& all_blocks() {
       &springs_block(),
       &pose_block(),
       &loads_block(),
+      &loaded_block(),
       &mesh_block(),
       &solid_size_block(),
       &analytic_block(),

@@ -48,6 +48,14 @@ constexpr double kMinMass = 1e-9, kMaxMass = 1e6;
 /// stiffness, and each costs a Lanczos vector of every reduced dof (a 2.8e5-dof solid: 4.5 MB
 /// per mode) and a time step of the mode-shape .pvd.
 constexpr int kMaxModes = 100;
+/// Buckling load factors asked of the beam model at most (`loaded.buckling_modes`): the design
+/// question is the lowest one and the gap to the next few (a leg, its symmetric partners, the
+/// platform's sway); each costs a Lanczos vector of every reduced dof, and Spectra's basis grows
+/// with the count (ncv = max(2n + 1, n + 20)). 50 covers every leg of a 64-limb case at 0.8.
+constexpr int kMaxBucklingModes = 50;
+/// Gravity components at most 1000 m/s² (~100 g): a self-weight, not a shock load, and far above
+/// any planet's surface gravity (Jupiter 24.8 m/s²); a larger value is a unit mistake (mm/s²).
+constexpr double kMaxGravity = 1e3;
 /// Counts: every list of a case is bounded so that a run's work is bounded by the file.
 /// The largest case has 4 limbs, 3 segments and 5 joints per limb, 1 pose, 37 checks.
 constexpr std::size_t kMaxLimbs = 64, kMaxSegments = 64, kMaxJoints = 64, kMaxPoses = 1000,
