@@ -75,7 +75,7 @@ TEST(LoadedState, BeamChangeOfStiffnessEqualsAnalyticClosedFormAtHomeAndTilted) 
   // forces, RBE2 arm terms, condensation of K + K_G): a pinned-pinned leg's bending modes carry
   // no K_G coupling to its rigid rotation (∫ w_r' w_b' = w_r'·[w_b] = 0), so the condensed
   // change is the string term to round-off. 1e-6 of the change (the brief's bound): measured
-  // 6.9e-11 (home) and 2.5e-11 (tilted), round-off of the change (~1e4) taken out of K (~1e8).
+  // 6.9e-11 (home) and 4.9e-11 (tilted), round-off of the change (~1e4) taken out of K (~1e8).
   const Case c = stewart_with_tilted_pose();
   for (int p = 0; p < 2; ++p) {
     SCOPED_TRACE(c.poses[p].name);
@@ -99,7 +99,10 @@ TEST(LoadedState, BeamChangeOfStiffnessEqualsAnalyticClosedFormAtHomeAndTilted) 
 TEST(LoadedState, AntisymmetricPartOfEachModelsTangentIsMinusHalfTheDeadMomentCross) {
   // K_t − K_tᵀ = −[m]× for the dead moment m held at P (both headers; established by finite
   // differences in tests/analytic and tests/fem). 1e-9 relative to |½[m]×|: the symmetric part
-  // is ~1e8 and the skew one 1e2, so round-off of K (1e-16·1e8) is 1e-10 of it; measured 5e-12.
+  // is ~1e8 and the skew one 1e2, so round-off of K (1e-16·1e8) is 1e-10 of it; measured
+  // 7.3e-12 / 6.2e-12 (analytic: the rigid-arm terms summed over the legs). The beam's is 0:
+  // fem adds −½[m]× to its symmetric condensation by construction (fem/buckling.hpp), so here
+  // it pins that the stage passes the platform tangent through unchanged.
   const Case c = stewart_with_tilted_pose();
   for (int p = 0; p < 2; ++p) {
     SCOPED_TRACE(c.poses[p].name);
@@ -172,15 +175,15 @@ TEST(LoadedState, LowestBeamBucklingFactorConvergesToTheWeakestLegsEulerMargin) 
     const double r4 = first.load_factor / margin;
     const double r8 = lowest_factor(c, pose.placement, 8, c.loaded.wrench) / margin;
     const double r16 = lowest_factor(c, pose.placement, 16, c.loaded.wrench) / margin;
-    RecordProperty("ratio_4_" + c.poses[p].name, sci(r4));
-    RecordProperty("ratio_16_" + c.poses[p].name, sci(r16));
+    RecordProperty("ratio_minus_1_4_" + c.poses[p].name, sci(r4 - 1));
+    RecordProperty("ratio_minus_1_16_" + c.poses[p].name, sci(r16 - 1));
     EXPECT_GT(r4, r8);
     EXPECT_GT(r8, r16);
     EXPECT_GT(r16, 1.0);
     EXPECT_LT(r4 - 1, 5e-4);   // measured 3.7e-4
     EXPECT_LT(r16 - 1, 3e-4);  // measured 2.4e-4: the shear model's part
     const double e32 = lowest_factor(c, pose.placement, 32, c.loaded.wrench, false) / euler;
-    RecordProperty("shear_free_ratio_32_" + c.poses[p].name, sci(e32));
+    RecordProperty("shear_free_ratio_minus_1_32_" + c.poses[p].name, sci(e32 - 1));
     EXPECT_GT(e32, 1.0);
     EXPECT_LT(e32 - 1, 1e-7);  // measured 1.3e-8
   }
@@ -188,7 +191,8 @@ TEST(LoadedState, LowestBeamBucklingFactorConvergesToTheWeakestLegsEulerMargin) 
 
 TEST(LoadedState, DoublingThePreloadHalvesEveryBucklingFactor) {
   // K_G is linear in the load (from the linear static solution): (K + λ K_G(2w)) = (K + 2λ
-  // K_G(w)), so λ(2w) = λ(w)/2 exactly; Lanczos to 1e-12 on each leaves 1e-10.
+  // K_G(w)), so λ(2w) = λ(w)/2 exactly; Lanczos to 1e-12 on each leaves 1e-10. Measured 0:
+  // doubling is exact in floating point, so both solves see K_G scaled by 2 bit for bit.
   const Case c = load_case(kStewart);
   const PoseRun pose = loaded_pose(c, 0);
   BeamOptions bo;
@@ -227,4 +231,25 @@ TEST(LoadedState, ACaseWithoutTheLoadedBlockWritesNoLoadedKeyAndOtherwiseTheSame
   EXPECT_EQ(jb.dump().find("\"loaded\""), std::string::npos);
   for (auto& p : ja["poses"]) p.erase("loaded");
   EXPECT_EQ(ja.dump(), jb.dump());
+}
+
+TEST(LoadedState, LimbsThatAreNotTwoForceLegsTakeTheGeneralRouteAndNeverAbortTheRun) {
+  // Zhang 2018's 2RPU-2SPR: R and U joints make the limbs transmit couples and constraint
+  // forces, so the closed form does not apply; the stage takes the serial-chain route, and any
+  // refusal is a status with its reason, not an exception out of the run.
+  Case c = load_case(std::string(STIFFX_SOURCE_DIR) + "/cases/zhang2018_2rpu2spr_home.yaml");
+  c.loaded.given = true;
+  c.loaded.wrench << 0, 0, -1000, 0, 0, 0;
+  PoseRun pose;
+  ASSERT_NO_THROW(pose = loaded_pose(c, 0));
+  const PoseLoaded& l = *pose.loaded;
+  // Its limbs' links carry bending (rigid joint components), which the serial-chain route
+  // (joint components only) cannot follow: refused naming the limb and its case-file line.
+  EXPECT_EQ(l.analytic.status.state(), ModelStatus::State::failed);
+  EXPECT_NE(l.analytic.status.reason().find("limb 'chain1'"), std::string::npos)
+      << l.analytic.status;
+  EXPECT_TRUE(std::isnan(l.change_deviation));
+  // The beam model has no such restriction: its tangent and buckling factors are computed.
+  ASSERT_TRUE(l.beam.status.ok()) << l.beam.status;
+  EXPECT_FALSE(l.beam.buckling.empty());
 }
