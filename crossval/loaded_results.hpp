@@ -16,9 +16,9 @@ namespace stiffx::crossval {
 
 /// One linear buckling mode of the beam model: (K + λ K_G) φ = 0.
 struct BucklingModeResult {
-  double load_factor = 0;  ///< λ: the preload times λ buckles the structure [-]
-  std::string limb;        ///< the limb holding the largest share of the mode's strain energy
-  int segment = -1;        ///< its segment (0-based, base → platform); −1: not a limb segment
+  double load_factor = 0;   ///< λ: the preload times λ buckles the structure [-]
+  std::string limb;         ///< the limb holding the largest share of the mode's strain energy
+  int segment = -1;         ///< its segment (0-based, base → platform); −1: not a limb segment
   double energy_share = 0;  ///< that beam element's share of ½φᵀKφ [-]
 };
 
@@ -44,7 +44,7 @@ struct LoadedModel {
   /// only, else empty); the beam model's axial force N of each limb's first element [N]
   /// (tension > 0).
   std::vector<double> limb_forces;
-  std::vector<Wrench> limb_wrenches;  ///< analytic: each limb's wrench about P [N, N·m]
+  std::vector<Wrench> limb_wrenches;         ///< analytic: each limb's wrench about P [N, N·m]
   std::vector<BucklingModeResult> buckling;  ///< beam: the lowest modes, ascending λ
   std::vector<LegMargin> legs;               ///< analytic: per two-force leg
 };

@@ -20,8 +20,8 @@ json model_json(const LoadedModel& m, const std::vector<std::string>& limbs) {
   j["K_t_antisymmetric"] = matrix_json(0.5 * (m.K_t - m.K_t.transpose()));
   json forces = json::array();
   for (std::size_t i = 0; i < m.limb_forces.size(); ++i)
-    forces.push_back(
-        {{"limb", i < limbs.size() ? limbs[i] : ""}, {"axial_force", number_json(m.limb_forces[i])}});
+    forces.push_back({{"limb", i < limbs.size() ? limbs[i] : ""},
+                      {"axial_force", number_json(m.limb_forces[i])}});
   j["limb_forces"] = forces;
   json modes = json::array();
   for (const BucklingModeResult& b : m.buckling)

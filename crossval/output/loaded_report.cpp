@@ -30,23 +30,24 @@ std::string preload_text(const PoseLoaded& l) {
          "is −½[m]× in the rotation block.";
 }
 
-std::string cell(double v) { return std::isfinite(v) ? fmt(v, 5) : std::string("—"); }
+std::string cell(double v) {
+  return std::isfinite(v) ? fmt(v, 5) : std::string("—");
+}
 
 // Per limb: the analytic leg force, the beam model's axial force and the Euler check.
 Table forces_table(const PoseLoaded& l) {
   Table t;
-  t.head = {"limb", "analytic t [N]", "beam N [N]", "P_E [N]", "P_cr (shear) [N]",
-            "Euler margin"};
+  t.head = {"limb", "analytic t [N]", "beam N [N]", "P_E [N]", "P_cr (shear) [N]", "Euler margin"};
   for (std::size_t i = 0; i < l.limbs.size(); ++i) {
     auto at = [i](const std::vector<double>& v) {
       return i < v.size() ? v[i] : std::numeric_limits<double>::quiet_NaN();
     };
     const LegMargin* g = i < l.analytic.legs.size() ? &l.analytic.legs[i] : nullptr;
-    t.rows.push_back({l.limbs[i], cell(at(l.analytic.limb_forces)), cell(at(l.beam.limb_forces)),
-                      g ? cell(g->euler_load) : "—", g ? cell(g->critical_load) : "—",
-                      g ? (g->margin == std::numeric_limits<double>::infinity() ? "tension"
-                                                                               : cell(g->margin))
-                        : "—"});
+    t.rows.push_back(
+        {l.limbs[i], cell(at(l.analytic.limb_forces)), cell(at(l.beam.limb_forces)),
+         g ? cell(g->euler_load) : "—", g ? cell(g->critical_load) : "—",
+         g ? (g->margin == std::numeric_limits<double>::infinity() ? "tension" : cell(g->margin))
+           : "—"});
   }
   return t;
 }
@@ -71,8 +72,7 @@ Table buckling_table(const LoadedModel& b) {
   t.head = {"mode", "load factor λ", "limb", "segment", "energy share of its element"};
   for (std::size_t k = 0; k < b.buckling.size(); ++k) {
     const BucklingModeResult& m = b.buckling[k];
-    t.rows.push_back({std::to_string(k + 1), fmt(m.load_factor, 6),
-                      m.limb.empty() ? "—" : m.limb,
+    t.rows.push_back({std::to_string(k + 1), fmt(m.load_factor, 6), m.limb.empty() ? "—" : m.limb,
                       m.segment >= 0 ? std::to_string(m.segment + 1) : "—", pct(m.energy_share)});
   }
   return t;

@@ -10,8 +10,7 @@ const BlockDecl& loaded_block() {
       "loaded",
       "The loaded state: a preload held at the reference point, the tangent stiffness K_t = "
       "dw/dx under it and its linear buckling load factors.",
-      {{"wrench", ValueType::vector6, Need::required, "force, force*length",
-        "finite, not all zero",
+      {{"wrench", ValueType::vector6, Need::required, "force, force*length", "finite, not all zero",
         "the preload [Fx Fy Fz Mx My Mz] about the reference point, base frame"},
        {"following", ValueType::choice, Need::optional, "", "dead, follower",
         "dead: fixed in the base frame (default); follower: turns with the platform"},
@@ -55,8 +54,8 @@ LoadedSpec parse_loaded(const Field& f, const Units& u) {
     s.gravity = gf.vec3();  // always m/s²
     for (int i = 0; i < 3; ++i)
       if (!(std::abs(s.gravity[i]) <= kMaxGravity))
-        gf.at(i).fail("expected a gravity component within +-" + g(kMaxGravity) +
-                      " m/s^2, found " + g(s.gravity[i]));
+        gf.at(i).fail("expected a gravity component within +-" + g(kMaxGravity) + " m/s^2, found " +
+                      g(s.gravity[i]));
   }
   return s;
 }

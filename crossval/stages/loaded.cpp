@@ -114,8 +114,10 @@ LoadedModel beam_loaded_state(const Case& c, const BeamModel& bm, const LoadedSp
   for (std::size_t e = 0; e < bm.beam_limb.size() && e < d.section_forces.size(); ++e) {
     const int l = bm.beam_limb[e];
     if (l < 0 || seen[static_cast<std::size_t>(l)]) continue;
-    seen[static_cast<std::size_t>(l)] = true;  // the limb's first element (at its base): N averaged over its two ends
-    m.limb_forces[static_cast<std::size_t>(l)] = 0.5 * (d.section_forces[e].at_a[0] + d.section_forces[e].at_b[0]);
+    seen[static_cast<std::size_t>(l)] =
+        true;  // the limb's first element (at its base): N averaged over its two ends
+    m.limb_forces[static_cast<std::size_t>(l)] =
+        0.5 * (d.section_forces[e].at_a[0] + d.section_forces[e].at_b[0]);
   }
   for (std::size_t k = 0; k < d.load_factors.size(); ++k) {
     BucklingModeResult b;
@@ -140,8 +142,7 @@ void compute_loaded_state(const Case& c, const RunOptions& opt, PoseRun& pose) {
   out->follower = c.loaded.following == LoadedSpec::Following::follower;
   out->gravity = c.loaded.gravity;
   for (const LimbSpec& l : c.limbs) out->limbs.push_back(l.name);
-  if (pose.analytic)
-    out->analytic = analytic_loaded_state(c, pose.placement, c.loaded);
+  if (pose.analytic) out->analytic = analytic_loaded_state(c, pose.placement, c.loaded);
   if (pose.beam_model) {
     try {
       out->beam = beam_loaded_state(c, *pose.beam_model, c.loaded, c.loaded.wrench);

@@ -64,7 +64,9 @@ PoseRun loaded_pose(const Case& c, int p) {
   return pose;
 }
 
-Mat6 skew_part(const Mat6& K) { return 0.5 * (K - K.transpose()); }
+Mat6 skew_part(const Mat6& K) {
+  return 0.5 * (K - K.transpose());
+}
 
 }  // namespace
 
@@ -113,9 +115,9 @@ TEST(LoadedState, AntisymmetricPartOfEachModelsTangentIsMinusHalfTheDeadMomentCr
     for (const LoadedModel* m : {&l.analytic, &l.beam}) {
       ASSERT_TRUE(m->status.ok());
       const double dev = (skew_part(m->K_t) - expect).norm() / expect.norm();
-      RecordProperty(std::string("skew_deviation_") + (m == &l.beam ? "beam_" : "analytic_") +
-                         c.poses[p].name,
-                     sci(dev));
+      RecordProperty(
+          std::string("skew_deviation_") + (m == &l.beam ? "beam_" : "analytic_") + c.poses[p].name,
+          sci(dev));
       EXPECT_LT(dev, 1e-9);
     }
   }
@@ -203,9 +205,8 @@ TEST(LoadedState, DoublingThePreloadHalvesEveryBucklingFactor) {
   ASSERT_EQ(one.buckling.size(), two.buckling.size());
   double worst = 0;
   for (std::size_t k = 0; k < one.buckling.size(); ++k) {
-    const double dev =
-        std::abs(2 * two.buckling[k].load_factor - one.buckling[k].load_factor) /
-        one.buckling[k].load_factor;
+    const double dev = std::abs(2 * two.buckling[k].load_factor - one.buckling[k].load_factor) /
+                       one.buckling[k].load_factor;
     worst = std::max(worst, dev);
     EXPECT_LT(dev, 1e-10) << "mode " << k + 1;
   }
