@@ -254,3 +254,24 @@ TEST(LoadedState, LimbsThatAreNotTwoForceLegsTakeTheGeneralRouteAndNeverAbortThe
   ASSERT_TRUE(l.beam.status.ok()) << l.beam.status;
   EXPECT_FALSE(l.beam.buckling.empty());
 }
+
+TEST(LoadedState, AFollowerPreloadTurnsTheAntisymmetricPartToPlusHalfTheMomentCrossInBothModels) {
+  // A follower load adds its own term [0 [f]×; 0 [m]×] (analytic/loaded_stiffness.hpp), the same
+  // in both models, so the change still agrees to round-off and the skew part of the rotation
+  // block becomes −½[m]× + [m]× = +½[m]× (the force's [f]× makes the coupling blocks
+  // non-symmetric too; only the rotation block is compared). Same bounds and reasons as the
+  // dead-load tests.
+  Case c = load_case(kStewart);
+  c.loaded.following = LoadedSpec::Following::follower;
+  const PoseRun pose = loaded_pose(c, 0);
+  const PoseLoaded& l = *pose.loaded;
+  ASSERT_TRUE(l.follower);
+  ASSERT_TRUE(l.analytic.status.ok() && l.beam.status.ok());
+  EXPECT_LT(l.change_deviation, 1e-6);
+  const Mat6 expect = -dead_moment_skew(l.preload.tail<3>());
+  for (const LoadedModel* m : {&l.analytic, &l.beam}) {
+    const Mat3 rot = skew_part(m->K_t).bottomRightCorner<3, 3>();
+    EXPECT_LT((rot - expect.bottomRightCorner<3, 3>()).norm() / expect.norm(), 1e-9);
+  }
+  RecordProperty("follower_change_deviation", sci(l.change_deviation));
+}
