@@ -97,7 +97,8 @@ std::string buckling_text(const PoseLoaded& l) {
   std::string s =
       "Linear buckling, (K + λ K_G) φ = 0 about the unbuckled state, is an upper bound for "
       "snap-through: it ignores the pre-buckling deflection and imperfections, so the real "
-      "limit load can be lower. ";
+      "limit load can be lower. A leg of round sections buckles at one load in both bending "
+      "planes, so its factor appears twice. ";
   double margin = std::numeric_limits<double>::infinity();
   std::string leg;
   for (const LegMargin& g : l.analytic.legs)
