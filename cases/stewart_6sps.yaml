@@ -108,10 +108,10 @@ mesh:
   beam_elements_per_segment: 4
 # The loaded state (the `loaded:` block, docs/case-format.md; issue #19): a 10 kN payload hanging
 # below the reference point plus a 200 N*m moment about x (an overhanging tool), held as a dead
-# load. Reading: every leg is compressed (about 1.7-2.4 kN, the moment shifting the share
-# between the legs), so K_t = K + K_G is softened by t/L (I - u u^T) per leg and the dead moment
-# makes it non-symmetric (-1/2 [m]x); the pistons' rods (d 25 mm) buckle first, at a load factor
-# near the weakest leg's pinned-pinned Euler margin.
+# load. Reading: every leg is compressed (1.6-2.1 kN, the moment shifting the share between the
+# legs), so K_t = K + K_G is softened by t/L (I - u u^T) per leg (K_11 by 1.5e-3, K_33 by 3.4e-5)
+# and the dead moment makes it non-symmetric (-1/2 [m]x, 100 N*m/rad); the most compressed leg's
+# piston rod (d 25 mm) buckles first, at 90.9 times the preload, its pinned-pinned Euler margin.
 loaded:
   wrench: [0, 0, -10000, 200000, 0, 0]   # N and N*mm (200 N*m about x)
   following: dead
