@@ -109,13 +109,15 @@ LoadedModel beam_loaded_state(const Case& c, const BeamModel& bm, const LoadedSp
   if (spec.following == LoadedSpec::Following::follower) m.K_t += follower_term(preload);
   m.delta = m.K_t - m.K;
   m.method = "fem::compute_buckling: K + K_G condensed onto the platform node, Lanczos buckling";
+  if (spec.following == LoadedSpec::Following::follower)
+    m.method += " (the buckling factors are the dead load's: a follower load is not conservative)";
   m.limb_forces.assign(c.limbs.size(), 0.0);
   std::vector<bool> seen(c.limbs.size(), false);
+  // Each limb's first element (at its base): N averaged over its two ends (tension > 0).
   for (std::size_t e = 0; e < bm.beam_limb.size() && e < d.section_forces.size(); ++e) {
     const int l = bm.beam_limb[e];
     if (l < 0 || seen[static_cast<std::size_t>(l)]) continue;
-    seen[static_cast<std::size_t>(l)] =
-        true;  // the limb's first element (at its base): N averaged over its two ends
+    seen[static_cast<std::size_t>(l)] = true;
     m.limb_forces[static_cast<std::size_t>(l)] =
         0.5 * (d.section_forces[e].at_a[0] + d.section_forces[e].at_b[0]);
   }
