@@ -12,6 +12,7 @@
 #include "fem/assembly.hpp"
 #include "fem/element/beam_geometric_stiffness.hpp"
 #include "fem/reduced_assembly.hpp"
+#include "fem/solid_assembly.hpp"
 
 namespace stiffx::fem {
 
@@ -141,7 +142,10 @@ SparseMatrix assemble_geometric_stiffness(const Model& model, const DofMap& dofs
                "geometric stiffness: " << section_forces.size() << " section forces for "
                                        << model.beams.size() << " beams");
   std::vector<Triplet> trip;
-  trip.reserve(144 * model.beams.size() + 9 * model.nodes.size());
+  std::size_t n_solid_entries = 0;
+  for (const SolidElement& s : model.solids)
+    n_solid_entries += static_cast<std::size_t>(9 * n_solid_nodes(s.type) * n_solid_nodes(s.type));
+  trip.reserve(144 * model.beams.size() + n_solid_entries + 9 * model.nodes.size());
   for (std::size_t e = 0; e < model.beams.size(); ++e) {
     const BeamElement& b = model.beams[e];
     const Mat12 Kg = beam_geometric_stiffness(model, b, section_forces[e]);
@@ -149,9 +153,13 @@ SparseMatrix assemble_geometric_stiffness(const Model& model, const DofMap& dofs
     for (int i = 0; i < 12; ++i)
       for (int j = 0; j < 12; ++j) trip.emplace_back(d[i / 6] + i % 6, d[j / 6] + j % 6, Kg(i, j));
   }
+  // The solids' K_σ from the stress of u (σ = D B u_e at the quadrature points).
+  add_element_triplets(SolidStressStiffnessProvider(model, dofs, u_full), trip);
   if (rigid_offset_terms) {
-    const VecX g = assemble_stiffness(model, dofs) * u_full - f_full;
-    add_rigid_offset_triplets(model, dofs, constraints, g, trip);
+    if (!model.rigid_couplings.empty()) {  // the unbalanced force K u − f feeds the arms only
+      const VecX g = assemble_stiffness(model, dofs) * u_full - f_full;
+      add_rigid_offset_triplets(model, dofs, constraints, g, trip);
+    }
     for (const OffsetLoad& o : offset_loads)
       add_block(dofs.first_dof[o.node] + 3, -offset_hessian(o.force, o.offset), trip);
   }

@@ -5,8 +5,10 @@
 ///
 /// Pipeline (compute_buckling): the linear static solve of the load (fem/platform_stiffness's
 /// compute_static_response: same mechanism diagnosis, same elimination, one CHOLMOD factor of K);
-/// every beam's section forces; the geometric stiffness K_G: the beams'
-/// (fem/element/beam_geometric_stiffness.hpp), plus the second-order terms of the rigid offsets
+/// every beam's section forces and every solid's quadrature-point stresses σ = D B u_e; the
+/// geometric stiffness K_G: the beams' (fem/element/beam_geometric_stiffness.hpp), the solids'
+/// stress stiffness ∫ Gᵀ S G dV (fem/element/tet10_stress_stiffness.hpp, tet4_stress_stiffness.hpp,
+/// through SolidStressStiffnessProvider), plus the second-order terms of the rigid offsets
 /// below, reduced by T like K; then the tangent K_t = K + K_G, the platform's 6×6 tangent and the
 /// lowest buckling load factors (K + λ K_G) φ = 0.
 ///
@@ -22,8 +24,12 @@
 /// Not included: the second-order terms of rigid *rotational* connector components (the
 /// moments carried by a revolute or universal joint), of joints with only some translations rigid
 /// (a prismatic joint at a platform), of RBE3 couplings, the load stiffness of dead moments
-/// anywhere but at the platform reference node, and any K_G of solids and superelements (only
-/// beams carry one: the solid models' buckling is not covered).
+/// anywhere but at the platform reference node, any K_G of superelements (a condensed body
+/// carries no stress state), and the load stiffness of follower loads (pressure): loads are dead.
+/// Solids: the RBE2 arms of a solid face (its slaves are 3-DOF nodes) get the offset terms like
+/// any slave; an RBE3 face passes its reference load to the face nodes linearly (no K_G term of
+/// its own; the face elements' K_σ carries the resulting stress). The initial-displacement
+/// (large-rotation of the prebuckling state) terms are not included: K_G is linear in u.
 ///
 /// Convention of the platform tangent (shared with analytic/): K_t := ∂w/∂δx, w(x) the external
 /// wrench (force at the reference point P, moment about P, base frame, [Fx Fy Fz Mx My Mz]) that
@@ -107,7 +113,7 @@ struct BucklingData {
   MatX modes;                    ///< full dofs (n_full × n), φᵀ K φ = 1
   std::vector<double> residual;  ///< per mode (BucklingOptions::residual_tolerance)
   /// Per mode, the fraction of its strain energy ½φᵀKφ in each beam (n_beams × n_modes); the
-  /// rest is in connector springs, superelements and solids.
+  /// rest is in connector springs, superelements and solids (not split by solid element).
   MatX beam_energy_fraction;
   std::vector<int> dominant_beam;  ///< per mode, the beam with the largest share (−1: none)
   CholmodSolver tangent_solver;    ///< workspace: factor of K + K_G (or K + σK_G)
@@ -122,7 +128,8 @@ void compute_buckling(const Model& model, const BucklingLoad& load, const Buckli
                       BucklingData& data);
 
 /// Full geometric stiffness (n_full × n_full, both triangles) of `model` for the static
-/// displacement u_full and load f_full: the beams' K_G from section_forces plus the rigid-offset
+/// displacement u_full and load f_full: the beams' K_G from section_forces, the solids' K_σ from
+/// the stress of u_full, plus the rigid-offset
 /// and offset-load terms (file comment; left out when rigid_offset_terms is false);
 /// `constraints` (build_model_constraints, as solved) tell which side of a joint passes its
 /// force to the other.

@@ -4,7 +4,9 @@
 #include "core/errors.hpp"
 #include "fem/assembly.hpp"
 #include "fem/element/tet10.hpp"
+#include "fem/element/tet10_stress_stiffness.hpp"
 #include "fem/element/tet4.hpp"
+#include "fem/element/tet4_stress_stiffness.hpp"
 
 namespace stiffx::fem {
 namespace {
@@ -82,6 +84,41 @@ void SolidProvider::element(int e, std::vector<int>& element_dofs, Eigen::Matrix
     for (int a = 0; a < 4; ++a) X.col(a) = model.nodes[s.nodes[a]].x;
     Tet4Matrix K;
     compute_tet4_stiffness(X, lame[s.material], K, static_cast<long>(e));
+    Ke = K;
+  }
+}
+
+SolidStressStiffnessProvider::SolidStressStiffnessProvider(const Model& m, const DofMap& d,
+                                                           const VecX& u)
+    : model(m), dofs(d), u_full(u), lame(material_lame(m)) {
+  STIFFX_CHECK(
+      u.size() == d.n_dofs, InputError,
+      "stress stiffness: displacement has " << u.size() << " entries, expected " << d.n_dofs);
+  for (std::size_t e = 0; e < model.solids.size(); ++e) check_solid(model, dofs, e);
+}
+
+void SolidStressStiffnessProvider::element(int e, std::vector<int>& element_dofs,
+                                           Eigen::MatrixXd& Ke) const {
+  const SolidElement& s = model.solids[e];
+  const int n = n_solid_nodes(s.type);
+  element_dofs.resize(3 * n);
+  for (int a = 0; a < n; ++a)
+    for (int i = 0; i < 3; ++i) element_dofs[3 * a + i] = dofs.first_dof[s.nodes[a]] + i;
+  if (s.type == SolidType::tet10) {
+    Tet10Nodes X;
+    Tet10Vector ue;
+    for (int a = 0; a < 10; ++a) X.col(a) = model.nodes[s.nodes[a]].x;
+    for (int k = 0; k < 30; ++k) ue(k) = u_full(element_dofs[k]);
+    Tet10Matrix K;
+    compute_tet10_stress_stiffness(X, lame[s.material], ue, K, static_cast<long>(e));
+    Ke = K;
+  } else {
+    Tet4Nodes X;
+    Tet4Vector ue;
+    for (int a = 0; a < 4; ++a) X.col(a) = model.nodes[s.nodes[a]].x;
+    for (int k = 0; k < 12; ++k) ue(k) = u_full(element_dofs[k]);
+    Tet4Matrix K;
+    compute_tet4_stress_stiffness(X, lame[s.material], ue, K, static_cast<long>(e));
     Ke = K;
   }
 }

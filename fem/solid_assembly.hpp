@@ -43,6 +43,23 @@ struct SolidProvider {
   void element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const;
 };
 
+/// Element provider (fem/assembly.hpp) of the solids' stress (geometric) stiffness K_σ
+/// (fem/element/tet10_stress_stiffness.hpp, tet4_stress_stiffness.hpp) under the stress of the
+/// linear static displacement u_full (σ = D B u_e at the quadrature points; a body force does not
+/// enter the stress recovery). Same dofs and element order as SolidProvider.
+struct SolidStressStiffnessProvider {
+  /// Checks every element (InputError) and the size of u_full (n_full).
+  SolidStressStiffnessProvider(const Model& model, const DofMap& dofs, const VecX& u_full);
+  const Model& model;                ///< the model whose solids are assembled
+  const DofMap& dofs;                ///< its dof numbering
+  const VecX& u_full;                ///< static displacement [m] (full dofs)
+  std::vector<LameParameters> lame;  ///< per material
+  /// Number of solid elements.
+  int n_elements() const { return static_cast<int>(model.solids.size()); }
+  /// Full dofs and base-frame K_σ of solid e; BadElement for an inverted element.
+  void element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const;
+};
+
 /// Adds the consistent gravity load of every solid element to f_full (size n_full) for
 /// acceleration g [m/s², base frame].
 void add_solid_gravity_load(const Model& model, const DofMap& dofs, const Vec3& g, VecX& f_full);

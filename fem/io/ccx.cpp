@@ -270,21 +270,35 @@ struct DeckWriter {
   }
 
   /// One static step per load case, or the *FREQUENCY step.
-  void steps(const std::vector<CcxLoadCase>& load_cases) {
+  /// The *CLOAD data lines of a load case.
+  void cloads(const CcxLoadCase& lc) {
     const int n_nodes = static_cast<int>(model.nodes.size());
+    for (const auto& [node, w] : lc.loads) {
+      STIFFX_CHECK(node >= 0 && node < n_nodes, InputError,
+                   "load case '" << lc.name << "': node " << node << " out of range");
+      for (int i = 0; i < 6; ++i) {
+        if (w(i) == 0.0) continue;
+        STIFFX_CHECK(i < 3 || info.ccx_rot_node[node] > 0, InputError,
+                     "load case '" << lc.name << "': moment on 3-DOF node " << node);
+        const int id = i < 3 ? info.ccx_node[node] : info.ccx_rot_node[node];
+        os << id << ", " << (i % 3) + 1 << ", " << w(i) << "\n";
+      }
+    }
+  }
+
+  void steps(const std::vector<CcxLoadCase>& load_cases) {
+    if (options.buckle_modes > 0) {
+      // No *STATIC step before: no preload; the step's load is the one scaled to buckling.
+      os << "*STEP\n*BUCKLE\n"
+         << options.buckle_modes << ", " << options.buckle_accuracy << "\n*CLOAD\n";
+      cloads(load_cases.front());
+      os << "*END STEP\n";
+      info.n_steps = 1;
+      return;
+    }
     for (const CcxLoadCase& lc : load_cases) {
       os << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n";  // OP=NEW: earlier steps' loads do not carry over
-      for (const auto& [node, w] : lc.loads) {
-        STIFFX_CHECK(node >= 0 && node < n_nodes, InputError,
-                     "load case '" << lc.name << "': node " << node << " out of range");
-        for (int i = 0; i < 6; ++i) {
-          if (w(i) == 0.0) continue;
-          STIFFX_CHECK(i < 3 || info.ccx_rot_node[node] > 0, InputError,
-                       "load case '" << lc.name << "': moment on 3-DOF node " << node);
-          const int id = i < 3 ? info.ccx_node[node] : info.ccx_rot_node[node];
-          os << id << ", " << (i % 3) + 1 << ", " << w(i) << "\n";
-        }
-      }
+      cloads(lc);
       os << "*NODE PRINT, NSET=NALLMODEL\nU\n*END STEP\n";
     }
     info.n_steps = static_cast<int>(load_cases.size());
@@ -306,6 +320,9 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
   STIFFX_CHECK(!model.solids.empty(), InputError, "CalculiX export: the model has no solids");
   STIFFX_CHECK(options.frequency_modes <= 0 || load_cases.empty(), InputError,
                "CalculiX export: a modal deck (*FREQUENCY) takes no static load cases");
+  STIFFX_CHECK(
+      options.buckle_modes <= 0 || (load_cases.size() == 1 && options.frequency_modes <= 0),
+      InputError, "CalculiX export: a buckling deck (*BUCKLE) takes exactly one load case");
   STIFFX_CHECK(options.frequency_modes <= 0 || model.masses.empty(), InputError,
                "CalculiX export: nodal masses are not exported (ccx 2.20 has no rotary inertia)");
   validate_model(model);
@@ -374,6 +391,34 @@ std::vector<double> read_ccx_dat_eigenvalues(const std::string& dat_path) {
     out.push_back(eig);
   }
   STIFFX_CHECK(!out.empty(), InputError, "ccx output '" << dat_path << "' has no eigenvalue table");
+  return out;
+}
+
+std::vector<double> read_ccx_dat_buckling_factors(const std::string& dat_path) {
+  std::ifstream in(dat_path);
+  STIFFX_CHECK(in.good(), InputError, "cannot read ccx output '" << dat_path << "'");
+  std::string line;
+  bool in_table = false;
+  std::vector<double> out;
+  while (std::getline(in, line)) {
+    if (line.find("B U C K L I N G   F A C T O R   O U T P U T") != std::string::npos) {
+      in_table = true;
+      continue;
+    }
+    if (!in_table) continue;
+    std::istringstream ls(line);
+    int mode = 0;
+    double factor = 0;
+    if (!(ls >> mode >> factor)) {
+      if (!out.empty() && line.find_first_not_of(" \t\r") != std::string::npos) break;
+      continue;  // headings ("MODE NO  BUCKLING / FACTOR") and blank lines
+    }
+    STIFFX_CHECK(mode == static_cast<int>(out.size()) + 1, InputError,
+                 "ccx output '" << dat_path << "': buckling table out of order at mode " << mode);
+    out.push_back(factor);
+  }
+  STIFFX_CHECK(!out.empty(), InputError,
+               "ccx output '" << dat_path << "' has no buckling factor table");
   return out;
 }
 

@@ -16,7 +16,9 @@
 ///  - connector springs → SPRING2 between the (rotation) nodes for a component along a base
 ///    axis; any other direction n gets an auxiliary node X (NSET NSPRINGAUX) with
 ///    *EQUATION u_X1 = n·(u_b − u_a) (or n·(θ_b − θ_a)), dofs 2–3 held, and a SPRING1 on dof 1.
-/// One *STEP (*STATIC) per load case with *CLOAD and *NODE PRINT,NSET=NALLMODEL U (every node).
+/// One *STEP (*STATIC) per load case with *CLOAD and *NODE PRINT,NSET=NALLMODEL U (every node);
+/// or one *FREQUENCY step (CcxDeckOptions::frequency_modes), or one *BUCKLE step with the load
+/// case's *CLOAD (CcxDeckOptions::buckle_modes).
 /// Beams are not exported (InputError): the deck is the solid model's.
 #include <map>
 #include <string>
@@ -51,6 +53,14 @@ struct CcxDeckOptions {
   /// many modes replaces the static steps (the load cases must be empty). Nodal masses are not
   /// exported (InputError): ccx 2.20 has no rotary inertia for a rigid mass.
   int frequency_modes = 0;
+  /// > 0: the deck is a linear buckling one: a single *BUCKLE step (no *STATIC step, so no
+  /// preload) for this many buckling factors, with the loads of the one load case as *CLOAD in
+  /// it: ccx solves the static state of that load, builds its stress stiffness and scales the
+  /// load to buckling. Exactly one load case.
+  int buckle_modes = 0;
+  /// Accuracy of ccx's buckling eigensolver (second field of the *BUCKLE data line; ccx's
+  /// default 0.01 is far too loose for a comparison).
+  double buckle_accuracy = 1e-10;
 };
 
 /// Node numbering of a written deck.
@@ -72,6 +82,11 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
 /// Eigenvalues ω² [rad²/s²] of the *FREQUENCY step printed in a .dat file ("E I G E N V A L U E
 /// O U T P U T" table), in mode order. Throws InputError if the table is missing or malformed.
 std::vector<double> read_ccx_dat_eigenvalues(const std::string& dat_path);
+
+/// Buckling factors of the *BUCKLE step printed in a .dat file ("B U C K L I N G   F A C T O R
+/// O U T P U T" table: mode number, factor in E14.7, i.e. 7 significant digits), in mode order.
+/// Throws InputError if the table is missing or malformed.
+std::vector<double> read_ccx_dat_buckling_factors(const std::string& dat_path);
 
 /// Result of a ccx run.
 struct CcxRun {
