@@ -241,5 +241,68 @@ TEST(SolidBuckling, CalculixBuckleHasNoInitialDisplacementTerms) {
   EXPECT_GT(max_relative_deviation(with_k1, ccx, n_modes), 1e-5);
 }
 
+// The tip load through a coupling of the top face to a 6-DOF reference node at its centre,
+// RBE2 and RBE3 (both exported as *EQUATION rows), against ccx. ccx linearizes its MPCs in the
+// buckling step (*EQUATION; *RIGID BODY gives the same factors to 1e-7, tried by hand), so it
+// has no second-order arm terms. stiffx's RBE2 arm terms (fem/buckling.hpp) act here through
+// the in-plane forces by which the rigid face holds the top's Poisson expansion (self-
+// equilibrated, Σ F_s·d_s ≠ 0): a linearized MPC leaves them fixed in direction while the body
+// rotates. Measured: without the arm terms stiffx equals ccx to 1.1e-7; with them the factors
+// rise by up to 1.0e-2 (λ₁ by 0.87%), and λ₁ lands 1.5e-5 above the free top face's (nodal
+// load, no coupling), as a slightly stiffer end should; without them it would sit 0.86% below.
+TEST(SolidBuckling, Tet10ColumnWithCoupledTipEqualsCalculixUpToTheRigidArmTerms) {
+  const testing::StructuredColumn c0 = testing::structured_column(kB, kH, kL, 2, 3, 20, kSteel);
+  for (const bool rigid : {true, false}) {
+    testing::StructuredColumn c = c0;
+    const int r = c.model.add_node(Vec3(kB / 2, kH / 2, kL), 6);
+    std::vector<int> top;
+    for (int n = 0; n < r; ++n)
+      if (c.model.nodes[n].x.z() > kL * (1 - 1e-12)) top.push_back(n);
+    if (rigid)
+      c.model.add_rigid_coupling({"tip", r, top});
+    else
+      c.model.add_distributing_coupling({"tip", r, top, {}});
+    BucklingLoad load;
+    load.reference_node = r;
+    load.reference_wrench << 0, 0, -1, 0, 0, 0;
+    BucklingOptions o;
+    o.n_modes = 4;
+    o.platform_tangent = false;
+    BucklingData d;
+    compute_buckling(c.model, load, o, d);
+    o.rigid_offset_terms = false;
+    BucklingData d0;
+    compute_buckling(c.model, load, o, d0);
+    const double scale = engesser_cantilever_load() / 50;
+    const std::string dir = ::testing::TempDir() + "stiffx_ccx_buckle";
+    ::mkdir(dir.c_str(), 0755);
+    const std::string inp = dir + (rigid ? "/column_rbe2.inp" : "/column_rbe3.inp");
+    CcxDeckOptions deck;
+    deck.buckle_modes = 4;
+    deck.rigid_style = CcxRigidStyle::equation;
+    write_ccx_deck(c.model, {{"tip", {{r, scale * load.reference_wrench}}}}, inp, deck);
+    std::vector<double> ccx = read_ccx_dat_buckling_factors(run_ccx(inp, 1).dat_path);
+    for (double& x : ccx) x *= scale;
+    const double dev = max_relative_deviation(d.load_factors, ccx, 4);
+    const double dev0 = max_relative_deviation(d0.load_factors, ccx, 4);
+    std::printf("  %s: lambda_1 %.10g (no arm terms %.10g), ccx %.7e; max dev %.3e (%.3e)\n",
+                rigid ? "RBE2" : "RBE3", d.load_factors[0], d0.load_factors[0], ccx[0], dev, dev0);
+    RecordProperty(rigid ? "deviation_rbe2" : "deviation_rbe3", sci(dev));
+    RecordProperty(rigid ? "deviation_rbe2_no_arm_terms" : "deviation_rbe3_no_arm_terms",
+                   sci(dev0));
+    // The same pencil as ccx's: its print precision (5e-8) plus margin.
+    EXPECT_LT(dev0, 1e-6);
+    if (rigid) {
+      // The arm terms' share (measured 1.02e-2, see above).
+      EXPECT_GT(dev, 5e-3);
+      EXPECT_LT(dev, 2e-2);
+      const double free_top = stiffx_factors(c0, 1, 1.0)[0];
+      EXPECT_NEAR(d.load_factors[0], free_top, 1e-4 * free_top);
+    } else {
+      EXPECT_LT(dev, 1e-6);  // RBE3 has no arm terms: the same pencil
+    }
+  }
+}
+
 }  // namespace
 }  // namespace stiffx::fem
