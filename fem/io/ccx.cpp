@@ -269,7 +269,6 @@ struct DeckWriter {
     info.n_equations = static_cast<int>(equations.size());
   }
 
-  /// One static step per load case, or the *FREQUENCY step.
   /// The *CLOAD data lines of a load case.
   void cloads(const CcxLoadCase& lc) {
     const int n_nodes = static_cast<int>(model.nodes.size());
@@ -286,6 +285,7 @@ struct DeckWriter {
     }
   }
 
+  /// One static step per load case, or the *FREQUENCY step, or the *BUCKLE step.
   void steps(const std::vector<CcxLoadCase>& load_cases) {
     if (options.buckle_modes > 0) {
       // No *STATIC step before: no preload; the step's load is the one scaled to buckling.
