@@ -10,10 +10,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "core/constants.hpp"
+#include "core/errors.hpp"
 #include "fem/buckling.hpp"
 #include "fem/dof_map.hpp"
 #include "fem/element/tet10.hpp"
@@ -302,6 +304,33 @@ TEST(SolidBuckling, Tet10ColumnWithCoupledTipEqualsCalculixUpToTheRigidArmTerms)
       EXPECT_LT(dev, 1e-6);  // RBE3 has no arm terms: the same pencil
     }
   }
+}
+
+TEST(SolidBuckling, BuckleDeckTakesExactlyOneLoadCaseAndTheReaderNeedsTheTable) {
+  const testing::StructuredColumn c = testing::structured_column(kB, kH, kL, 1, 1, 2, kSteel);
+  const std::string dir = ::testing::TempDir() + "stiffx_ccx_buckle";
+  ::mkdir(dir.c_str(), 0755);
+  CcxDeckOptions deck;
+  deck.buckle_modes = 2;
+  EXPECT_THROW(write_ccx_deck(c.model, {}, dir + "/none.inp", deck), InputError);
+  EXPECT_THROW(
+      write_ccx_deck(c.model, {{"a", c.tip_loads}, {"b", c.tip_loads}}, dir + "/two.inp", deck),
+      InputError);
+  // A .dat without the buckling table (a static step's) is refused by name.
+  const std::string dat = dir + "/static_only.dat";
+  {
+    std::ofstream os(dat);
+    os << "\n displacements (vx,vy,vz) for set NALLMODEL and time  0.1000000E+01\n\n"
+       << "         1  0.000000E+00  0.000000E+00  0.000000E+00\n";
+  }
+  EXPECT_THROW(read_ccx_dat_buckling_factors(dat), InputError);
+  // The layout ccx 2.20 prints (copied from a run): heading, blank lines, "mode factor" rows.
+  {
+    std::ofstream os(dat);
+    os << "\n     B U C K L I N G   F A C T O R   O U T P U T\n\n MODE NO       BUCKLING\n"
+       << "                FACTOR\n\n      1   0.7297422E+06\n      2   0.7297493E+06\n";
+  }
+  EXPECT_EQ(read_ccx_dat_buckling_factors(dat), (std::vector<double>{0.7297422e6, 0.7297493e6}));
 }
 
 }  // namespace
