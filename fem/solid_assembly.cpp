@@ -32,6 +32,14 @@ void check_solid(const Model& model, const DofMap& dofs, std::size_t e) {
   }
 }
 
+// The element's dofs: three per node, in node order.
+void solid_element_dofs(const DofMap& dofs, const SolidElement& s, std::vector<int>& out) {
+  const int n = n_solid_nodes(s.type);
+  out.resize(3 * n);
+  for (int a = 0; a < n; ++a)
+    for (int i = 0; i < 3; ++i) out[3 * a + i] = dofs.first_dof[s.nodes[a]] + i;
+}
+
 }  // namespace
 
 int add_solid_mesh(Model& model, const std::vector<Vec3>& nodes,
@@ -69,10 +77,7 @@ SolidProvider::SolidProvider(const Model& m, const DofMap& d)
 
 void SolidProvider::element(int e, std::vector<int>& element_dofs, Eigen::MatrixXd& Ke) const {
   const SolidElement& s = model.solids[e];
-  const int n = n_solid_nodes(s.type);
-  element_dofs.resize(3 * n);
-  for (int a = 0; a < n; ++a)
-    for (int i = 0; i < 3; ++i) element_dofs[3 * a + i] = dofs.first_dof[s.nodes[a]] + i;
+  solid_element_dofs(dofs, s, element_dofs);
   if (s.type == SolidType::tet10) {
     Tet10Nodes X;
     for (int a = 0; a < 10; ++a) X.col(a) = model.nodes[s.nodes[a]].x;
@@ -100,10 +105,7 @@ SolidStressStiffnessProvider::SolidStressStiffnessProvider(const Model& m, const
 void SolidStressStiffnessProvider::element(int e, std::vector<int>& element_dofs,
                                            Eigen::MatrixXd& Ke) const {
   const SolidElement& s = model.solids[e];
-  const int n = n_solid_nodes(s.type);
-  element_dofs.resize(3 * n);
-  for (int a = 0; a < n; ++a)
-    for (int i = 0; i < 3; ++i) element_dofs[3 * a + i] = dofs.first_dof[s.nodes[a]] + i;
+  solid_element_dofs(dofs, s, element_dofs);
   if (s.type == SolidType::tet10) {
     Tet10Nodes X;
     Tet10Vector ue;

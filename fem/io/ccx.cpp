@@ -367,59 +367,59 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
   return info;
 }
 
-std::vector<double> read_ccx_dat_eigenvalues(const std::string& dat_path) {
+namespace {
+
+// The second column of a numbered table of a ccx .dat ("<n> <value>" rows, n = 1, 2, …) after the
+// line holding `header`, until a line holding one of `stops`, or (with stop_at_text) the first
+// other non-blank line after a row; headings and blank lines are skipped. `what` names the table
+// in errors.
+std::vector<double> read_dat_table(const std::string& dat_path, const std::string& header,
+                                   const std::vector<std::string>& stops, bool stop_at_text,
+                                   const std::string& what) {
   std::ifstream in(dat_path);
   STIFFX_CHECK(in.good(), InputError, "cannot read ccx output '" << dat_path << "'");
   std::string line;
   bool in_table = false;
   std::vector<double> out;
   while (std::getline(in, line)) {
-    if (line.find("E I G E N V A L U E   O U T P U T") != std::string::npos) {
+    if (line.find(header) != std::string::npos) {
       in_table = true;
       continue;
     }
     if (!in_table) continue;
-    if (line.find("P A R T I C I P A T I O N") != std::string::npos ||
-        line.find("E I G E N V A L U E   N U M B E R") != std::string::npos)
-      break;
+    bool stop = false;
+    for (const std::string& s : stops) stop = stop || line.find(s) != std::string::npos;
+    if (stop) break;
     std::istringstream ls(line);
     int mode = 0;
-    double eig = 0;
-    if (!(ls >> mode >> eig)) continue;  // headings and blank lines
-    STIFFX_CHECK(mode == static_cast<int>(out.size()) + 1, InputError,
-                 "ccx output '" << dat_path << "': eigenvalue table out of order at mode " << mode);
-    out.push_back(eig);
+    double value = 0;
+    if (!(ls >> mode >> value)) {
+      if (stop_at_text && !out.empty() && line.find_first_not_of(" \t\r") != std::string::npos)
+        break;
+      continue;  // headings and blank lines
+    }
+    STIFFX_CHECK(
+        mode == static_cast<int>(out.size()) + 1, InputError,
+        "ccx output '" << dat_path << "': " << what << " table out of order at mode " << mode);
+    out.push_back(value);
   }
-  STIFFX_CHECK(!out.empty(), InputError, "ccx output '" << dat_path << "' has no eigenvalue table");
+  STIFFX_CHECK(!out.empty(), InputError,
+               "ccx output '" << dat_path << "' has no " << what << " table");
   return out;
 }
 
+}  // namespace
+
+std::vector<double> read_ccx_dat_eigenvalues(const std::string& dat_path) {
+  return read_dat_table(dat_path, "E I G E N V A L U E   O U T P U T",
+                        {"P A R T I C I P A T I O N", "E I G E N V A L U E   N U M B E R"}, false,
+                        "eigenvalue");
+}
+
 std::vector<double> read_ccx_dat_buckling_factors(const std::string& dat_path) {
-  std::ifstream in(dat_path);
-  STIFFX_CHECK(in.good(), InputError, "cannot read ccx output '" << dat_path << "'");
-  std::string line;
-  bool in_table = false;
-  std::vector<double> out;
-  while (std::getline(in, line)) {
-    if (line.find("B U C K L I N G   F A C T O R   O U T P U T") != std::string::npos) {
-      in_table = true;
-      continue;
-    }
-    if (!in_table) continue;
-    std::istringstream ls(line);
-    int mode = 0;
-    double factor = 0;
-    if (!(ls >> mode >> factor)) {
-      if (!out.empty() && line.find_first_not_of(" \t\r") != std::string::npos) break;
-      continue;  // headings ("MODE NO  BUCKLING / FACTOR") and blank lines
-    }
-    STIFFX_CHECK(mode == static_cast<int>(out.size()) + 1, InputError,
-                 "ccx output '" << dat_path << "': buckling table out of order at mode " << mode);
-    out.push_back(factor);
-  }
-  STIFFX_CHECK(!out.empty(), InputError,
-               "ccx output '" << dat_path << "' has no buckling factor table");
-  return out;
+  // After the factors, the first line of text ends the table (headings come before).
+  return read_dat_table(dat_path, "B U C K L I N G   F A C T O R   O U T P U T", {}, true,
+                        "buckling factor");
 }
 
 CcxRun run_ccx(const std::string& inp_path, int n_threads) {

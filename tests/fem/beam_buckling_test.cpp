@@ -13,17 +13,13 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "fem/buckling.hpp"
-
-static std::string sci(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3e", v);
-  return b;
-}
+#include "tests/fem/fem_test_support.hpp"
 
 namespace stiffx::fem {
+using test::kSteel;
+using test::sci;
 namespace {
 
-const Material kSteel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
 const double kL = 1.0;
 
 /// Shear-rigid (Euler–Bernoulli) section of a solid circle of diameter d.

@@ -9,13 +9,13 @@
 #include "fem/element/connector_spring.hpp"
 #include "fem/element/timoshenko_beam.hpp"
 #include "fem/platform_stiffness.hpp"
+#include "tests/fem/fem_test_support.hpp"
 
 namespace stiffx::fem {
+using test::kSteel;
 namespace {
 
 using testing::cantilever_tip_compliance;
-
-const Material kSteel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
 
 /// Link A: cantilever clamped at (−L,0,0) ending at the joint (origin) on node a.
 /// Link B: cantilever clamped at (0,0,L)… ending at the joint on node b (a different direction,

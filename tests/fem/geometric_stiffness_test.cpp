@@ -10,17 +10,12 @@
 #include "core/errors.hpp"
 #include "fem/buckling.hpp"
 #include "fem/element/beam_geometric_stiffness.hpp"
-
-static std::string sci(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3e", v);
-  return b;
-}
+#include "tests/fem/fem_test_support.hpp"
 
 namespace stiffx::fem {
+using test::kSteel;
+using test::sci;
 namespace {
-
-const Material kSteel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
 
 TEST(GeometricStiffness, ShearRigidAxialTermIsTheTextbookHermiteMatrix) {
   const Section s = Section::general(1e-4, 2e-9, 3e-9, 4e-9, 0, 0);

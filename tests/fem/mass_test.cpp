@@ -12,11 +12,11 @@
 #include "fem/mass_assembly.hpp"
 #include "fem/modal.hpp"
 #include "fem/solid_assembly.hpp"
+#include "tests/fem/fem_test_support.hpp"
 
 namespace stiffx::fem {
+using test::kSteel;
 namespace {
-
-const Material kSteel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
 
 Mat3 skew_inertia(const Vec3& d, double m) {  // m (|d|² I − d dᵀ), the parallel-axis term
   return m * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());

@@ -14,18 +14,13 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "fem/modal.hpp"
+#include "tests/fem/fem_test_support.hpp"
 
 /// A deviation as text for RecordProperty (std::to_string prints 6 fixed decimals).
-static std::string sci(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3e", v);
-  return b;
-}
-
 namespace stiffx::fem {
+using test::kSteel;
+using test::sci;
 namespace {
-
-const Material kSteel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
 
 /// Which dofs of every node stay free in a planar test (the others are held by supports, so
 /// one family of modes is isolated).

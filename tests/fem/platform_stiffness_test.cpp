@@ -9,13 +9,13 @@
 #include "core/errors.hpp"
 #include "core/spatial.hpp"
 #include "fem/apps/example_models.hpp"
+#include "tests/fem/fem_test_support.hpp"
 
 namespace stiffx::fem {
+using test::kSteel;
 namespace {
 
 using testing::cantilever_tip_compliance;
-
-const Material kSteel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
 
 double rel_diff(const Mat6& a, const Mat6& b) {
   return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();

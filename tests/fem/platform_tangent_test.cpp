@@ -18,14 +18,10 @@
 
 #include "core/spatial.hpp"
 #include "fem/buckling.hpp"
-
-static std::string sci(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3e", v);
-  return b;
-}
+#include "tests/fem/fem_test_support.hpp"
 
 namespace stiffx::fem {
+using test::sci;
 namespace {
 
 const std::array<Vec3, 4> kJoints{Vec3(0.3, 0.1, -0.05), Vec3(-0.2, 0.25, 0.1),

@@ -21,17 +21,13 @@
 #include "fem/element/tet10.hpp"
 #include "fem/io/ccx.hpp"
 #include "structured_column.hpp"
-
-static std::string sci(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3e", v);
-  return b;
-}
+#include "tests/fem/fem_test_support.hpp"
 
 namespace stiffx::fem {
+using test::kSteel;
+using test::sci;
 namespace {
 
-const Material kSteel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
 // 50 × 75 mm section, 1 m long: slenderness L/r = 1/(0.05/√12) ≈ 69 about the weak (x) axis.
 constexpr double kB = 0.05, kH = 0.075, kL = 1.0;
 

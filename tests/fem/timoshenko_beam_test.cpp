@@ -11,13 +11,14 @@
 #include "core/spatial.hpp"
 #include "fem/assembly.hpp"
 #include "fem/platform_stiffness.hpp"
+#include "tests/fem/fem_test_support.hpp"
 
 namespace stiffx::fem {
+using test::kSteel;
 namespace {
 
 // Steel; a short, stocky beam (L/d = 5) so that shear is ~5% of the tip deflection and a missing
 // shear term would be caught far above the tolerance.
-const Material kSteel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
 constexpr double kL = 0.5;
 
 struct Cantilever {
