@@ -14,12 +14,16 @@
 
 namespace stiffx::crossval {
 
-/// One linear buckling mode of the beam model: (K + λ K_G) φ = 0.
+/// One linear buckling mode of an FE model: (K + λ K_G) φ = 0.
 struct BucklingModeResult {
-  double load_factor = 0;   ///< λ: the preload times λ buckles the structure [-]
-  std::string limb;         ///< the limb holding the largest share of the mode's strain energy
-  int segment = -1;         ///< its segment (0-based, base → platform); −1: not a limb segment
-  double energy_share = 0;  ///< that beam element's share of ½φᵀKφ [-]
+  double load_factor = 0;  ///< λ: the preload times λ buckles the structure [-]
+  /// Beam: the limb holding the largest share of the mode's strain energy. Solid: the limb whose
+  /// solid nodes carry the largest share of Σ|φ|² (fem/buckling does not split a mode's energy
+  /// by solid element, so the solid path names the limb that deflects most, not a segment).
+  std::string limb;
+  int segment = -1;  ///< its segment (0-based, base → platform); −1: not a limb segment or solid
+  /// Beam: that element's share of ½φᵀKφ; solid: that limb's share of the solid nodes' Σ|φ|² [-].
+  double energy_share = 0;
 };
 
 /// One leg's Euler check (analytic::leg_buckling).
@@ -55,10 +59,14 @@ struct PoseLoaded {
   bool follower = false;            ///< the preload turns with the platform
   Vec3 gravity = Vec3::Zero();      ///< beam links' self-weight [m/s²] (analytic: none)
   std::vector<std::string> limbs;   ///< limb names, case order (the limb_forces' order)
-  LoadedModel analytic, beam;
+  /// solid: fem::compute_buckling on the solid model the solid stage built (status not requested
+  /// when the solid model was not asked for: results.json and the report then leave it out).
+  LoadedModel analytic, beam, solid;
   /// ‖ΔK_beam − ΔK_analytic‖_F / ‖ΔK_analytic‖_F, ΔK = K_t − K: how far the two models'
   /// load-induced changes differ; NaN unless both are ok.
   double change_deviation = std::numeric_limits<double>::quiet_NaN();
+  /// The same for the solid model against analytic; NaN unless both are ok.
+  double solid_change_deviation = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// ‖A − B‖_F / ‖B‖_F (0 when both vanish, +inf when only B does): the deviation of the beam's

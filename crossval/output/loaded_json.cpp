@@ -7,7 +7,8 @@ namespace {
 
 using nlohmann::json;
 
-json model_json(const LoadedModel& m, const std::vector<std::string>& limbs) {
+// `solid`: the modes' share is of the solid nodes' Σ|φ|², written as displacement_share.
+json model_json(const LoadedModel& m, const std::vector<std::string>& limbs, bool solid = false) {
   json j;
   j["available"] = m.status.ok();
   j["status"] = m.status.text();
@@ -28,7 +29,7 @@ json model_json(const LoadedModel& m, const std::vector<std::string>& limbs) {
     modes.push_back({{"load_factor", number_json(b.load_factor)},
                      {"limb", b.limb},
                      {"segment", b.segment},
-                     {"energy_share", number_json(b.energy_share)}});
+                     {solid ? "displacement_share" : "energy_share", number_json(b.energy_share)}});
   j["buckling"] = modes;
   json legs = json::array();
   for (const LegMargin& g : m.legs)
@@ -54,6 +55,11 @@ json loaded_json(const PoseLoaded& l) {
   j["analytic"] = model_json(l.analytic, l.limbs);
   j["beam"] = model_json(l.beam, l.limbs);
   j["change_deviation"] = number_json(l.change_deviation);
+  // Only when the solid model was requested: a run without it writes the block as before.
+  if (l.solid.status.state() != ModelStatus::State::not_requested) {
+    j["solid"] = model_json(l.solid, l.limbs, true);
+    j["solid_change_deviation"] = number_json(l.solid_change_deviation);
+  }
   return j;
 }
 

@@ -67,9 +67,10 @@ Table change_deviation_table(const Mat6& beam, const Mat6& an) {
   return t;
 }
 
-Table buckling_table(const LoadedModel& b) {
+Table buckling_table(const LoadedModel& b, bool solid = false) {
   Table t;
-  t.head = {"mode", "load factor λ", "limb", "segment", "energy share of its element"};
+  t.head = {"mode", "load factor λ", "limb", "segment",
+            solid ? "share of the solid nodes' Σ|φ|²" : "energy share of its element"};
   for (std::size_t k = 0; k < b.buckling.size(); ++k) {
     const BucklingModeResult& m = b.buckling[k];
     t.rows.push_back({std::to_string(k + 1), fmt(m.load_factor, 6), m.limb.empty() ? "—" : m.limb,
@@ -112,7 +113,21 @@ std::string buckling_text(const PoseLoaded& l) {
   if (l.beam.status.ok() && !l.beam.buckling.empty() && std::isfinite(margin))
     s += " Lowest beam load factor / that margin = " +
          fmt(l.beam.buckling.front().load_factor / margin, 6) + ".";
+  if (l.solid.status.ok() && !l.solid.buckling.empty() && std::isfinite(margin))
+    s += " Lowest solid load factor / that margin = " +
+         fmt(l.solid.buckling.front().load_factor / margin, 6) + ".";
   return s;
+}
+
+// The solid model beside the others (only when it was requested), its change against analytic.
+void solid_part(Document& d, const PoseLoaded& l, int h) {
+  model_part(d, l.solid, "Solid", h);
+  if (!l.analytic.status.ok() || !l.solid.status.ok()) return;
+  d.paragraph("Solid against analytic change of K, ‖ΔK_solid − ΔK_analytic‖ / ‖ΔK_analytic‖ = " +
+              fmt(l.solid_change_deviation, 3) +
+              " (Frobenius; beam: " + fmt(l.change_deviation, 3) +
+              "); entry by entry, (solid − analytic) / max |ΔK_analytic|:");
+  d.table(change_deviation_table(l.solid.delta, l.analytic.delta));
 }
 
 }  // namespace
@@ -132,9 +147,15 @@ void loaded_section(Document& d, const PoseRun& pose, int level) {
                 " (Frobenius); entry by entry, (beam − analytic) / max |ΔK_analytic|:");
     d.table(change_deviation_table(l.beam.delta, l.analytic.delta));
   }
+  const bool solid = l.solid.status.state() != ModelStatus::State::not_requested;
+  if (solid) solid_part(d, l, level + 1);
   d.heading(level + 1, "Buckling");
   d.paragraph(buckling_text(l));
   if (l.beam.status.ok()) d.table(buckling_table(l.beam));
+  if (solid && l.solid.status.ok()) {
+    d.paragraph("Solid model's modes:");
+    d.table(buckling_table(l.solid, true));
+  }
 }
 
 }  // namespace stiffx::crossval

@@ -93,17 +93,20 @@ LoadedModel analytic_loaded_state(const Case& c, const Placement& pl, const Load
   return m;
 }
 
-LoadedModel beam_loaded_state(const Case& c, const BeamModel& bm, const LoadedSpec& spec,
-                              const Wrench& preload) {
+namespace {
+
+// The FE part both FE models share: compute_buckling with the preload at the reference node, the
+// platform's K and K_t (plus the follower term), K_t − K and the method.
+LoadedModel fe_loaded_state(const fem::Model& model, int reference_node, const LoadedSpec& spec,
+                            const Wrench& preload, fem::BucklingData& d) {
   LoadedModel m;
   fem::BucklingLoad load;
-  load.reference_node = bm.reference_node;
+  load.reference_node = reference_node;
   load.reference_wrench = preload;
   load.gravity = spec.gravity;
   fem::BucklingOptions o;
   o.n_modes = spec.buckling_modes;
-  fem::BucklingData d;
-  fem::compute_buckling(bm.model, load, o, d);
+  fem::compute_buckling(model, load, o, d);
   m.K = d.K_platform;
   m.K_t = d.K_t_platform;
   if (spec.following == LoadedSpec::Following::follower) m.K_t += follower_term(preload);
@@ -111,6 +114,44 @@ LoadedModel beam_loaded_state(const Case& c, const BeamModel& bm, const LoadedSp
   m.method = "fem::compute_buckling: K + K_G condensed onto the platform node, Lanczos buckling";
   if (spec.following == LoadedSpec::Following::follower)
     m.method += " (the buckling factors are the dead load's: a follower load is not conservative)";
+  return m;
+}
+
+// Per model node, its limb (the limb of the first solid element holding it; −1: none).
+std::vector<int> solid_node_limbs(const SolidModel& sm) {
+  std::vector<int> limb(sm.model.nodes.size(), -1);
+  for (std::size_t e = 0; e < sm.model.solids.size() && e < sm.solid_limb.size(); ++e) {
+    const fem::SolidElement& el = sm.model.solids[e];
+    for (int a = 0; a < fem::n_solid_nodes(el.type); ++a) {
+      int& l = limb[static_cast<std::size_t>(el.nodes[static_cast<std::size_t>(a)])];
+      if (l < 0) l = sm.solid_limb[e];
+    }
+  }
+  return limb;
+}
+
+// Each limb's share of mode k's Σ|φ|² over the solid (3-dof) nodes.
+std::vector<double> limb_shares(const std::vector<int>& limb, const fem::BucklingData& d,
+                                std::size_t n_limbs, Eigen::Index k) {
+  std::vector<double> share(n_limbs, 0.0);
+  double total = 0;
+  for (std::size_t n = 0; n < limb.size(); ++n) {
+    if (limb[n] < 0 || d.statics.dofs.n_node_dofs[n] != 3) continue;
+    const double s = d.modes.col(k).segment(d.statics.dofs.first_dof[n], 3).squaredNorm();
+    share[static_cast<std::size_t>(limb[n])] += s;
+    total += s;
+  }
+  if (total > 0)
+    for (double& s : share) s /= total;
+  return share;
+}
+
+}  // namespace
+
+LoadedModel beam_loaded_state(const Case& c, const BeamModel& bm, const LoadedSpec& spec,
+                              const Wrench& preload) {
+  fem::BucklingData d;
+  LoadedModel m = fe_loaded_state(bm.model, bm.reference_node, spec, preload, d);
   m.limb_forces.assign(c.limbs.size(), 0.0);
   std::vector<bool> seen(c.limbs.size(), false);
   // Each limb's first element (at its base): N averaged over its two ends (tension > 0).
@@ -137,6 +178,31 @@ LoadedModel beam_loaded_state(const Case& c, const BeamModel& bm, const LoadedSp
   return m;
 }
 
+LoadedModel solid_loaded_state(const Case& c, const SolidModel& sm, const LoadedSpec& spec,
+                               const Wrench& preload) {
+  fem::BucklingData d;
+  LoadedModel m = fe_loaded_state(sm.model, sm.reference_node, spec, preload, d);
+  m.method +=
+      "; tet10 stress stiffness K_σ and the RBE2 end faces' arm terms; each mode named by the "
+      "limb whose solid nodes carry the largest share of Σ|φ|² (the solid path does not split a "
+      "mode's energy by element, so it names no segment)";
+  const std::vector<int> limb = solid_node_limbs(sm);
+  for (std::size_t k = 0; k < d.load_factors.size(); ++k) {
+    const std::vector<double> share =
+        limb_shares(limb, d, c.limbs.size(), static_cast<Eigen::Index>(k));
+    BucklingModeResult b;
+    b.load_factor = d.load_factors[k];
+    const auto top = std::max_element(share.begin(), share.end());
+    if (top != share.end() && *top > 0) {
+      b.limb = c.limbs[static_cast<std::size_t>(top - share.begin())].name;
+      b.energy_share = *top;
+    }
+    m.buckling.push_back(b);
+  }
+  m.status = ModelStatus::success();
+  return m;
+}
+
 void compute_loaded_state(const Case& c, const RunOptions& opt, PoseRun& pose) {
   opt.report("loaded state (tangent stiffness and buckling)");
   auto out = std::make_shared<PoseLoaded>();
@@ -154,8 +220,21 @@ void compute_loaded_state(const Case& c, const RunOptions& opt, PoseRun& pose) {
           ModelStatus::failed("beam loaded state refused: " + with_places(c, e.what()));
     }
   }
+  if (pose.solid_model) {
+    try {
+      out->solid = solid_loaded_state(c, *pose.solid_model, c.loaded, c.loaded.wrench);
+    } catch (const Error& e) {
+      out->solid = LoadedModel{};
+      out->solid.status =
+          ModelStatus::failed("solid loaded state refused: " + with_places(c, e.what()));
+    }
+  } else if (opt.wants(ModelKind::solid)) {
+    out->solid.status = ModelStatus::failed("the solid model was not built");
+  }
   if (out->analytic.status.ok() && out->beam.status.ok())
     out->change_deviation = relative_deviation(out->beam.delta, out->analytic.delta);
+  if (out->analytic.status.ok() && out->solid.status.ok())
+    out->solid_change_deviation = relative_deviation(out->solid.delta, out->analytic.delta);
   pose.loaded = std::move(out);
 }
 

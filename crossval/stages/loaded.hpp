@@ -10,7 +10,11 @@
 ///    (analytic::leg_buckling, Engesser's shear correction);
 ///  - beam FE: fem::compute_buckling on the beam model the beam stage built (pose.beam_model):
 ///    the platform tangent and the lowest linear buckling load factors, each mode named by the
-///    limb and segment holding most of its strain energy.
+///    limb and segment holding most of its strain energy;
+///  - solid FE (when the solid model was requested and built, pose.solid_model): the same
+///    analysis on the tet10 model (K_σ of the solids, RBE2 arm terms of the end faces), each mode
+///    named by the limb whose solid nodes deflect most (no segment: fem/buckling does not split
+///    a mode's energy by solid element).
 /// A model that refuses (not a two-force mechanism and no general route, a load beyond the
 /// first buckling load) gets a failed status with the reason; the run goes on.
 #include "crossval/results.hpp"
@@ -28,5 +32,9 @@ LoadedModel analytic_loaded_state(const Case& c, const Placement& pl, const Load
 /// spec.wrench (a scaled preload for the linearity of the buckling factors).
 LoadedModel beam_loaded_state(const Case& c, const BeamModel& bm, const LoadedSpec& spec,
                               const Wrench& preload);
+
+/// The solid model's loaded state for `sm`, as beam_loaded_state (the stage's third part).
+LoadedModel solid_loaded_state(const Case& c, const SolidModel& sm, const LoadedSpec& spec,
+                               const Wrench& preload);
 
 }  // namespace stiffx::crossval
