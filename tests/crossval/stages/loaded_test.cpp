@@ -229,6 +229,9 @@ TEST(LoadedState, ACaseWithoutTheLoadedBlockWritesNoLoadedKeyAndOtherwiseTheSame
   const nlohmann::json jb = results_json(b);
   ASSERT_TRUE(ja["poses"][0].contains("loaded"));
   EXPECT_FALSE(jb["poses"][0].contains("loaded"));
+  // Without the solid model requested, the loaded block has no solid entry (as before it).
+  EXPECT_FALSE(ja["poses"][0]["loaded"].contains("solid"));
+  EXPECT_FALSE(ja["poses"][0]["loaded"].contains("solid_change_deviation"));
   EXPECT_EQ(jb.dump().find("\"loaded\""), std::string::npos);
   for (auto& p : ja["poses"]) p.erase("loaded");
   EXPECT_EQ(ja.dump(), jb.dump());
