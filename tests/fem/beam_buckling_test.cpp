@@ -13,7 +13,7 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "fem/buckling.hpp"
-#include "tests/fem/fem_test_support.hpp"
+#include "fem_test_support.hpp"
 
 namespace stiffx::fem {
 using test::kSteel;

@@ -9,7 +9,7 @@
 #include "fem/element/connector_spring.hpp"
 #include "fem/element/timoshenko_beam.hpp"
 #include "fem/platform_stiffness.hpp"
-#include "tests/fem/fem_test_support.hpp"
+#include "fem_test_support.hpp"
 
 namespace stiffx::fem {
 using test::kSteel;

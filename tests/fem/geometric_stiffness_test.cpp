@@ -10,7 +10,7 @@
 #include "core/errors.hpp"
 #include "fem/buckling.hpp"
 #include "fem/element/beam_geometric_stiffness.hpp"
-#include "tests/fem/fem_test_support.hpp"
+#include "fem_test_support.hpp"
 
 namespace stiffx::fem {
 using test::kSteel;

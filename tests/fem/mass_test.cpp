@@ -12,7 +12,7 @@
 #include "fem/mass_assembly.hpp"
 #include "fem/modal.hpp"
 #include "fem/solid_assembly.hpp"
-#include "tests/fem/fem_test_support.hpp"
+#include "fem_test_support.hpp"
 
 namespace stiffx::fem {
 using test::kSteel;

@@ -14,7 +14,7 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "fem/modal.hpp"
-#include "tests/fem/fem_test_support.hpp"
+#include "fem_test_support.hpp"
 
 /// A deviation as text for RecordProperty (std::to_string prints 6 fixed decimals).
 namespace stiffx::fem {

@@ -9,7 +9,7 @@
 #include "core/errors.hpp"
 #include "core/spatial.hpp"
 #include "fem/apps/example_models.hpp"
-#include "tests/fem/fem_test_support.hpp"
+#include "fem_test_support.hpp"
 
 namespace stiffx::fem {
 using test::kSteel;

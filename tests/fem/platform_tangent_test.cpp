@@ -18,7 +18,7 @@
 
 #include "core/spatial.hpp"
 #include "fem/buckling.hpp"
-#include "tests/fem/fem_test_support.hpp"
+#include "fem_test_support.hpp"
 
 namespace stiffx::fem {
 using test::sci;

@@ -20,8 +20,8 @@
 #include "fem/dof_map.hpp"
 #include "fem/element/tet10.hpp"
 #include "fem/io/ccx.hpp"
+#include "fem_test_support.hpp"
 #include "structured_column.hpp"
-#include "tests/fem/fem_test_support.hpp"
 
 namespace stiffx::fem {
 using test::kSteel;

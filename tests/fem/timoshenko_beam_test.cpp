@@ -11,7 +11,7 @@
 #include "core/spatial.hpp"
 #include "fem/assembly.hpp"
 #include "fem/platform_stiffness.hpp"
-#include "tests/fem/fem_test_support.hpp"
+#include "fem_test_support.hpp"
 
 namespace stiffx::fem {
 using test::kSteel;
