@@ -343,6 +343,46 @@ void CholmodSolver::release() {
   s.n = s.nnz = -1;
 }
 
+Inertia ldl_inertia(const UpperMatrix& U) {
+  const auto t0 = std::chrono::steady_clock::now();
+  install_huge_page_allocator();
+  cholmod_common c;
+  cholmod_l_start(&c);
+  c.print = 0;
+  c.error_handler = nullptr;
+  c.supernodal = CHOLMOD_SIMPLICIAL;  // LDLᵀ exists only as a simplicial factor in CHOLMOD 3.0
+  c.final_ll = 0;
+  cholmod_sparse A = view_of(U);
+  cholmod_factor* L = cholmod_l_analyze(&A, &c);
+  const int ok = L != nullptr && cholmod_l_factorize(&A, L, &c);
+  // NOT_POSDEF is expected here (an indefinite matrix): for LDLᵀ CHOLMOD raises it only for a
+  // zero pivot, counted below. Anything else is a failure.
+  const bool failed = !ok || (c.status < CHOLMOD_OK) || L == nullptr || L->is_ll || L->is_super;
+  Inertia in;
+  if (!failed) {
+    const auto* p = static_cast<const SuiteSparse_long*>(L->p);
+    const auto* x = static_cast<const double*>(L->x);
+    // Simplicial LDLᵀ: D(j) sits in the first (diagonal) entry of column j (cholmod_core.h).
+    for (std::size_t j = 0; j < L->n; ++j) {
+      const double d = x[p[j]];
+      if (d < 0)
+        ++in.negative;
+      else if (d > 0)
+        ++in.positive;
+      else
+        ++in.zero;  // zero or NaN
+    }
+    // At a zero pivot CHOLMOD may stop (L->minor < n): the columns after it are not counted.
+    if (L->minor < L->n) in.zero += static_cast<long>(L->n - L->minor);
+  }
+  const int status = c.status;
+  if (L) cholmod_l_free_factor(&L, &c);
+  cholmod_l_finish(&c);
+  STIFFX_CHECK(!failed, SolverError, "CHOLMOD LDL' factorization failed (status " << status << ")");
+  in.seconds = seconds_since(t0);
+  return in;
+}
+
 bool CholmodSolver::has_pattern_of(const SparseMatrix& A) const {
   if (impl_->L == nullptr || A.rows() != impl_->n || A.cols() != impl_->n) return false;
   return impl_->same_pattern(upper_of(A));

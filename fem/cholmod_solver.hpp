@@ -27,6 +27,23 @@ struct CholmodStats {
   std::string ordering;  ///< fill-reducing ordering used (AMD, METIS, METIS (node graph)…)
 };
 
+/// Inertia of a symmetric matrix: the signs of D in A = L D Lᵀ (Sylvester's law of inertia).
+struct Inertia {
+  long negative = 0;   ///< pivots < 0
+  long zero = 0;       ///< pivots that are exactly zero (or not finite)
+  long positive = 0;   ///< pivots > 0
+  double seconds = 0;  ///< wall time of analyze + factorize
+};
+
+/// Inertia of the symmetric matrix whose upper triangle is U, by CHOLMOD's simplicial LDLᵀ (AMD
+/// ordering, no pivoting: CHOLMOD 3.0 has no supernodal LDLᵀ). Without pivoting the factorization
+/// of an indefinite matrix exists when the ordered leading minors are nonsingular; its D is that
+/// of a nearby matrix, so the count is exact unless an eigenvalue of A lies within round-off of
+/// zero. Used for the Sturm count of a shifted pencil K − σM (fem/modal.hpp). A zero pivot is
+/// counted in `zero` (the count is then not conclusive), never thrown.
+/// \throws SolverError if CHOLMOD fails for another reason (out of memory).
+Inertia ldl_inertia(const UpperMatrix& U);
+
 /// Owns a CHOLMOD workspace and one factor. Movable, not copyable.
 class CholmodSolver {
  public:

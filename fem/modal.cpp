@@ -204,6 +204,7 @@ void normalize_and_check(const SparseMatrix& K, const ModalOptions& o, const Vec
   data.omega2.assign(nev, 0.0);
   data.frequency_hz.assign(nev, 0.0);
   data.residual.assign(nev, 0.0);
+  data.relative_residual.assign(nev, 0.0);
   const double lambda_max = lambda.cwiseAbs().maxCoeff();
   for (int i = 0; i < nev; ++i) {
     VecX q = Q.col(i);
@@ -212,9 +213,20 @@ void normalize_and_check(const SparseMatrix& K, const ModalOptions& o, const Vec
     q /= std::sqrt(mq);
     Q.col(i) = q;
     const double l = lambda(i);
-    const VecX r = K * q - l * (data.M_reduced * q);
+    const VecX Mq = data.M_reduced * q;
+    const VecX r = K * q - l * Mq;
     data.residual[i] = r.lpNorm<Eigen::Infinity>() /
                        ((K_norm + std::abs(l) * M_norm) * q.lpNorm<Eigen::Infinity>());
+    // A rigid-body mode of a free structure has λ at the round-off of K (≤ 1e-8 of the first
+    // elastic λ, tests/fem/modal_test.cpp): its relative residual means nothing; the backward
+    // error above still gates it.
+    const bool zero_mode = o.allow_zero_modes && std::abs(l) <= 1e-6 * lambda_max;
+    data.relative_residual[i] = zero_mode ? 0.0 : r.norm() / (std::abs(l) * Mq.norm());
+    STIFFX_CHECK(std::isfinite(data.relative_residual[i]) &&
+                     data.relative_residual[i] <= o.relative_residual_tolerance,
+                 SolverError,
+                 "modal: mode " << i + 1 << " relative residual " << data.relative_residual[i]
+                                << " exceeds " << o.relative_residual_tolerance);
     STIFFX_CHECK(std::isfinite(data.residual[i]) && data.residual[i] <= o.residual_tolerance,
                  SolverError,
                  "modal: mode " << i + 1 << " residual " << data.residual[i] << " exceeds "
@@ -274,7 +286,50 @@ void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
 
   normalize_and_check(K, o, lambda, Q, data);
   data.shapes = data.reduction.T * Q;
+  if (o.sturm_check) {
+    data.sturm = sturm_count(data, data.omega2, o.sturm_margin);
+    STIFFX_CHECK(
+        !data.sturm.computed || data.sturm.passed(), SolverError,
+        "modal: Sturm count: K - sigma M at sigma = "
+            << data.sturm.sigma << " has " << data.sturm.negative
+            << " negative pivots (eigenvalues below sigma)"
+            << (data.sturm.zero > 0 ? " and " + std::to_string(data.sturm.zero) + " zero pivots"
+                                    : std::string())
+            << " but " << data.sturm.found << " modes were found below it: "
+            << data.sturm.negative - data.sturm.found << " mode(s) missed below the last cluster");
+  }
   data.seconds.total = since(t_start);
+}
+
+SturmCount sturm_count(const ModalData& data, const std::vector<double>& omega2, double margin) {
+  SturmCount s;
+  if (omega2.empty()) return s;
+  const double top = *std::max_element(omega2.begin(), omega2.end());
+  if (!(top > 0)) return s;
+  const SparseMatrix K = full_from_upper(data.assembly.K);
+  // Eigenvalues of (K, M) below x, by the inertia of K − xM; and the modes found below x.
+  const auto count = [&](double x, long& negative, int& found) {
+    found = 0;
+    for (double l : omega2) found += l < x ? 1 : 0;
+    const SparseMatrix A = K - x * data.M_reduced;
+    const Inertia in = ldl_inertia(upper_of(A));
+    negative = in.negative;
+    s.zero += in.zero;
+    s.seconds += in.seconds;
+  };
+  s.sigma = top * (1 + margin);
+  count(s.sigma, s.negative, s.found);
+  s.computed = true;
+  if (s.negative > s.found) {
+    long negative_low = 0;
+    int found_low = 0;
+    count(top * (1 - margin), negative_low, found_low);
+    s.missed = negative_low != found_low;
+    if (!s.missed) s.cut_cluster_partners = s.negative - s.found;
+  } else {
+    s.missed = s.negative != s.found;
+  }
+  return s;
 }
 
 MatX effective_modal_masses(const Model& model, const ModalData& data, const Vec3& point) {

@@ -43,6 +43,24 @@ struct ModalOptions {
   /// Each mode's normwise backward error ‖Kφ − ω²Mφ‖∞ / ((‖K‖∞ + ω²‖M‖∞) ‖φ‖∞) must stay below
   /// this (SolverError otherwise): backward-stable Cholesky and a converged Lanczos give ~1e-14.
   double residual_tolerance = 1e-8;
+  /// Each mode's relative residual ‖Kφ − λMφ‖₂ / (λ ‖Mφ‖₂) must stay below this (SolverError
+  /// otherwise). Unlike the backward error it bounds the eigenvalue: for M = m·I exactly
+  /// |λ − λ_true| / λ ≤ ρ (Bauer–Fike for the symmetric K/m), i.e. the frequency to ρ/2; for a
+  /// general M the same holds in the M⁻¹ norm, ‖r‖_{M⁻¹} ≤ ‖r‖₂ / √μ_min(M), so the 2-norm form
+  /// is an estimate. 1e-6 keeps the frequencies to ~5e-7, far inside every cross-validation
+  /// tolerance; a converged Lanczos gives 1e-10 or better here (tests/fem/modal_test.cpp).
+  /// Rigid-body modes (allow_zero_modes, |λ| ≤ 1e-6 · max λ) are not gated by it (reported 0).
+  double relative_residual_tolerance = 1e-6;
+  /// After the solve, count the eigenvalues below σ = λ_N (1 + sturm_margin) by the inertia of
+  /// K − σM (Sylvester): a count other than the modes found means a mode was missed and is a
+  /// SolverError naming the counts. The margin 1e-6 sits far above the Ritz values' error
+  /// (tolerance 1e-12) and below the split of a physical pair (the Stewart solid's degenerate
+  /// pair: 5.5e-6). When the count exceeds the modes found, a second count at λ_N (1 − margin)
+  /// tells a cut cluster (λ_{N+1} within the margin of λ_N: an exactly degenerate pair of a
+  /// symmetric model, its partner simply not asked for; passed, the partners are reported) from
+  /// a missed mode below (failed).
+  bool sturm_check = true;
+  double sturm_margin = 1e-6;
   /// Models with at least this many reduced dofs are ordered by METIS on the node graph.
   int node_ordering_min_dofs = 20000;
   int n_threads = 0;  ///< assembly threads (0: as reduced_assembly)
@@ -61,6 +79,23 @@ struct ModalTimings {
          factorize = 0, eigen = 0, total = 0;
 };
 
+/// The Sturm count of compute_modes: the inertia of K − σM on the reduced dofs.
+struct SturmCount {
+  bool computed = false;  ///< false when not asked (ModalOptions::sturm_check) or no λ_N > 0
+  double sigma = 0;       ///< σ [rad²/s²]
+  long negative = 0;      ///< negative pivots of K − σM = eigenvalues of (K, M) below σ
+  long zero = 0;          ///< zero pivots (count not conclusive)
+  int found = 0;          ///< modes found below σ
+  /// Eigenvalues in [λ_N (1 − margin), σ) not among those found: partners of the last mode in a
+  /// cluster cut by N (counted at λ_N (1 − margin), where every eigenvalue was found); 0 when the
+  /// first count matches.
+  long cut_cluster_partners = 0;
+  bool missed = false;  ///< an eigenvalue below the last found cluster was not found
+  double seconds = 0;   ///< wall time of the LDLᵀ factorization(s)
+  /// Every eigenvalue below σ was found, but for partners of a cluster cut at the last mode.
+  bool passed() const { return computed && zero == 0 && !missed; }
+};
+
 /// Results and workspace of compute_modes.
 struct ModalData {
   std::vector<double> omega2;        ///< ω² [rad²/s²], ascending
@@ -68,12 +103,15 @@ struct ModalData {
   /// Mode shapes, full dofs (n_full × n_modes), mass-normalized: φᵀ M φ = 1 [1/√kg].
   MatX shapes;
   std::vector<double> residual;  ///< per mode, the normwise backward error (ModalOptions)
-  DofMap dofs;                   ///< full dof numbering
-  Reduction reduction;           ///< u_full = T q
-  MechanismReport mechanisms;    ///< zero-mode count and suppressed idle modes
-  SparseMatrix M_full;           ///< full mass (for energies and effective masses)
-  SparseMatrix M_reduced;        ///< Tᵀ M T
-  ReducedPattern assembly;       ///< reduced stiffness Tᵀ K T (upper)
+  /// Per mode, the relative residual ‖Kφ − λMφ‖₂ / (λ ‖Mφ‖₂) (ModalOptions); 0 for a zero mode.
+  std::vector<double> relative_residual;
+  SturmCount sturm;            ///< the check that no mode below the last one was missed
+  DofMap dofs;                 ///< full dof numbering
+  Reduction reduction;         ///< u_full = T q
+  MechanismReport mechanisms;  ///< zero-mode count and suppressed idle modes
+  SparseMatrix M_full;         ///< full mass (for energies and effective masses)
+  SparseMatrix M_reduced;      ///< Tᵀ M T
+  ReducedPattern assembly;     ///< reduced stiffness Tᵀ K T (upper)
   int n_reduced_dofs = 0;
   int n_iterations = 0;             ///< Lanczos restarts
   bool dense_condensation = false;  ///< solved by exact condensation onto the massive dofs
@@ -86,8 +124,16 @@ struct ModalData {
 /// Computes the options.n_modes lowest modes of `model`.
 /// \throws InputError for a bad model or options, or a model without mass;
 ///         SingularStiffness for a mechanism (or a zero mode without allow_zero_modes);
-///         SolverError if Lanczos does not converge or a residual is too large.
+///         SolverError if Lanczos does not converge, a residual is too large or the Sturm
+///         count finds more eigenvalues below the last mode than modes found (data is then
+///         filled, data.sturm says what was counted).
 void compute_modes(const Model& model, const ModalOptions& options, ModalData& data);
+
+/// Sturm count for the eigenvalues `omega2` (of data's reduced K and M, as compute_modes leaves
+/// them): σ = max(omega2) (1 + margin), the negative pivots of the LDLᵀ of K − σM against the
+/// number of omega2 below σ; if more, again at max(omega2) (1 − margin) to tell a cut cluster from
+/// a missed mode. Not computed (computed = false) when max(omega2) ≤ 0.
+SturmCount sturm_count(const ModalData& data, const std::vector<double>& omega2, double margin);
 
 /// Effective modal masses about `point` [kg, kg·m²]: per mode i (row) and direction j
 /// (column, [x y z θx θy θz] base frame), (φ_iᵀ M R_j)² for mass-normalized φ_i, R the

@@ -283,3 +283,97 @@ TEST(Modal, CondensationOntoMassiveDofsEqualsLanczos) {
 }
 }  // namespace
 }  // namespace stiffx::fem
+
+namespace stiffx::fem {
+namespace {
+// The Sturm count (fem/modal.hpp): the inertia of K − σM counts the eigenvalues below σ
+// (Sylvester's law), independently of the Lanczos run that found them.
+
+/// A planar cantilever (uy, θz free): bending modes only, all simple (no degenerate pairs).
+Rod planar_cantilever() {
+  return make_rod(40, kL, eb_circle(0.02), {false, true, false, false, false, true}, true);
+}
+
+TEST(Modal, SturmCountEqualsTheModesFoundOnAPlanarCantilever) {
+  const Rod r = planar_cantilever();
+  ModalOptions o;
+  o.n_modes = 6;
+  ModalData d;
+  compute_modes(r.model, o, d);
+  ASSERT_TRUE(d.sturm.computed);
+  EXPECT_TRUE(d.sturm.passed());
+  EXPECT_EQ(d.sturm.negative, 6);
+  EXPECT_EQ(d.sturm.found, 6);
+  EXPECT_EQ(d.sturm.zero, 0);
+  EXPECT_NEAR(d.sturm.sigma, d.omega2[5] * (1 + o.sturm_margin), 1e-12 * d.omega2[5]);
+  // σ between modes 3 and 4 (the closed-form gaps are ×2.8 apart): exactly 3 below it.
+  const SturmCount mid = sturm_count(d, {d.omega2[0], d.omega2[1], d.omega2[2]}, 0.5);
+  EXPECT_EQ(mid.negative, 3);
+  EXPECT_TRUE(mid.passed());
+}
+
+TEST(Modal, SturmCountFailsWhenAFoundModeIsDropped) {
+  const Rod r = planar_cantilever();
+  ModalOptions o;
+  o.n_modes = 6;
+  ModalData d;
+  compute_modes(r.model, o, d);
+  std::vector<double> skipped = d.omega2;
+  skipped.erase(skipped.begin() + 1);  // mode 2 "missed" by the eigen-solver
+  const SturmCount s = sturm_count(d, skipped, o.sturm_margin);
+  EXPECT_EQ(s.negative, 6);
+  EXPECT_EQ(s.found, 5);
+  EXPECT_TRUE(s.missed);
+  EXPECT_FALSE(s.passed());
+}
+
+TEST(Modal, SturmCountAcceptsADegeneratePairCutByTheModeCountAndReportsThePartner) {
+  // A round clamped rod: bending in y and z are one exactly degenerate pair. Asking for 1 mode
+  // cuts it: 2 eigenvalues below σ, 1 found, and the count at λ_1 (1 − margin) finds none
+  // missing below, so the run passes and names the partner.
+  const Rod r = make_rod(20, kL, Section::circle(0.02, kSteel.nu),
+                         {true, true, true, true, true, true}, true);
+  ModalOptions o;
+  o.n_modes = 1;
+  ModalData d;
+  compute_modes(r.model, o, d);
+  EXPECT_TRUE(d.sturm.passed());
+  EXPECT_EQ(d.sturm.negative, 2);
+  EXPECT_EQ(d.sturm.cut_cluster_partners, 1);
+}
+
+TEST(Modal, RelativeResidualsAreReportedAndBoundTheEigenvalueErrorAgainstADenseSolve) {
+  const Rod r = make_rod(8, kL, eb_circle(0.02), {false, true, false, false, false, true}, true);
+  ModalOptions o;
+  o.n_modes = 6;
+  ModalData d;
+  compute_modes(r.model, o, d);
+  // Second algorithm: the dense generalized eigen-solve of the same reduced K and M (16 dofs), in
+  // long double: its error ~ε_80 · λ_max/λ_1 ≈ 1e-19 · 1e6 stays far below the residuals (in
+  // double the dense solve itself is off by 3e-11 for mode 1, ten times its ρ).
+  using MatL = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  const MatL K = MatX(full_from_upper(d.assembly.K)).cast<long double>();
+  const MatL M = MatX(d.M_reduced).cast<long double>();
+  const Eigen::GeneralizedSelfAdjointEigenSolver<MatL> dense(K, M);
+  for (int i = 0; i < 6; ++i) {
+    const long double ref = dense.eigenvalues()(i);
+    const double err = static_cast<double>(std::abs(d.omega2[i] - ref) / ref);
+    RecordProperty("relative_residual_" + std::to_string(i + 1), sci(d.relative_residual[i]));
+    EXPECT_GT(d.relative_residual[i], 0.0);
+    RecordProperty("eigenvalue_error_" + std::to_string(i + 1), sci(err));
+    EXPECT_LT(d.relative_residual[i], 1e-10);  // converged Lanczos: measured 6e-16 … 2.5e-12
+    // |λ − λ_ref| / λ ≤ ρ (measured 0.3–0.9 ρ), plus the 1e-14 λ's own rounding can add.
+    EXPECT_LE(err, d.relative_residual[i] + 1e-14) << "mode " << i + 1;
+  }
+}
+
+TEST(Modal, RelativeResidualAboveTheGateIsASolverError) {
+  const Rod r = planar_cantilever();
+  ModalOptions o;
+  o.n_modes = 3;
+  o.relative_residual_tolerance = 1e-30;  // below round-off: no mode can pass
+  ModalData d;
+  EXPECT_THROW(compute_modes(r.model, o, d), SolverError);
+}
+}  // namespace
+}  // namespace stiffx::fem
