@@ -26,6 +26,34 @@ std::string mode_cell(const ModeResult& m) {
   return fmt(m.frequency_hz, 5) + (m.platform_mode ? "" : " (limb)");
 }
 
+// "—" for a limb mode (no MAC below the platform-energy floor), else "analytic mode (MAC)"; the
+// MAC of a cluster is its subspace MAC.
+std::string mac_cell(const ModeResult& r) {
+  if (!r.platform_mode || r.analytic_pair < 0) return "\u2014";
+  return std::to_string(r.analytic_pair + 1) + " (" + fmt(r.analytic_mac, 3) + ")";
+}
+
+// "k–l" for a mode in a cluster of several (1-based modes), empty for a single mode.
+std::string cluster_cell(const ModelModes& mm, const ModeResult& r) {
+  if (r.cluster < 0) return "";
+  const ModeCluster& c = mm.clusters[r.cluster];
+  if (c.count == 1) return "";
+  return std::to_string(c.first + 1) + "\u2013" + std::to_string(c.first + c.count);
+}
+
+std::string sturm_text(const ModelModes& mm) {
+  const SturmSummary& s = mm.sturm;
+  if (!s.computed) return "Sturm count: not computed.";
+  std::string t = "Sturm count: K \u2212 \u03c3M at \u03c3 = " + fmt(s.sigma, 6) +
+                  " rad\u00b2/s\u00b2 has " + std::to_string(s.negative) +
+                  " negative pivots (eigenvalues below \u03c3), " + std::to_string(s.found) +
+                  " modes found below it";
+  if (s.cut_cluster_partners > 0)
+    t += "; " + std::to_string(s.cut_cluster_partners) +
+         " partner(s) of the last mode within 1e-6 of it, not asked for";
+  return t + (s.passed ? ": no mode missed." : ": FAILED, a mode was missed.");
+}
+
 }  // namespace
 
 std::string effective_mass_svg(const ModelModes& m, const Mat6& Mp) {
@@ -69,11 +97,17 @@ void modal_intro(Document& d, const PoseModal& pm) {
       "limbs (6 modes). Beam and solid: the FE models with the materials' densities and the "
       "platform's rigid mass at its reference node, the " +
       std::to_string(pm.n_modes) +
-      " lowest modes (shift-invert Lanczos on one Cholesky factor). A mode is a platform mode "
-      "when the platform holds at least half of its kinetic energy, else a limb mode. FE modes "
-      "are paired with the analytic ones by the MAC of their platform twists (weighted by the "
-      "platform mass). Platform mass about the reference point: " +
-      fmt(pm.platform_mass(0, 0), 5) +
+      " lowest modes (shift-invert Lanczos on one Cholesky factor; each mode's relative residual "
+      "\u2016K\u03c6 \u2212 \u03bbM\u03c6\u2016 / (\u03bb\u2016M\u03c6\u2016) is gated at "
+      "1e-6 and a Sturm count checks that no mode below the last was missed). A mode is a "
+      "platform mode when the platform holds at least half of its kinetic energy, else a limb "
+      "mode (greyed, no MAC). FE modes are paired with the analytic ones by the MAC of their "
+      "platform twists (weighted by the platform mass); modes within 1e-4 in frequency form a "
+      "cluster, paired as one subspace (subspace MAC: the smallest cos\u00b2 of the principal "
+      "angles). Rayleigh: the analytic estimate with each leg's kinetic-energy share (m_leg/3 for "
+      "a uniform leg pinned at its base) lumped at its platform joint" +
+      (pm.rayleigh.available ? " (" + fmt(pm.rayleigh.added_mass_kg, 4) + " kg in all)" : "") +
+      ". Platform mass about the reference point: " + fmt(pm.platform_mass(0, 0), 5) +
       " kg; mass source: " + (pm.mass_source.empty() ? "not stated" : pm.mass_source) + ".");
   if (!pm.limb_point_masses.empty()) {
     std::string list;
@@ -89,20 +123,25 @@ void modal_intro(Document& d, const PoseModal& pm) {
 void paired_modes_table(Document& d, const PoseModal& pm) {
   const ModelModes& an = pm.model(ModelKind::analytic);
   Table t;
-  t.head = {"analytic mode",    "analytic [Hz]",          "beam [Hz] (mode, MAC)",
-            "beam vs analytic", "solid [Hz] (mode, MAC)", "solid vs analytic"};
+  const RayleighEstimate& ray = pm.rayleigh;
+  t.head = {"analytic mode",          "analytic [Hz]",     "+ Rayleigh leg mass [Hz]",
+            "beam [Hz] (mode, MAC)",  "beam vs analytic",  "beam vs Rayleigh",
+            "solid [Hz] (mode, MAC)", "solid vs analytic", "solid vs Rayleigh"};
   for (int j = 0; an.available && j < 6; ++j) {
-    std::vector<std::string> r{std::to_string(j + 1), fmt(an.modes[j].frequency_hz, 5)};
+    std::vector<std::string> r{std::to_string(j + 1), fmt(an.modes[j].frequency_hz, 5),
+                               ray.available ? fmt(ray.frequency_hz(j), 5) : "n/a"};
     for (ModelKind k : {ModelKind::beam, ModelKind::solid}) {
       const ModelModes& mm = pm.model(k);
       const int i = mm.available ? paired_mode(pm, k, j) : -1;
       if (i < 0) {
         r.push_back(mm.available ? "no platform mode among the computed ones" : "n/a");
         r.push_back("");
+        r.push_back("");
       } else {
         r.push_back(mode_cell(mm.modes[i]) + " (" + std::to_string(i + 1) + ", " +
                     fmt(mm.modes[i].analytic_mac, 3) + ")");
         r.push_back(signed_pct(mm.modes[i].frequency_hz, an.modes[j].frequency_hz));
+        r.push_back(ray.available ? signed_pct(mm.modes[i].frequency_hz, ray.frequency_hz(j)) : "");
       }
     }
     t.rows.push_back(r);
@@ -127,17 +166,18 @@ void fe_model_modes(Document& d, const PoseModal& pm, ModelKind k, int h) {
               " reduced dofs, " + fmt(mm.seconds, 3) + " s" +
               (mm.condensed ? " (condensed exactly onto the dofs that carry mass)" : "") + ".");
   Table m;
-  m.head = {"mode", "f [Hz]", "kind", "platform energy", "best analytic (MAC)", "residual"};
+  m.head = {"mode",    "f [Hz]",         "kind",          "platform energy",
+            "cluster", "analytic (MAC)", "rel. residual", "backward error"};
   for (std::size_t i = 0; i < mm.modes.size(); ++i) {
     const ModeResult& r = mm.modes[i];
     m.rows.push_back({std::to_string(i + 1), fmt(r.frequency_hz, 5),
                       r.platform_mode ? "platform" : "limb", pct(r.platform_energy),
-                      r.analytic_pair >= 0 ? std::to_string(r.analytic_pair + 1) + " (" +
-                                                 fmt(r.analytic_mac, 3) + ")"
-                                           : "",
+                      cluster_cell(mm, r), mac_cell(r), fmt(r.relative_residual, 2),
                       fmt(r.residual, 2)});
+    m.muted.push_back(!r.platform_mode);
   }
   d.table(m);
+  d.paragraph(sturm_text(mm));
   const MatX& mac = pm.mac_with_analytic[index_of(k)];
   if (mac.size() > 0) {
     Table x;

@@ -15,7 +15,7 @@ std::string render_html(const Document& d) {
      << "table{border-collapse:collapse;margin:0.5em 0 1em;font-size:13px}\n"
      << "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}\n"
      << "thead th{background:#eee;text-align:center}tbody th{text-align:left}\n"
-     << "td.fail{background:#fdd;color:#900;font-weight:bold}\n"
+     << "td.fail{background:#fdd;color:#900;font-weight:bold}tr.muted{color:#999}\n"
      << "h2{border-bottom:1px solid #ddd;margin-top:1.5em}pre{white-space:pre-wrap}\n"
      << "</style></head><body>\n<h1>" << html_escape(d.title) << "</h1>\n";
   for (const Block& b : d.blocks) {

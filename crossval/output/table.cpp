@@ -40,8 +40,9 @@ std::string Table::html() const {
   os << "<table><thead><tr>";
   for (const auto& h : head) os << "<th>" << html_escape(h) << "</th>";
   os << "</tr></thead><tbody>\n";
-  for (const auto& r : rows) {
-    os << "<tr>";
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& r = rows[k];
+    os << (k < muted.size() && muted[k] ? "<tr class=\"muted\">" : "<tr>");
     for (std::size_t i = 0; i < r.size(); ++i) {
       const bool fail = r[i].rfind("FAIL", 0) == 0;
       os << (i == 0 ? "<th>" : (fail ? "<td class=\"fail\">" : "<td>")) << html_escape(r[i])

@@ -12,6 +12,8 @@ namespace stiffx::crossval {
 struct Table {
   std::vector<std::string> head;               ///< column titles
   std::vector<std::vector<std::string>> rows;  ///< cells, one vector per row
+  /// Rows (by index) rendered greyed in HTML (class "muted"), e.g. limb modes; may be shorter.
+  std::vector<bool> muted;
 
   /// GitHub-flavoured Markdown (first column left-aligned, the others right-aligned).
   std::string md() const;

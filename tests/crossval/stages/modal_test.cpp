@@ -253,3 +253,122 @@ TEST(Modal, PointMassOnALimbJointAddsExactlyItsMassToTheFeRigidBodyMass) {
   // A mass on the leg lowers the lowest frequency (Rayleigh: more kinetic energy, same strain).
   EXPECT_LT(b1.modes[0].frequency_hz, b0.modes[0].frequency_hz);
 }
+
+namespace {
+const PoseModal& modal_of(const CaseRun& run) {
+  EXPECT_TRUE(run.first().modal);
+  return *run.first().modal;
+}
+}  // namespace
+
+TEST(Modal,
+     ZhangRayleighLegMassBringsModeOneWithinOnePercentAndCutsTheGapOfModesTwoAndThreeByTwoThirds) {
+  const Case c = load_case(kCases + "zhang2018_2rpu2spr_home.yaml");
+  RunOptions opt;
+  opt.models = {true, true, false, false};
+  opt.attribution = false;
+  const CaseRun run = run_case(c, opt);
+  const PoseModal& pm = modal_of(run);
+  const ModelModes& an = pm.model(ModelKind::analytic);
+  const ModelModes& be = pm.model(ModelKind::beam);
+  ASSERT_TRUE(be.available) << be.status;
+  ASSERT_TRUE(pm.rayleigh.available) << pm.rayleigh.status;
+  // Four uniform steel rods, each pinned at its base joint: m_leg/3 each. The FE rigid-body mass
+  // less the platform's is the legs' mass (an independent sum over the elements).
+  EXPECT_NEAR(pm.rayleigh.added_mass_kg, (be.total_mass - 75.76) / 3, 1e-9 * be.total_mass);
+  for (int j = 0; j < 3; ++j) {
+    int i = -1;
+    for (std::size_t k = 0; k < be.modes.size(); ++k)
+      if (be.modes[k].analytic_pair == j) i = static_cast<int>(k);
+    ASSERT_GE(i, 0) << "analytic mode " << j + 1;
+    const double fe = be.modes[i].frequency_hz;
+    const double rigid = (an.modes[j].frequency_hz - fe) / fe;
+    const double ray = (pm.rayleigh.frequency_hz(j) - fe) / fe;
+    RecordProperty("rigid_vs_beam_" + std::to_string(j + 1), sci(rigid));
+    RecordProperty("rayleigh_vs_beam_" + std::to_string(j + 1), sci(ray));
+    // Measured: mode 1 −0.52 %, modes 2 and 3 +2.1 % and +2.5 % (rigid platform: +3.8, +6.5,
+    // +9.1 %). Mode 1 meets 1 %; modes 2–3 do not: m_leg/3 is exact for the velocity field
+    // (s/L) v of a leg pinned at both ends, but the R and U joints at Zhang's platform pass
+    // bending moments, so platform rotations also bend the legs (a cubic shape with more kinetic
+    // energy than the linear one) and the lumped estimate stays above the FE. Asserted: mode 1
+    // within 1 %, modes 2–3 within 3 % and the correction removing ≥ 2/3 of the rigid gap.
+    EXPECT_LT(std::abs(ray), j == 0 ? 0.01 : 0.03) << "mode " << j + 1;
+    EXPECT_LT(std::abs(ray), std::abs(rigid) / 3) << "mode " << j + 1;
+  }
+  for (const ModeResult& m : be.modes) EXPECT_LT(m.relative_residual, 1e-6);
+  EXPECT_TRUE(be.sturm.passed);
+  EXPECT_EQ(be.sturm.negative, 10);
+}
+
+TEST(Modal, StewartDegeneratePairsPairAsOneClusterAtSubspaceMacOneAndSturmCountsMatch) {
+  const Case c = load_case(kCases + "stewart_6sps.yaml");
+  RunOptions opt;
+  opt.models = {true, true, false, false};
+  opt.attribution = false;
+  const CaseRun run = run_case(c, opt);
+  const PoseModal& pm = modal_of(run);
+  const ModelModes& an = pm.model(ModelKind::analytic);
+  const ModelModes& be = pm.model(ModelKind::beam);
+  ASSERT_TRUE(an.available) << an.status;
+  ASSERT_TRUE(be.available) << be.status;
+  // The symmetric 6-SPS: analytic modes 1–2 and 5–6 are degenerate pairs (split 1.5e-7 and
+  // 1.2e-8 by round-off), the beam model's modes 1–2 too; each pair is one cluster.
+  ASSERT_EQ(an.clusters.size(), 4u);
+  EXPECT_EQ(an.clusters[0].count, 2);
+  EXPECT_EQ(an.clusters[3].count, 2);
+  ASSERT_GE(be.clusters.size(), 2u);
+  const ModeCluster& pair = be.clusters[0];
+  EXPECT_EQ(pair.count, 2);
+  EXPECT_EQ(pair.analytic_cluster, 0);
+  // One subspace against the other: the pair's twists span the analytic pair's plane exactly
+  // (principal cosines 1 to round-off), whatever rotation within it Lanczos returned.
+  EXPECT_GT(pair.subspace_mac, 0.999);
+  EXPECT_NE(be.modes[0].analytic_pair, be.modes[1].analytic_pair);  // not cross-paired
+  EXPECT_EQ(be.modes[0].analytic_mac, pair.subspace_mac);
+  // Limb modes (platform energy < 0.5) get no pairing and no MAC.
+  for (const ModeResult& m : be.modes)
+    if (!m.platform_mode) {
+      EXPECT_EQ(m.analytic_pair, -1);
+      EXPECT_EQ(m.analytic_mac, 0.0);
+    }
+  // Sturm: 12 modes asked, 12 eigenvalues below σ; relative residuals at round-off (≤ 1.5e-12).
+  EXPECT_TRUE(be.sturm.passed);
+  EXPECT_EQ(be.sturm.negative, 12);
+  EXPECT_EQ(be.sturm.found, 12);
+  for (const ModeResult& m : be.modes) EXPECT_LT(m.relative_residual, 1e-10);
+  // The subspace MAC is the MAC for single modes: mode 3 against analytic mode 3.
+  const MatX& mac = pm.mac_with_analytic[index_of(ModelKind::beam)];
+  EXPECT_NEAR(be.clusters[1].subspace_mac, mac(2, 2), 1e-12);
+  // The JSON block carries the gates.
+  const nlohmann::json j = results_json(run);
+  EXPECT_TRUE(j["models"]["beam"]["modal"]["sturm"]["passed"].get<bool>());
+  EXPECT_EQ(j["models"]["beam"]["modal"]["clusters"][0]["count"], 2);
+  EXPECT_TRUE(j["models"]["analytic"]["modal"]["rayleigh"]["available"].get<bool>());
+  EXPECT_TRUE(j["models"]["beam"]["modes"][0].contains("relative_residual"));
+}
+
+TEST(Modal, RayleighLegMassOfASegmentedLegIsItsKineticEnergyShareAtTheJoint) {
+  // Stewart legs: a 400 mm cylinder at the base and the rod for the rest. With the velocity
+  // field (s/L) v each segment [s₁, s₂] adds ρA (s₂³ − s₁³)/(3L²); summed this is m/3 only for a
+  // uniform leg. Reference: the same integral by the midpoint rule on 2000 slices per segment
+  // (a second algorithm; error O(h²) ~ 1e-7 relative).
+  const Case c = load_case(kCases + "stewart_6sps.yaml");
+  const Placement pl = solve_pose(c, c.poses[0]);
+  double total = 0;
+  rayleigh_leg_mass(c, pl, &total);
+  double ref = 0;
+  for (const PlacedLimb& L : pl.limbs)
+    for (const PlacedSegment& sg : L.segments) {
+      const double rhoA =
+          c.materials.at(sg.spec->material).density * c.sections.at(sg.spec->section).A;
+      const double s1 = (sg.start - L.base).dot(L.direction),
+                   s2 = (sg.end - L.base).dot(L.direction);
+      const int n = 2000;
+      for (int k = 0; k < n; ++k) {
+        const double s = s1 + (k + 0.5) * (s2 - s1) / n;
+        ref += rhoA * (s2 - s1) / n * (s / L.length) * (s / L.length);
+      }
+    }
+  EXPECT_NEAR(total, ref, 1e-6 * ref);
+  EXPECT_GT(total, 0.0);
+}
