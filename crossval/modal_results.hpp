@@ -67,6 +67,7 @@ struct SturmSummary {
   int found = 0;                  ///< modes found below σ
   long cut_cluster_partners = 0;  ///< partners of the last mode within the margin, not asked
   bool passed = false;
+  double seconds = 0;  ///< wall time of the LDLᵀ factorization(s)
 };
 
 /// The analytic rigid-platform estimate with the legs' Rayleigh mass at the platform joints.

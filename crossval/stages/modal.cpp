@@ -172,7 +172,8 @@ ModelModes fe_modes(const Case& c, const Placement& pl, const fem::Model& built,
                  d.sturm.negative,
                  d.sturm.found,
                  d.sturm.cut_cluster_partners,
-                 d.sturm.passed()};
+                 d.sturm.passed(),
+                 d.sturm.seconds};
     out.n_reduced_dofs = d.n_reduced_dofs;
     out.shapes = d.shapes;  // the masses add no node: the built model's dof numbering
     out.condensed = d.dense_condensation;

@@ -372,3 +372,36 @@ TEST(Modal, RayleighLegMassOfASegmentedLegIsItsKineticEnergyShareAtTheJoint) {
   EXPECT_NEAR(total, ref, 1e-6 * ref);
   EXPECT_GT(total, 0.0);
 }
+
+TEST(Modal, StewartSolidDegeneratePairSplitByTheMeshIsOneClusterAtSubspaceMacOne) {
+  // The solid mesh is not exactly symmetric: its first pair is split by 5.5e-6 and Lanczos
+  // returns an arbitrary rotation within it, so mode-by-mode MACs are ~0.64 and cross-paired;
+  // as one cluster its subspace equals the analytic pair's (subspace MAC 1.000 measured).
+  const Case c = load_case(kCases + "stewart_6sps.yaml");
+  RunOptions opt;
+  opt.models = {true, false, true, false};
+  opt.attribution = false;
+  const CaseRun run = run_case(c, opt);
+  const PoseModal& pm = modal_of(run);
+  const ModelModes& so = pm.model(ModelKind::solid);
+  ASSERT_TRUE(so.available) << so.status;
+  RecordProperty("sturm_seconds", sci(so.sturm.seconds));
+  RecordProperty("solid_seconds", sci(so.seconds));
+  ASSERT_FALSE(so.clusters.empty());
+  const ModeCluster& pair = so.clusters[0];
+  EXPECT_EQ(pair.count, 2);
+  EXPECT_EQ(pair.analytic_cluster, 0);
+  const double split =
+      (so.modes[1].frequency_hz - so.modes[0].frequency_hz) / so.modes[0].frequency_hz;
+  RecordProperty("pair_split", sci(split));
+  EXPECT_GT(split, 1e-7);  // a genuine split, not round-off: the clustering is what pairs it
+  EXPECT_GT(pair.subspace_mac, 0.999);
+  EXPECT_NE(so.modes[0].analytic_pair, so.modes[1].analytic_pair);
+  // 12 modes asked, 12 eigenvalues of the 1.25e5-dof pencil below σ.
+  EXPECT_TRUE(so.sturm.passed);
+  EXPECT_EQ(so.sturm.negative, 12);
+  // Relative residuals measured 4e-11 … 2.6e-9 (cond(K) of the solid), under the 1e-6 gate.
+  for (const ModeResult& m : so.modes) EXPECT_LT(m.relative_residual, 1e-8);
+  std::printf("solid: %d dofs, %.2f s (Sturm LDL %.2f s), split %.2e\n", so.n_reduced_dofs,
+              so.seconds, so.sturm.seconds, split);
+}
