@@ -405,3 +405,49 @@ TEST(Modal, StewartSolidDegeneratePairSplitByTheMeshIsOneClusterAtSubspaceMacOne
   std::printf("solid: %d dofs, %.2f s (Sturm LDL %.2f s), split %.2e\n", so.n_reduced_dofs,
               so.seconds, so.sturm.seconds, split);
 }
+
+TEST(Modal, ZhangGuyanReductionOnThePlatformSeparatesLegShapeFromLegDynamics) {
+  // Why Zhang modes 2–3 miss 1 % with m_leg/3 (docs/known-deviations.md): Guyan's reduction onto
+  // the platform's six dofs is the Rayleigh estimate with the legs' exact static shapes (their
+  // bending under the moments the R and U joints pass included): K_G = (Eᵀ K⁻¹ E)⁻¹, Ψ = K⁻¹ E K_G,
+  // M_G = Ψᵀ M Ψ. Where it meets the FE, the residual gap of the lumped m_leg/3 is the trial
+  // field; what Guyan leaves is the legs' own dynamics.
+  const Case c = load_case(kCases + "zhang2018_2rpu2spr_home.yaml");
+  const Placement pl = solve_pose(c, c.poses[0]);
+  BeamModel bm = build_beam_model(c, pl);
+  const int ref = bm.reference_node;
+  fem::NodalMass p;
+  p.name = "platform";
+  p.node = ref;
+  p.m = c.modal.platform_mass;
+  p.c = pl.T_base_platform.apply(c.modal.platform_com) - bm.model.nodes[ref].x;
+  p.J_c = pl.T_base_platform.R * c.modal.platform_inertia * pl.T_base_platform.R.transpose();
+  bm.model.add_mass(p);
+  fem::ModalOptions o;
+  o.n_modes = 3;
+  o.mechanism.reference_node = ref;
+  fem::ModalData d;
+  fem::compute_modes(bm.model, o, d);
+  const int r0 = d.dofs.first_dof[ref];
+  MatX E = MatX::Zero(d.n_reduced_dofs, 6);
+  for (int k = 0; k < 6; ++k) {
+    const int q = d.reduction.reduced_of_full[r0 + k];
+    ASSERT_GE(q, 0) << "the platform dof is a slave";
+    E(q, k) = 1;
+  }
+  const MatX X = d.solver.solve(E);
+  const MatX F = E.transpose() * X;
+  const MatX KG = F.inverse();
+  const MatX Psi = X * KG;
+  const MatX MG = Psi.transpose() * (d.M_reduced * Psi);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<MatX> g(0.5 * (KG + KG.transpose()),
+                                                         0.5 * (MG + MG.transpose()));
+  for (int i = 0; i < 3; ++i) {
+    const double dev = std::sqrt(g.eigenvalues()(i) / d.omega2[i]) - 1;
+    RecordProperty("guyan_vs_beam_" + std::to_string(i + 1), sci(dev));
+    EXPECT_GE(dev, -1e-9);  // a Rayleigh–Ritz estimate bounds the FE eigenvalue from above
+    // Measured +6.4e-5, +3.3e-4, +9.1e-4: with the legs' exact static shapes the estimate is
+    // within 0.1 %, so the +2.1 / +2.5 % of m_leg/3 on modes 2–3 is its (s/L) trial field.
+    EXPECT_LT(dev, 1e-3) << "mode " << i + 1;
+  }
+}
