@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/dof_names.hpp"
@@ -26,11 +27,18 @@ std::string mode_cell(const ModeResult& m) {
   return fmt(m.frequency_hz, 5) + (m.platform_mode ? "" : " (limb)");
 }
 
+// A MAC to three decimals (1.000 for a matching subspace).
+std::string mac_text(double mac) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%.3f", mac);
+  return b;
+}
+
 // "—" for a limb mode (no MAC below the platform-energy floor), else "analytic mode (MAC)"; the
 // MAC of a cluster is its subspace MAC.
 std::string mac_cell(const ModeResult& r) {
   if (!r.platform_mode || r.analytic_pair < 0) return "\u2014";
-  return std::to_string(r.analytic_pair + 1) + " (" + fmt(r.analytic_mac, 3) + ")";
+  return std::to_string(r.analytic_pair + 1) + " (" + mac_text(r.analytic_mac) + ")";
 }
 
 // "k–l" for a mode in a cluster of several (1-based modes), empty for a single mode.
@@ -139,7 +147,7 @@ void paired_modes_table(Document& d, const PoseModal& pm) {
         r.push_back("");
       } else {
         r.push_back(mode_cell(mm.modes[i]) + " (" + std::to_string(i + 1) + ", " +
-                    fmt(mm.modes[i].analytic_mac, 3) + ")");
+                    mac_text(mm.modes[i].analytic_mac) + ")");
         r.push_back(signed_pct(mm.modes[i].frequency_hz, an.modes[j].frequency_hz));
         r.push_back(ray.available ? signed_pct(mm.modes[i].frequency_hz, ray.frequency_hz(j)) : "");
       }
@@ -187,6 +195,7 @@ void fe_model_modes(Document& d, const PoseModal& pm, ModelKind k, int h) {
       std::vector<std::string> r{std::to_string(i + 1)};
       for (int j = 0; j < mac.cols(); ++j) r.push_back(fmt(mac(i, j), 2));
       x.rows.push_back(r);
+      x.muted.push_back(!mm.modes[i].platform_mode);  // a limb mode's MACs mean nothing
     }
     d.table(x);
   }

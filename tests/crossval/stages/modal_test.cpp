@@ -166,6 +166,21 @@ TEST(Modal, CaseOutputsHoldTheModalReportSectionAndAModeShapePvdTimedByFrequency
   ms << md.rdbuf();
   EXPECT_NE(ms.str().find("## Natural modes"), std::string::npos);
   EXPECT_NE(ms.str().find("MAC: beam mode"), std::string::npos);
+  // The gates and the Rayleigh column are in the report's modal tables.
+  const std::string report = ms.str();
+  EXPECT_NE(report.find("+ Rayleigh leg mass [Hz]"), std::string::npos);
+  EXPECT_NE(report.find("beam vs Rayleigh"), std::string::npos);
+  EXPECT_NE(report.find("rel. residual"), std::string::npos);
+  EXPECT_NE(report.find("12 negative pivots"), std::string::npos);
+  EXPECT_NE(report.find("no mode missed"), std::string::npos);
+  EXPECT_NE(report.find("| 1\u20132 |"), std::string::npos);  // the degenerate pair's cluster
+  // Limb modes show "—" instead of a MAC, and their HTML rows are greyed.
+  EXPECT_NE(report.find("| limb |"), std::string::npos);
+  EXPECT_NE(report.find("| \u2014 |"), std::string::npos);
+  std::ifstream html(dir + "/report.html");
+  std::stringstream hs;
+  hs << html.rdbuf();
+  EXPECT_NE(hs.str().find("<tr class=\"muted\">"), std::string::npos);
 }
 
 namespace {
