@@ -421,13 +421,11 @@ TEST(Modal, StewartSolidDegeneratePairSplitByTheMeshIsOneClusterAtSubspaceMacOne
               so.seconds, so.sturm.seconds, split);
 }
 
-TEST(Modal, ZhangGuyanReductionOnThePlatformSeparatesLegShapeFromLegDynamics) {
-  // Why Zhang modes 2–3 miss 1 % with m_leg/3 (docs/known-deviations.md): Guyan's reduction onto
-  // the platform's six dofs is the Rayleigh estimate with the legs' exact static shapes (their
-  // bending under the moments the R and U joints pass included): K_G = (Eᵀ K⁻¹ E)⁻¹, Ψ = K⁻¹ E K_G,
-  // M_G = Ψᵀ M Ψ. Where it meets the FE, the residual gap of the lumped m_leg/3 is the trial
-  // field; what Guyan leaves is the legs' own dynamics.
-  const Case c = load_case(kCases + "zhang2018_2rpu2spr_home.yaml");
+namespace {
+/// Guyan's reduction of a case's beam model (with the platform mass) onto the platform's six
+/// dofs: ω² of eig(K_G, M_G) over the beam FE's ω², minus 1, for the first n modes.
+std::vector<double> guyan_vs_beam(const std::string& file, int n) {
+  const Case c = load_case(kCases + file);
   const Placement pl = solve_pose(c, c.poses[0]);
   BeamModel bm = build_beam_model(c, pl);
   const int ref = bm.reference_node;
@@ -439,7 +437,7 @@ TEST(Modal, ZhangGuyanReductionOnThePlatformSeparatesLegShapeFromLegDynamics) {
   p.J_c = pl.T_base_platform.R * c.modal.platform_inertia * pl.T_base_platform.R.transpose();
   bm.model.add_mass(p);
   fem::ModalOptions o;
-  o.n_modes = 3;
+  o.n_modes = n;
   o.mechanism.reference_node = ref;
   fem::ModalData d;
   fem::compute_modes(bm.model, o, d);
@@ -447,7 +445,8 @@ TEST(Modal, ZhangGuyanReductionOnThePlatformSeparatesLegShapeFromLegDynamics) {
   MatX E = MatX::Zero(d.n_reduced_dofs, 6);
   for (int k = 0; k < 6; ++k) {
     const int q = d.reduction.reduced_of_full[r0 + k];
-    ASSERT_GE(q, 0) << "the platform dof is a slave";
+    EXPECT_GE(q, 0) << "the platform dof is a slave";
+    if (q < 0) return {};
     E(q, k) = 1;
   }
   const MatX X = d.solver.solve(E);
@@ -457,12 +456,42 @@ TEST(Modal, ZhangGuyanReductionOnThePlatformSeparatesLegShapeFromLegDynamics) {
   const MatX MG = Psi.transpose() * (d.M_reduced * Psi);
   const Eigen::GeneralizedSelfAdjointEigenSolver<MatX> g(0.5 * (KG + KG.transpose()),
                                                          0.5 * (MG + MG.transpose()));
+  std::vector<double> dev;
+  for (int i = 0; i < n; ++i) dev.push_back(std::sqrt(g.eigenvalues()(i) / d.omega2[i]) - 1);
+  return dev;
+}
+}  // namespace
+
+TEST(Modal, ZhangGuyanReductionOnThePlatformSeparatesLegShapeFromLegDynamics) {
+  // Why Zhang modes 2–3 miss 1 % with m_leg/3 (docs/known-deviations.md): Guyan's reduction onto
+  // the platform's six dofs is the Rayleigh estimate with the legs' exact static shapes (their
+  // bending under the moments the R and U joints pass included): K_G = (Eᵀ K⁻¹ E)⁻¹, Ψ = K⁻¹ E K_G,
+  // M_G = Ψᵀ M Ψ. Where it meets the FE, the residual gap of the lumped m_leg/3 is the trial
+  // field; what Guyan leaves is the legs' own dynamics.
+  const std::vector<double> dev = guyan_vs_beam("zhang2018_2rpu2spr_home.yaml", 3);
+  ASSERT_EQ(dev.size(), 3u);
   for (int i = 0; i < 3; ++i) {
-    const double dev = std::sqrt(g.eigenvalues()(i) / d.omega2[i]) - 1;
-    RecordProperty("guyan_vs_beam_" + std::to_string(i + 1), sci(dev));
-    EXPECT_GE(dev, -1e-9);  // a Rayleigh–Ritz estimate bounds the FE eigenvalue from above
+    RecordProperty("guyan_vs_beam_" + std::to_string(i + 1), sci(dev[i]));
+    EXPECT_GE(dev[i], -1e-9);  // a Rayleigh–Ritz estimate bounds the FE eigenvalue from above
     // Measured +6.4e-5, +3.3e-4, +9.1e-4: with the legs' exact static shapes the estimate is
     // within 0.1 %, so the +2.1 / +2.5 % of m_leg/3 on modes 2–3 is its (s/L) trial field.
-    EXPECT_LT(dev, 1e-3) << "mode " << i + 1;
+    EXPECT_LT(dev[i], 1e-3) << "mode " << i + 1;
   }
+}
+
+TEST(Modal, StewartGuyanReductionShowsTheLegDynamicsLeftInModeThree) {
+  // Stewart mode 3 (112 Hz) sits at 0.68 of the legs' own bending modes (163–165 Hz): no static
+  // leg shape, lumped or exact, captures their dynamic amplification. Guyan (exact static
+  // shapes) is near the beam FE for the pair 1–2 and leaves mode 3's gap.
+  const std::vector<double> dev = guyan_vs_beam("stewart_6sps.yaml", 3);
+  ASSERT_EQ(dev.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    RecordProperty("guyan_vs_beam_" + std::to_string(i + 1), sci(dev[i]));
+    EXPECT_GE(dev[i], -1e-9);
+  }
+  // Measured +0.64 % (pair) and +5.41 % (mode 3), the same as the lumped Rayleigh column
+  // (+0.66 %, +5.48 %): for S–S legs the (s/L) field is the static shape, and what is left is
+  // dynamics.
+  EXPECT_NEAR(dev[0], 0.0064, 0.001);
+  EXPECT_NEAR(dev[2], 0.054, 0.003);
 }
