@@ -288,17 +288,19 @@ void compute_modes(const Model& model, const ModalOptions& o, ModalData& data) {
   data.shapes = data.reduction.T * Q;
   if (o.sturm_check) {
     data.sturm = sturm_count(data, data.omega2, o.sturm_margin);
-    STIFFX_CHECK(
-        !data.sturm.computed || data.sturm.passed(), SolverError,
-        "modal: Sturm count: K - sigma M at sigma = "
-            << data.sturm.sigma << " has " << data.sturm.negative
-            << " negative pivots (eigenvalues below sigma)"
-            << (data.sturm.zero > 0 ? " and " + std::to_string(data.sturm.zero) + " zero pivots"
-                                    : std::string())
-            << " but " << data.sturm.found << " modes were found below it: "
-            << data.sturm.negative - data.sturm.found << " mode(s) missed below the last cluster");
+    check_sturm(data.sturm);
   }
   data.seconds.total = since(t_start);
+}
+
+void check_sturm(const SturmCount& s) {
+  STIFFX_CHECK(
+      !s.computed || s.passed(), SolverError,
+      "modal: Sturm count: K - sigma M at sigma = "
+          << s.sigma << " has " << s.negative << " negative pivots (eigenvalues below sigma)"
+          << (s.zero > 0 ? " and " + std::to_string(s.zero) + " zero pivots" : std::string())
+          << " but " << s.found << " modes were found below it: " << s.negative - s.found
+          << " mode(s) missed below the last cluster");
 }
 
 SturmCount sturm_count(const ModalData& data, const std::vector<double>& omega2, double margin) {

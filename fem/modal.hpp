@@ -136,6 +136,10 @@ void compute_modes(const Model& model, const ModalOptions& options, ModalData& d
 /// a missed mode. Not computed (computed = false) when max(omega2) ≤ 0.
 SturmCount sturm_count(const ModalData& data, const std::vector<double>& omega2, double margin);
 
+/// \throws SolverError naming σ and the counts when a computed count did not pass (a missed mode
+/// or a zero pivot); what compute_modes does with its own count.
+void check_sturm(const SturmCount& s);
+
 /// Effective modal masses about `point` [kg, kg·m²]: per mode i (row) and direction j
 /// (column, [x y z θx θy θz] base frame), (φ_iᵀ M R_j)² for mass-normalized φ_i, R the
 /// rigid-body modes about point (fem/mass_assembly.hpp). Summed over all modes they give the

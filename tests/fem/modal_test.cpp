@@ -325,6 +325,16 @@ TEST(Modal, SturmCountFailsWhenAFoundModeIsDropped) {
   EXPECT_EQ(s.found, 5);
   EXPECT_TRUE(s.missed);
   EXPECT_FALSE(s.passed());
+  // The failure compute_modes raises names the counts.
+  try {
+    check_sturm(s);
+    ADD_FAILURE() << "no SolverError";
+  } catch (const SolverError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("has 6 negative pivots"), std::string::npos) << what;
+    EXPECT_NE(what.find("but 5 modes were found"), std::string::npos) << what;
+    EXPECT_NE(what.find("1 mode(s) missed"), std::string::npos) << what;
+  }
 }
 
 TEST(Modal, SturmCountAcceptsADegeneratePairCutByTheModeCountAndReportsThePartner) {
