@@ -48,8 +48,8 @@ struct ModalOptions {
   /// |λ − λ_true| / λ ≤ ρ (Bauer–Fike for the symmetric K/m), i.e. the frequency to ρ/2; for a
   /// general M the same holds in the M⁻¹ norm, ‖r‖_{M⁻¹} ≤ ‖r‖₂ / √μ_min(M), so the 2-norm form
   /// is an estimate. 1e-6 keeps the frequencies to ~5e-7, far inside every cross-validation
-  /// tolerance; a converged Lanczos gives 1e-16 … 3e-9 here (the largest: the Stewart solid,
-  /// 1.25e5 dofs; tests/fem/modal_test.cpp, tests/crossval/stages/modal_test.cpp).
+  /// tolerance; a converged Lanczos gives 1e-16 … 7.4e-9 here (the largest: the solid models,
+  /// Zhang and Stewart; tests/fem/modal_test.cpp, tests/crossval/stages/modal_test.cpp).
   /// Rigid-body modes (allow_zero_modes, |λ| ≤ 1e-6 · max λ) are not gated by it (reported 0).
   double relative_residual_tolerance = 1e-6;
   /// After the solve, count the eigenvalues below σ = λ_N (1 + sturm_margin) by the inertia of
