@@ -8,6 +8,7 @@
 //   stiffx sweep CASE [--models ...] [--out DIR] [--shard i/N] [--max-memory GB] [--max-output GB]
 //                                        stiffness maps (sweep_command)
 //   stiffx sweep --merge PARTS... [--out DIR]
+//   stiffx --version                     version and commit (cli_help)
 //
 // Every option and output path is checked before any computation (apps/cli_checks).
 // Exit status: 0 success, 1 a check failed or a case could not be run, 2 bad command line.
@@ -26,7 +27,9 @@
 
 #include "core/errors.hpp"
 #include "crossval/apps/cli_checks.hpp"
+#include "crossval/apps/cli_help.hpp"
 #include "crossval/apps/paper_table.hpp"
+#include "crossval/apps/run_summary.hpp"
 #include "crossval/apps/sweep_command.hpp"
 #include "crossval/case.hpp"
 #include "crossval/output/case_outputs.hpp"
@@ -80,17 +83,6 @@ std::vector<std::string> model_failures(const CaseRun& run, const std::string& w
   return out;
 }
 
-/// One case file's outcome in this invocation.
-struct Outcome {
-  std::string file;
-  std::string name;
-  std::unique_ptr<Case> c;
-  std::unique_ptr<CaseRun> run;
-  std::string error;
-  std::string out_dir;
-  double seconds = 0;
-};
-
 Outcome run_one(const std::string& file, const RunOptions& base, int idx, int n,
                 const std::string& out_dir) {
   Outcome o;
@@ -138,80 +130,6 @@ std::vector<Outcome> run_all(const std::vector<std::string>& files, const RunOpt
   return outs;
 }
 
-void print_status_table(const std::vector<Outcome>& outs) {
-  std::cout << std::left << std::setw(34) << "case" << std::setw(7) << "poses";
-  // A column per model, at least 14 wide and one wider than its name.
-  const auto width = [](ModelKind m) {
-    return std::max<int>(14, static_cast<int>(std::string(to_string(m)).size()) + 1);
-  };
-  for (ModelKind m : kModelKinds) std::cout << std::setw(width(m)) << to_string(m);
-  std::cout << std::setw(9) << "checks" << std::setw(9) << "seconds"
-            << "report\n";
-  for (const auto& o : outs) {
-    std::cout << std::left << std::setw(34) << o.name;
-    if (!o.run) {
-      std::cout << "ERROR: " << o.error << "\n";
-      continue;
-    }
-    std::cout << std::setw(7) << o.run->poses.size();
-    for (ModelKind m : kModelKinds) {
-      int ok = 0;
-      for (const auto& p : o.run->poses) ok += p.model(m).available() ? 1 : 0;
-      std::cout << std::setw(width(m))
-                << (ok == 0                          ? "-"
-                    : ok == int(o.run->poses.size()) ? "ok"
-                                                     : "some");
-    }
-    const auto checks = o.run->all_checks();
-    int pass = 0;
-    for (const CheckResult* r : checks) pass += r->passed ? 1 : 0;
-    std::cout << std::setw(9) << (std::to_string(pass) + "/" + std::to_string(checks.size()))
-              << std::setw(9) << fmt(o.seconds, 3)
-              << (o.out_dir.empty() ? "" : o.out_dir + "/report.html") << "\n";
-  }
-}
-
-// The headline comparison per case: the paper table rows at the first pose.
-void print_paper_tables(const std::vector<Outcome>& outs) {
-  for (const auto& o : outs)
-    if (o.run && !o.c->paper.empty()) print_paper_table(o.name, *o.c, *o.run);
-}
-
-std::string canonical(const std::string& f) {
-  std::error_code ec;
-  const fs::path p = fs::weakly_canonical(f, ec);
-  return ec ? f : p.string();
-}
-
-// Every `compare:` block whose other case ran in this invocation: printed and written to
-// <out>/<name>.md. Returns false when a page could not be written.
-bool write_comparisons(const std::vector<Outcome>& outs, const std::string& out_dir) {
-  bool ok = true;
-  for (const auto& a : outs) {
-    if (!a.run) continue;
-    for (const auto& spec : a.c->comparisons) {
-      const Outcome* b = nullptr;
-      for (const auto& o : outs)
-        if (o.run && canonical(o.file) == canonical(spec.other_file)) b = &o;
-      if (!b) {
-        std::cerr << "note: comparison '" << spec.name << "' of " << a.name
-                  << " skipped: " << spec.other_file << " was not run in this invocation\n";
-        continue;
-      }
-      const std::string text = comparison_markdown(compare_cases(spec, *a.run, *b->run));
-      std::cout << "\n" << text;
-      if (out_dir.empty()) continue;
-      try {
-        write_file_atomic((fs::path(out_dir) / (spec.name + ".md")).string(), text);
-      } catch (const stiffx::Error& e) {
-        std::cerr << "error: " << e.what() << "\n";
-        ok = false;
-      }
-    }
-  }
-  return ok;
-}
-
 int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::string& junit,
               const std::string& out, bool allow_no_checks, double max_solid_memory) {
   RunOptions opt;
@@ -225,6 +143,7 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
   const std::vector<Outcome> outs = run_all(files, opt, out);
   bool ok = true;
   std::vector<CaseOutcome> co;
+  CheckTally tally;
   std::size_t n_checks = 0;
   for (const auto& o : outs)
     if (o.run) n_checks += o.run->all_checks().size();
@@ -236,7 +155,9 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
     }
     for (const LabelledCheck& l : o.run->labelled_checks()) {
       const CheckResult& r = *l.result;
-      std::cout << (!r.passed                    ? "FAIL "
+      tally.add(r.skipped, r.passed, r.spec->expected_deviation);
+      std::cout << (r.skipped                    ? "SKIP "
+                    : !r.passed                  ? "FAIL "
                     : r.spec->expected_deviation ? "KNOWN "
                                                  : "PASS ")
                 << o.name << " " << r.spec->name;
@@ -249,9 +170,10 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
       else
         std::cout << ": " << r.message;
       std::cout << "\n";
-      ok = ok && r.passed;
+      ok = ok && !r.failed();
     }
   }
+  std::cout << tally.line() << "\n";
   if (!junit.empty()) {
     try {
       write_file_atomic(junit, junit_xml(co));
@@ -461,6 +383,8 @@ int main(int argc, char** argv) {
     sub->add_option("--max-memory", a.max_memory_gb,
                     "refuse a solid model whose estimated memory exceeds this many GB "
                     "(default: 80 % of the machine's physical memory)");
+  app.set_version_flag("--version", version_text(), "print the version and commit, then exit");
+  show_defaults(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,7 @@
 
 #include "core/dof_names.hpp"
 #include "crossval/output/json_values.hpp"
+#include "crossval/output/loaded_json.hpp"
 #include "crossval/output/modal_json.hpp"
 
 namespace stiffx::crossval {
@@ -76,6 +77,7 @@ json check_json(const CheckResult& r, const std::string& pose_name) {
   jc["why"] = r.spec->why;
   jc["evaluated"] = r.evaluated;
   jc["passed"] = r.passed;
+  if (r.skipped) jc["skipped"] = true;  // a model it needs was not requested: never a failure
   if (r.evaluated) {
     jc["value"] = r.value;
     jc["reference"] = r.reference;
@@ -161,6 +163,7 @@ json pose_json(const PoseRun& pose) {
           {"p95", arr(a.band[2])},
           {"share_indefinite", a.share_indefinite}}}};
   }
+  if (pose.loaded) j["loaded"] = loaded_json(*pose.loaded);
   return j;
 }
 
