@@ -167,6 +167,21 @@ TEST(Modal, CaseOutputsHoldTheModalReportSectionAndAModeShapePvdTimedByModeNumbe
   ms << md.rdbuf();
   EXPECT_NE(ms.str().find("## Natural modes"), std::string::npos);
   EXPECT_NE(ms.str().find("MAC: beam mode"), std::string::npos);
+  // The gates and the Rayleigh column are in the report's modal tables.
+  const std::string report = ms.str();
+  EXPECT_NE(report.find("+ Rayleigh leg mass [Hz]"), std::string::npos);
+  EXPECT_NE(report.find("beam vs Rayleigh"), std::string::npos);
+  EXPECT_NE(report.find("rel. residual"), std::string::npos);
+  EXPECT_NE(report.find("12 negative pivots"), std::string::npos);
+  EXPECT_NE(report.find("no mode missed"), std::string::npos);
+  EXPECT_NE(report.find("| 1\u20132 |"), std::string::npos);  // the degenerate pair's cluster
+  // Limb modes show "—" instead of a MAC, and their HTML rows are greyed.
+  EXPECT_NE(report.find("| limb |"), std::string::npos);
+  EXPECT_NE(report.find("| \u2014 |"), std::string::npos);
+  std::ifstream html(dir + "/report.html");
+  std::stringstream hs;
+  hs << html.rdbuf();
+  EXPECT_NE(hs.str().find("<tr class=\"muted\">"), std::string::npos);
 }
 
 namespace {
@@ -253,4 +268,231 @@ TEST(Modal, PointMassOnALimbJointAddsExactlyItsMassToTheFeRigidBodyMass) {
   EXPECT_NEAR(pm.limb_point_mass, 5.0, 0.0);
   // A mass on the leg lowers the lowest frequency (Rayleigh: more kinetic energy, same strain).
   EXPECT_LT(b1.modes[0].frequency_hz, b0.modes[0].frequency_hz);
+}
+
+namespace {
+const PoseModal& modal_of(const CaseRun& run) {
+  EXPECT_TRUE(run.first().modal);
+  return *run.first().modal;
+}
+}  // namespace
+
+TEST(Modal,
+     ZhangRayleighLegMassBringsModeOneWithinOnePercentAndCutsTheGapOfModesTwoAndThreeByTwoThirds) {
+  const Case c = load_case(kCases + "zhang2018_2rpu2spr_home.yaml");
+  RunOptions opt;
+  opt.models = {true, true, false, false};
+  opt.attribution = false;
+  const CaseRun run = run_case(c, opt);
+  const PoseModal& pm = modal_of(run);
+  const ModelModes& an = pm.model(ModelKind::analytic);
+  const ModelModes& be = pm.model(ModelKind::beam);
+  ASSERT_TRUE(be.available) << be.status;
+  ASSERT_TRUE(pm.rayleigh.available) << pm.rayleigh.status;
+  // Four uniform steel rods, each pinned at its base joint: m_leg/3 each. The FE rigid-body mass
+  // less the platform's is the legs' mass (an independent sum over the elements).
+  EXPECT_NEAR(pm.rayleigh.added_mass_kg, (be.total_mass - 75.76) / 3, 1e-9 * be.total_mass);
+  for (int j = 0; j < 3; ++j) {
+    int i = -1;
+    for (std::size_t k = 0; k < be.modes.size(); ++k)
+      if (be.modes[k].analytic_pair == j) i = static_cast<int>(k);
+    ASSERT_GE(i, 0) << "analytic mode " << j + 1;
+    const double fe = be.modes[i].frequency_hz;
+    const double rigid = (an.modes[j].frequency_hz - fe) / fe;
+    const double ray = (pm.rayleigh.frequency_hz(j) - fe) / fe;
+    RecordProperty("rigid_vs_beam_" + std::to_string(j + 1), sci(rigid));
+    RecordProperty("rayleigh_vs_beam_" + std::to_string(j + 1), sci(ray));
+    // Measured: mode 1 −0.52 %, modes 2 and 3 +2.1 % and +2.5 % (rigid platform: +3.8, +6.5,
+    // +9.1 %). Mode 1 meets 1 %; modes 2–3 do not: m_leg/3 is exact for the velocity field
+    // (s/L) v of a leg pinned at both ends, but the R and U joints at Zhang's platform pass
+    // bending moments, so platform rotations also bend the legs (a cubic shape with more kinetic
+    // energy than the linear one) and the lumped estimate stays above the FE. Asserted: mode 1
+    // within 1 %, modes 2–3 within 3 % and the correction removing ≥ 2/3 of the rigid gap.
+    EXPECT_LT(std::abs(ray), j == 0 ? 0.01 : 0.03) << "mode " << j + 1;
+    EXPECT_LT(std::abs(ray), std::abs(rigid) / 3) << "mode " << j + 1;
+  }
+  for (const ModeResult& m : be.modes) EXPECT_LT(m.relative_residual, 1e-6);
+  EXPECT_TRUE(be.sturm.passed);
+  EXPECT_EQ(be.sturm.negative, 10);
+}
+
+TEST(Modal, StewartDegeneratePairsPairAsOneClusterAtSubspaceMacOneAndSturmCountsMatch) {
+  const Case c = load_case(kCases + "stewart_6sps.yaml");
+  RunOptions opt;
+  opt.models = {true, true, false, false};
+  opt.attribution = false;
+  const CaseRun run = run_case(c, opt);
+  const PoseModal& pm = modal_of(run);
+  const ModelModes& an = pm.model(ModelKind::analytic);
+  const ModelModes& be = pm.model(ModelKind::beam);
+  ASSERT_TRUE(an.available) << an.status;
+  ASSERT_TRUE(be.available) << be.status;
+  // The symmetric 6-SPS: analytic modes 1–2 and 5–6 are degenerate pairs (split 1.5e-7 and
+  // 1.2e-8 by round-off), the beam model's modes 1–2 too; each pair is one cluster.
+  ASSERT_EQ(an.clusters.size(), 4u);
+  EXPECT_EQ(an.clusters[0].count, 2);
+  EXPECT_EQ(an.clusters[3].count, 2);
+  ASSERT_GE(be.clusters.size(), 2u);
+  const ModeCluster& pair = be.clusters[0];
+  EXPECT_EQ(pair.count, 2);
+  EXPECT_EQ(pair.analytic_cluster, 0);
+  // One subspace against the other: the pair's twists span the analytic pair's plane exactly
+  // (principal cosines 1 to round-off), whatever rotation within it Lanczos returned.
+  EXPECT_GT(pair.subspace_mac, 0.999);
+  EXPECT_NE(be.modes[0].analytic_pair, be.modes[1].analytic_pair);  // not cross-paired
+  EXPECT_EQ(be.modes[0].analytic_mac, pair.subspace_mac);
+  // Limb modes (platform energy < 0.5) get no pairing and no MAC.
+  for (const ModeResult& m : be.modes)
+    if (!m.platform_mode) {
+      EXPECT_EQ(m.analytic_pair, -1);
+      EXPECT_EQ(m.analytic_mac, 0.0);
+    }
+  // Sturm: 12 modes asked, 12 eigenvalues below σ; relative residuals at round-off (≤ 1.5e-12).
+  EXPECT_TRUE(be.sturm.passed);
+  EXPECT_EQ(be.sturm.negative, 12);
+  EXPECT_EQ(be.sturm.found, 12);
+  for (const ModeResult& m : be.modes) EXPECT_LT(m.relative_residual, 1e-10);
+  // The subspace MAC is the MAC for single modes: mode 3 against analytic mode 3.
+  const MatX& mac = pm.mac_with_analytic[index_of(ModelKind::beam)];
+  EXPECT_NEAR(be.clusters[1].subspace_mac, mac(2, 2), 1e-12);
+  // The JSON block carries the gates.
+  const nlohmann::json j = results_json(run);
+  EXPECT_TRUE(j["models"]["beam"]["modal"]["sturm"]["passed"].get<bool>());
+  EXPECT_EQ(j["models"]["beam"]["modal"]["clusters"][0]["count"], 2);
+  EXPECT_TRUE(j["models"]["analytic"]["modal"]["rayleigh"]["available"].get<bool>());
+  EXPECT_TRUE(j["models"]["beam"]["modes"][0].contains("relative_residual"));
+}
+
+TEST(Modal, RayleighLegMassOfASegmentedLegIsItsKineticEnergyShareAtTheJoint) {
+  // Stewart legs: a 400 mm cylinder at the base and the rod for the rest. With the velocity
+  // field (s/L) v each segment [s₁, s₂] adds ρA (s₂³ − s₁³)/(3L²); summed this is m/3 only for a
+  // uniform leg. Reference: the same integral by the midpoint rule on 2000 slices per segment
+  // (a second algorithm; error O(h²) ~ 1e-7 relative).
+  const Case c = load_case(kCases + "stewart_6sps.yaml");
+  const Placement pl = solve_pose(c, c.poses[0]);
+  double total = 0;
+  rayleigh_leg_mass(c, pl, &total);
+  double ref = 0;
+  for (const PlacedLimb& L : pl.limbs)
+    for (const PlacedSegment& sg : L.segments) {
+      const double rhoA =
+          c.materials.at(sg.spec->material).density * c.sections.at(sg.spec->section).A;
+      const double s1 = (sg.start - L.base).dot(L.direction),
+                   s2 = (sg.end - L.base).dot(L.direction);
+      const int n = 2000;
+      for (int k = 0; k < n; ++k) {
+        const double s = s1 + (k + 0.5) * (s2 - s1) / n;
+        ref += rhoA * (s2 - s1) / n * (s / L.length) * (s / L.length);
+      }
+    }
+  EXPECT_NEAR(total, ref, 1e-6 * ref);
+  EXPECT_GT(total, 0.0);
+}
+
+TEST(Modal, StewartSolidDegeneratePairSplitByTheMeshIsOneClusterAtSubspaceMacOne) {
+  // The solid mesh is not exactly symmetric: its first pair is split by 5.5e-6 and Lanczos
+  // returns an arbitrary rotation within it, so mode-by-mode MACs are ~0.64 and cross-paired;
+  // as one cluster its subspace equals the analytic pair's (subspace MAC 1.000 measured).
+  const Case c = load_case(kCases + "stewart_6sps.yaml");
+  RunOptions opt;
+  opt.models = {true, false, true, false};
+  opt.attribution = false;
+  const CaseRun run = run_case(c, opt);
+  const PoseModal& pm = modal_of(run);
+  const ModelModes& so = pm.model(ModelKind::solid);
+  ASSERT_TRUE(so.available) << so.status;
+  RecordProperty("sturm_seconds", sci(so.sturm.seconds));
+  RecordProperty("solid_seconds", sci(so.seconds));
+  ASSERT_FALSE(so.clusters.empty());
+  const ModeCluster& pair = so.clusters[0];
+  EXPECT_EQ(pair.count, 2);
+  EXPECT_EQ(pair.analytic_cluster, 0);
+  const double split =
+      (so.modes[1].frequency_hz - so.modes[0].frequency_hz) / so.modes[0].frequency_hz;
+  RecordProperty("pair_split", sci(split));
+  EXPECT_GT(split, 1e-7);  // a genuine split, not round-off: the clustering is what pairs it
+  EXPECT_GT(pair.subspace_mac, 0.999);
+  EXPECT_NE(so.modes[0].analytic_pair, so.modes[1].analytic_pair);
+  // 12 modes asked, 12 eigenvalues of the 1.25e5-dof pencil below σ.
+  EXPECT_TRUE(so.sturm.passed);
+  EXPECT_EQ(so.sturm.negative, 12);
+  // Relative residuals measured 4e-11 … 2.6e-9 (cond(K) of the solid), under the 1e-6 gate.
+  for (const ModeResult& m : so.modes) EXPECT_LT(m.relative_residual, 1e-8);
+  std::printf("solid: %d dofs, %.2f s (Sturm LDL %.2f s), split %.2e\n", so.n_reduced_dofs,
+              so.seconds, so.sturm.seconds, split);
+}
+
+namespace {
+/// Guyan's reduction of a case's beam model (with the platform mass) onto the platform's six
+/// dofs: ω² of eig(K_G, M_G) over the beam FE's ω², minus 1, for the first n modes.
+std::vector<double> guyan_vs_beam(const std::string& file, int n) {
+  const Case c = load_case(kCases + file);
+  const Placement pl = solve_pose(c, c.poses[0]);
+  BeamModel bm = build_beam_model(c, pl);
+  const int ref = bm.reference_node;
+  fem::NodalMass p;
+  p.name = "platform";
+  p.node = ref;
+  p.m = c.modal.platform_mass;
+  p.c = pl.T_base_platform.apply(c.modal.platform_com) - bm.model.nodes[ref].x;
+  p.J_c = pl.T_base_platform.R * c.modal.platform_inertia * pl.T_base_platform.R.transpose();
+  bm.model.add_mass(p);
+  fem::ModalOptions o;
+  o.n_modes = n;
+  o.mechanism.reference_node = ref;
+  fem::ModalData d;
+  fem::compute_modes(bm.model, o, d);
+  const int r0 = d.dofs.first_dof[ref];
+  MatX E = MatX::Zero(d.n_reduced_dofs, 6);
+  for (int k = 0; k < 6; ++k) {
+    const int q = d.reduction.reduced_of_full[r0 + k];
+    EXPECT_GE(q, 0) << "the platform dof is a slave";
+    if (q < 0) return {};
+    E(q, k) = 1;
+  }
+  const MatX X = d.solver.solve(E);
+  const MatX F = E.transpose() * X;
+  const MatX KG = F.inverse();
+  const MatX Psi = X * KG;
+  const MatX MG = Psi.transpose() * (d.M_reduced * Psi);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<MatX> g(0.5 * (KG + KG.transpose()),
+                                                         0.5 * (MG + MG.transpose()));
+  std::vector<double> dev;
+  for (int i = 0; i < n; ++i) dev.push_back(std::sqrt(g.eigenvalues()(i) / d.omega2[i]) - 1);
+  return dev;
+}
+}  // namespace
+
+TEST(Modal, ZhangGuyanReductionOnThePlatformSeparatesLegShapeFromLegDynamics) {
+  // Why Zhang modes 2–3 miss 1 % with m_leg/3 (docs/known-deviations.md): Guyan's reduction onto
+  // the platform's six dofs is the Rayleigh estimate with the legs' exact static shapes (their
+  // bending under the moments the R and U joints pass included): K_G = (Eᵀ K⁻¹ E)⁻¹, Ψ = K⁻¹ E K_G,
+  // M_G = Ψᵀ M Ψ. Where it meets the FE, the residual gap of the lumped m_leg/3 is the trial
+  // field; what Guyan leaves is the legs' own dynamics.
+  const std::vector<double> dev = guyan_vs_beam("zhang2018_2rpu2spr_home.yaml", 3);
+  ASSERT_EQ(dev.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    RecordProperty("guyan_vs_beam_" + std::to_string(i + 1), sci(dev[i]));
+    EXPECT_GE(dev[i], -1e-9);  // a Rayleigh–Ritz estimate bounds the FE eigenvalue from above
+    // Measured +6.4e-5, +3.3e-4, +9.1e-4: with the legs' exact static shapes the estimate is
+    // within 0.1 %, so the +2.1 / +2.5 % of m_leg/3 on modes 2–3 is its (s/L) trial field.
+    EXPECT_LT(dev[i], 1e-3) << "mode " << i + 1;
+  }
+}
+
+TEST(Modal, StewartGuyanReductionShowsTheLegDynamicsLeftInModeThree) {
+  // Stewart mode 3 (112 Hz) sits at 0.68 of the legs' own bending modes (163–165 Hz): no static
+  // leg shape, lumped or exact, captures their dynamic amplification. Guyan (exact static
+  // shapes) is near the beam FE for the pair 1–2 and leaves mode 3's gap.
+  const std::vector<double> dev = guyan_vs_beam("stewart_6sps.yaml", 3);
+  ASSERT_EQ(dev.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    RecordProperty("guyan_vs_beam_" + std::to_string(i + 1), sci(dev[i]));
+    EXPECT_GE(dev[i], -1e-9);
+  }
+  // Measured +0.64 % (pair) and +5.41 % (mode 3), the same as the lumped Rayleigh column
+  // (+0.66 %, +5.48 %): for S–S legs the (s/L) field is the static shape, and what is left is
+  // dynamics.
+  EXPECT_NEAR(dev[0], 0.0064, 0.001);
+  EXPECT_NEAR(dev[2], 0.054, 0.003);
 }
