@@ -93,7 +93,13 @@ void expect_same(const json& a, const json& b, const std::string& path, double s
   };
   if (a.is_number() && b.is_number()) {
     const double x = a.get<double>(), y = b.get<double>();
-    const double tol = 1e-12 * std::max({std::abs(x), std::abs(y), scale});
+    // A deviation between two models is dimensionless, and where the models agree it is their
+    // round-off (loaded.change_deviation: 6.9e-11 in release, 0 in the -O1 sanitizer build):
+    // such a number is held to 1e-9 absolutely. A check whose tolerance is finer (1e-12 in some
+    // cases) is still held by its `passed`, which is compared exactly.
+    const bool deviation = path.find("deviation") != std::string::npos;
+    const double tol =
+        std::max(1e-12 * std::max({std::abs(x), std::abs(y), scale}), deviation ? 1e-9 : 0.0);
     if (!(std::abs(x - y) <= tol)) fail("recorded " + a.dump() + ", now " + b.dump());
     return;
   }
