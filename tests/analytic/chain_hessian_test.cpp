@@ -12,8 +12,10 @@
 #include <vector>
 
 #include "core/spatial.hpp"
+#include "limb_builders.hpp"
 
 namespace stiffx::analytic {
+using test::joint;
 namespace {
 
 /// One coordinate of the test's chain at the reference configuration.
@@ -79,16 +81,6 @@ struct ExactChain {
     return twists(q).transpose().lu().solve(tau);
   }
 };
-
-ElasticJoint joint(std::string name, const Vec3& point, const Vec3& axis,
-                   std::initializer_list<int> free_components = {}) {
-  ElasticJoint j;
-  j.name = std::move(name);
-  j.point = point;
-  j.frame = frame_from_z(axis);
-  for (int c : free_components) j.free[static_cast<std::size_t>(c)] = true;
-  return j;
-}
 
 TEST(ChainHessian, MatchesFiniteDifferencesOfTheMovedChain) {
   // A general limb: R (z) – U (x then y) – spring-loaded slide – S, loaded by a skew wrench.

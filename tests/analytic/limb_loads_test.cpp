@@ -12,33 +12,12 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/spatial.hpp"
+#include "limb_builders.hpp"
 
 namespace stiffx::analytic {
+using test::joint;
+using test::sps_leg;
 namespace {
-
-ElasticJoint joint(std::string name, const Vec3& point, const Vec3& axis,
-                   std::initializer_list<int> free_components) {
-  ElasticJoint j;
-  j.name = std::move(name);
-  j.point = point;
-  j.frame = frame_from_z(axis);
-  for (int c : free_components) j.free[static_cast<std::size_t>(c)] = true;
-  return j;
-}
-
-ElasticLimb sps_leg(const std::string& name, const Vec3& B, const Vec3& A, double k) {
-  const Vec3 u = (A - B).normalized();
-  ElasticLimb l;
-  l.name = name;
-  l.length = (A - B).norm();
-  l.joints.push_back(joint(name + ".S0", B, u, {3, 4, 5}));
-  ElasticJoint p = joint(name + ".P", B, u, {});
-  p.actuated_component = 2;
-  p.actuator_stiffness = k;
-  l.joints.push_back(p);
-  l.joints.push_back(joint(name + ".S1", A, u, {3, 4, 5}));
-  return l;
-}
 
 /// cases/stewart_6sps.yaml at home (m), and a seventh leg across the hexagons.
 const Vec3 kBase[7] = {{0.4829629, -0.1294095, 0},

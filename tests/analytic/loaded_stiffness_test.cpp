@@ -19,8 +19,10 @@
 #include "core/errors.hpp"
 #include "core/section.hpp"
 #include "core/spatial.hpp"
+#include "limb_builders.hpp"
 
 namespace stiffx::analytic {
+using test::joint;
 namespace {
 
 constexpr double kE = 210e9, kNu = 0.3, kG = kE / (2 * (1 + kNu));  // steel, as the case
@@ -56,30 +58,12 @@ Pose tilted_pose() {
   return x;
 }
 
-ElasticJoint joint(std::string name, const Vec3& point, const Vec3& axis,
-                   std::initializer_list<int> free_components) {
-  ElasticJoint j;
-  j.name = std::move(name);
-  j.point = point;
-  j.frame = frame_from_z(axis);
-  for (int c : free_components) j.free[static_cast<std::size_t>(c)] = true;
-  return j;
-}
-
 /// An S-P-S leg B → A: actuator k along the leg; with `segments`, the case's steel cylinder
 /// tube (d 50/40 mm, 400 mm) and rod (d 25 mm, the rest), shear included.
 ElasticLimb sps_leg(const std::string& name, const Vec3& B, const Vec3& A, double k,
                     bool segments) {
   const Vec3 u = (A - B).normalized();
-  ElasticLimb l;
-  l.name = name;
-  l.length = (A - B).norm();
-  l.joints.push_back(joint(name + ".S0", B, u, {3, 4, 5}));
-  ElasticJoint p = joint(name + ".P", B, u, {});
-  p.actuated_component = 2;
-  p.actuator_stiffness = k;
-  l.joints.push_back(p);
-  l.joints.push_back(joint(name + ".S1", A, u, {3, 4, 5}));
+  ElasticLimb l = test::sps_leg(name, B, A, k);
   if (!segments) return l;
   const Mat3 F = frame_from_z(u);
   Mat3 S;

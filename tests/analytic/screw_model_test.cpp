@@ -15,22 +15,13 @@
 #include "core/constants.hpp"
 #include "core/errors.hpp"
 #include "core/spatial.hpp"
+#include "limb_builders.hpp"
 
 namespace stiffx::analytic {
+using test::joint;
 namespace {
 
 constexpr double kE = 2.06e11, kG = 7.9e10;  // steel [Pa]
-
-/// A joint whose frame has z along `axis`, with the listed components free.
-ElasticJoint joint(std::string name, const Vec3& point, const Vec3& axis,
-                   std::initializer_list<int> free_components) {
-  ElasticJoint j;
-  j.name = std::move(name);
-  j.point = point;
-  j.frame = frame_from_z(axis);
-  for (int c : free_components) j.free[static_cast<std::size_t>(c)] = true;
-  return j;
-}
 
 ElasticJoint spherical(std::string name, const Vec3& point, const Vec3& axis) {
   return joint(std::move(name), point, axis, {3, 4, 5});
