@@ -37,14 +37,8 @@ fs::path temp_dir() {
   return d;
 }
 
-TEST(Vtk, VtuReadBackHasTheModelPointsCellsAndDisplacements) {
-  const Material steel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
-  auto b = examples::gough_stewart(0.5, 0.3, 0.6, steel, Section::circle(0.03, 0.3), 5e7, 2);
-  PlatformStiffnessData data;
-  compute_platform_stiffness(b.model, b.reference_node, {}, data);
-  // A detached tet10 (3-DOF nodes) so the solid cell path is written and read back too; it is
-  // added after the solve, with zero displacement.
-  Model m = b.model;
+// A tet10 of 3-DOF nodes at (1, 1, 0), not connected to the rest of `m`, appended to its solids.
+SolidElement add_detached_tet10(Model& m) {
   const Vec3 o(1, 1, 0);
   const Vec3 v[4] = {o, o + Vec3(0.1, 0, 0), o + Vec3(0, 0.1, 0), o + Vec3(0, 0, 0.1)};
   SolidElement tet;
@@ -55,6 +49,26 @@ TEST(Vtk, VtuReadBackHasTheModelPointsCellsAndDisplacements) {
     tet.nodes[4 + k] = m.add_node(0.5 * (v[edges[k][0]] + v[edges[k][1]]), 3);
   tet.material = 0;
   m.solids.push_back(tet);
+  return tet;
+}
+
+// The bytes of a file.
+std::string file_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Vtk, VtuReadBackHasTheModelPointsCellsAndDisplacements) {
+  const Material steel = Material::from_E_nu("steel", 210e9, 0.3, 7850);
+  auto b = examples::gough_stewart(0.5, 0.3, 0.6, steel, Section::circle(0.03, 0.3), 5e7, 2);
+  PlatformStiffnessData data;
+  compute_platform_stiffness(b.model, b.reference_node, {}, data);
+  // A detached tet10 so the solid cell path is written and read back too; it is added after the
+  // solve, with zero displacement.
+  Model m = b.model;
+  const SolidElement tet = add_detached_tet10(m);
   const DofMap dofs = build_dof_map(m);
   VecX u = VecX::Zero(dofs.n_dofs);
   u.head(data.n_full_dofs) = data.displacements.col(2);  // unit Fz load case
@@ -66,11 +80,8 @@ TEST(Vtk, VtuReadBackHasTheModelPointsCellsAndDisplacements) {
   const fs::path file = temp_dir() / "gs.vtu";
   write_vtu(file.string(), m, dofs, u, extra);
 
-  // Appended, zlib-compressed, as the issue asks.
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  // Appended, zlib-compressed.
+  const std::string text = file_text(file);
   EXPECT_NE(text.find("format=\"appended\""), std::string::npos);
   EXPECT_NE(text.find("vtkZLibDataCompressor"), std::string::npos);
 
