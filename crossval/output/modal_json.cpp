@@ -53,8 +53,7 @@ void add_modal_json(const PoseModal& pm, nlohmann::json& models) {
                         {"negative_pivots", mm.sturm.negative},
                         {"found", mm.sturm.found},
                         {"cut_cluster_partners", mm.sturm.cut_cluster_partners},
-                        {"passed", mm.sturm.passed},
-                        {"seconds", mm.sturm.seconds}};
+                        {"passed", mm.sturm.passed}};
     if (k == ModelKind::analytic) {
       const RayleighEstimate& r = pm.rayleigh;
       modal["rayleigh"] = {{"available", r.available},

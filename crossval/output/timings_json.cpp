@@ -21,6 +21,16 @@ json modal_seconds(const PoseRun& pose) {
   return m;
 }
 
+// The Sturm count's wall time per FE model (first pose only). It is kept out of results.json,
+// which holds only computed values so that two runs of one case write it byte for byte the same.
+json sturm_seconds(const PoseRun& pose) {
+  json m = json::object();
+  if (!pose.modal) return m;
+  for (ModelKind k : kModelKinds)
+    if (pose.modal->model(k).sturm.computed) m[to_string(k)] = pose.modal->model(k).sturm.seconds;
+  return m;
+}
+
 }  // namespace
 
 json timings_json(const CaseRun& run) {
@@ -34,6 +44,7 @@ json timings_json(const CaseRun& run) {
     poses.push_back({{"pose", p.placement.pose_name},
                      {"models", model_seconds(p)},
                      {"modal", modal_seconds(p)},
+                     {"sturm", sturm_seconds(p)},
                      {"convergence_levels", levels}});
   }
   j["poses"] = poses;

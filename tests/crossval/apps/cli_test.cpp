@@ -203,3 +203,39 @@ TEST(Cli, ExportWritesTheSolidDeckAndMeshAtomicallyAndRejectsAnUnknownFormat) {
   EXPECT_NE(out.find("--format"), std::string::npos) << out;
   fs::remove_all(d);
 }
+
+namespace {
+/// The JSON paths under `j` whose key is `key` ("" if none).
+void find_key(const nlohmann::json& j, const std::string& key, const std::string& at,
+              std::vector<std::string>* found) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (it.key() == key) found->push_back(at + "/" + it.key());
+      find_key(it.value(), key, at + "/" + it.key(), found);
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      find_key(j[i], key, at + "/" + std::to_string(i), found);
+  }
+}
+}  // namespace
+
+// Two runs of one case write results.json byte for byte the same: it holds no wall time (those
+// go to timings.json), so a reviewer can diff two runs and CI can compare against a recording.
+// The Stewart case has modes with Sturm counts and a loaded state, the stages with timers.
+TEST(Cli, TwoRunsOfOneCaseWriteByteIdenticalResultsWithNoWallTimeInThem) {
+  const fs::path d = scratch("twice");
+  const std::string args = " --models analytic,beam --mesh quick --convergence 0";
+  std::string out;
+  ASSERT_EQ(run_stiffx("run '" + kCases + "stewart_6sps.yaml' --out a" + args, d, &out), 0) << out;
+  ASSERT_EQ(run_stiffx("run '" + kCases + "stewart_6sps.yaml' --out b" + args, d, &out), 0) << out;
+  const std::string a = read_file(d / "a" / "stewart_6sps" / "results.json");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, read_file(d / "b" / "stewart_6sps" / "results.json"));
+  std::vector<std::string> timed;
+  find_key(nlohmann::json::parse(a), "seconds", "", &timed);
+  EXPECT_TRUE(timed.empty()) << ::testing::PrintToString(timed);
+  const nlohmann::json tj =
+      nlohmann::json::parse(read_file(d / "a" / "stewart_6sps" / "timings.json"));
+  EXPECT_GT(tj["poses"][0]["sturm"]["beam"].get<double>(), 0);
+}
