@@ -8,11 +8,14 @@ namespace stiffx::crossval {
 std::vector<LabelledCheck> CaseRun::labelled_checks() const {
   std::vector<LabelledCheck> out;
   for (const auto& p : poses)
-    for (const auto& r : p.checks)
-      out.push_back({&r, p.index == 0 ? "" : " @ " + p.placement.pose_name});
+    for (const auto& r : p.checks) {
+      const ModelResult& m = p.model(r.spec->model);
+      out.push_back(
+          {&r, p.index == 0 ? "" : " @ " + p.placement.pose_name, m.available() ? m.seconds : 0.0});
+    }
   for (const auto& v : variants)
     for (const auto& l : v.run->labelled_checks())
-      out.push_back({l.result, " [" + v.spec->name + "]" + l.where});
+      out.push_back({l.result, " [" + v.spec->name + "]" + l.where, l.model_seconds});
   return out;
 }
 

@@ -215,6 +215,9 @@ struct VariantRun {
 struct LabelledCheck {
   const CheckResult* result = nullptr;
   std::string where;
+  /// Wall time [s] of the model whose value the check reads, at the check's pose (0 when that
+  /// model did not run): the time a JUnit testcase reports.
+  double model_seconds = 0;
 };
 
 /// Everything computed for one case: one PoseRun per pose of Case::poses, in order, and one

@@ -9,7 +9,7 @@ PKGS=(
   libvtk9-dev zlib1g-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev
-  calculix-ccx chromium
+  calculix-ccx chromium libxml2-utils
   clang-format clang-tidy ccache clang libclang-rt-14-dev bc universal-ctags
 )
 missing=()

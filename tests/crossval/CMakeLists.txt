@@ -1,6 +1,7 @@
 # crossval tests: loader errors, model agreement, CLI behaviour, VTK read-back, report rendering.
 # Test folders mirror crossval/'s layers: builders/, stages/, output/ (writers), apps/ (the CLI);
 # schema/ is its own executable below; the data layer's tests stay at this level.
+find_program(STIFFX_XMLLINT xmllint REQUIRED)  # libxml2-utils (scripts/setup.sh)
 file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/builders/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/stages/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/output/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/apps/*_test.cpp)
@@ -18,6 +19,7 @@ gtest_discover_tests(crossval_heavy_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOU
 add_dependencies(crossval_tests stiffx)
 target_compile_definitions(
   crossval_tests PRIVATE STIFFX_BIN="$<TARGET_FILE:stiffx>" STIFFX_CMAKE="${CMAKE_COMMAND}"
+                         STIFFX_XMLLINT="${STIFFX_XMLLINT}"
                          STIFFX_BUILD_DIR="${CMAKE_BINARY_DIR}")
 
 # Every case in cases/ is checked at the quick mesh level (this is how CI gates on the cases).
@@ -27,7 +29,14 @@ foreach(_case ${_cases})
   add_test(NAME case_check.${_name}
            COMMAND stiffx check ${_case} --mesh quick
                    --junit ${CMAKE_CURRENT_BINARY_DIR}/junit_${_name}.xml)
-  set_tests_properties(case_check.${_name} PROPERTIES TIMEOUT 300 LABELS case)
+  set_tests_properties(case_check.${_name} PROPERTIES TIMEOUT 300 LABELS case
+                       FIXTURES_SETUP junit_${_name})
+  # The JUnit file that check wrote validates against the Jenkins JUnit schema (its source is
+  # named in tests/data/junit/junit.xsd); xmllint exits non-zero on any violation.
+  add_test(NAME junit_schema.${_name}
+           COMMAND ${STIFFX_XMLLINT} --noout --schema ${STIFFX_ROOT}/tests/data/junit/junit.xsd
+                   ${CMAKE_CURRENT_BINARY_DIR}/junit_${_name}.xml)
+  set_tests_properties(junit_schema.${_name} PROPERTIES LABELS case FIXTURES_REQUIRED junit_${_name})
 endforeach()
 
 # Every case with a sweep: block runs its sweeps and their checks of the papers' claims.
