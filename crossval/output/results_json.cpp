@@ -6,6 +6,7 @@
 #include "crossval/output/json_values.hpp"
 #include "crossval/output/loaded_json.hpp"
 #include "crossval/output/modal_json.hpp"
+#include "crossval/sweep_digest.hpp"
 
 namespace stiffx::crossval {
 namespace {
@@ -170,6 +171,9 @@ json pose_json(const PoseRun& pose) {
 json results_json(const CaseRun& run) {
   const Case& c = *run.c;
   json j;
+  j["format"] = kResultsFormat;
+  j["stiffx_version"] = stiffx_version();
+  j["stiffx_commit"] = stiffx_commit();
   j["case"] = c.name;
   j["title"] = c.title;
   j["file"] = c.file;

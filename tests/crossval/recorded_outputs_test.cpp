@@ -45,7 +45,10 @@ json run_json(const std::string& case_file) {
   o.models = {true, true, false, true, true, false};
   o.modes = 0;
   o.coupling_attribution = false;
-  return without_source_path(results_json(run_case(load_case(case_file), o)).dump(1));
+  json j = without_source_path(results_json(run_case(load_case(case_file), o)).dump(1));
+  j.erase("stiffx_version");  // the build's identity changes with every commit
+  j.erase("stiffx_commit");
+  return j;
 }
 
 // Every sweep of a case with the models that need no mesh (analytic and the paper's method), its
