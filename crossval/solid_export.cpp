@@ -4,6 +4,7 @@
 #include <array>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -62,13 +63,17 @@ void write_solid_msh(const SolidModel& sm, const std::vector<std::string>& limb_
   }
   os << "$EndEntities\n";
   std::size_t n_nodes = 0;
-  int max_node = 0;
+  int min_node = std::numeric_limits<int>::max(), max_node = 0;
   for (const auto& [l, ns] : nodes) {
     n_nodes += ns.size();
+    min_node = std::min(min_node, *ns.begin());
     max_node = std::max(max_node, *ns.rbegin());
   }
-  // Node tag = model node index + 1.
-  os << "$Nodes\n" << nodes.size() << " " << n_nodes << " 1 " << max_node + 1 << "\n";
+  // Node tag = model node index + 1. The header's tag range is that of the nodes written (the
+  // reference nodes of the couplings carry no element and are left out; `gmsh -check` warns on a
+  // range that is not the written one).
+  os << "$Nodes\n"
+     << nodes.size() << " " << n_nodes << " " << min_node + 1 << " " << max_node + 1 << "\n";
   for (const auto& [l, ns] : nodes) {
     os << "3 " << l + 1 << " 0 " << ns.size() << "\n";
     for (int n : ns) os << n + 1 << "\n";

@@ -4,7 +4,7 @@
 //   stiffx run CASE... [--out DIR] [--models analytic,beam,solid] [--mesh quick|default|fine]
 //              [--convergence N] [--convergence-ratio R]
 //   stiffx check CASE... [--mesh LEVEL] [--junit FILE] [--out DIR]   exit 1 if a check fails
-//   stiffx export CASE --format vtu|inp|msh [--out DIR] [--mesh LEVEL]
+//   stiffx export CASE --format vtu[,inp][,msh] [--out DIR] [--mesh LEVEL]   (export_command)
 //   stiffx sweep CASE [--models ...] [--out DIR] [--shard i/N] [--max-memory GB] [--max-output GB]
 //                                        stiffness maps (sweep_command)
 //   stiffx sweep --merge PARTS... [--out DIR]
@@ -28,6 +28,7 @@
 #include "core/errors.hpp"
 #include "crossval/apps/cli_checks.hpp"
 #include "crossval/apps/cli_help.hpp"
+#include "crossval/apps/export_command.hpp"
 #include "crossval/apps/paper_table.hpp"
 #include "crossval/apps/run_summary.hpp"
 #include "crossval/apps/sweep_command.hpp"
@@ -39,9 +40,7 @@
 #include "crossval/output/junit.hpp"
 #include "crossval/output/output_dir.hpp"
 #include "crossval/run.hpp"
-#include "crossval/solid_export.hpp"
 #include "crossval/stages/compare_cases.hpp"
-#include "crossval/vtk_output.hpp"
 
 namespace fs = std::filesystem;
 using namespace stiffx;
@@ -191,54 +190,6 @@ int cmd_check(const std::vector<std::string>& files, MeshLevel mesh, const std::
   return ok ? 0 : 1;
 }
 
-int cmd_export(const std::string& file, const std::string& format, MeshLevel mesh,
-               const std::string& out, double max_memory) {
-  try {
-    const Case c = load_case(file);
-    // Before the (solid) model is built: an output folder that cannot be written.
-    if (const auto err = check_output_folders(out, {c.name + "_export"})) {
-      std::cerr << "error: --out: " << *err << "\n";
-      return 2;
-    }
-    RunOptions opt;
-    opt.models = {};
-    opt.models[index_of(ModelKind::solid)] = true;
-    if (format == "vtu") opt.models[index_of(ModelKind::beam)] = true;
-    opt.mesh_level = mesh;
-    opt.attribution = false;
-    opt.max_solid_memory_bytes = max_memory;
-    opt.modes = 0;
-    opt.progress = [&](const std::string& st) { std::cerr << c.name << ": " << st << "\n"; };
-    const CaseRun r = run_case(c, opt);
-    const PoseRun& pose = r.first();
-    const ModelResult& solid = pose.model(ModelKind::solid);
-    if (format != "vtu" && !solid.available())
-      throw stiffx::Error("--format " + format +
-                          " exports the solid model, which failed: " + solid.status.text());
-    OutputDir dir(out, c.name + "_export");
-    int n = 0;
-    if (format == "vtu") {
-      n = write_vtk_outputs(c, pose, dir.staging());
-    } else if (format == "inp") {
-      write_solid_ccx_deck(*pose.solid_model, dir.path("model.inp"),
-                           "stiffx solid model of " + c.name + ", six unit wrenches");
-      n = 1;
-    } else {
-      std::vector<std::string> limbs;
-      for (const auto& l : c.limbs) limbs.push_back(l.name);
-      write_solid_msh(*pose.solid_model, limbs, dir.path("model.msh"));
-      n = 1;
-    }
-    const std::string final_dir = dir.commit();
-    std::cout << "wrote " << n << " file" << (n == 1 ? "" : "s") << " (" << format << ") to "
-              << final_dir << "\n";
-    return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
-}
-
 int cmd_run(const std::vector<std::string>& files, const RunOptions& opt, const std::string& out) {
   if (files.empty()) {
     std::cerr << "error: no case files found in cases/\n";
@@ -268,7 +219,8 @@ struct CliArgs {
   std::string check_mesh = "quick", junit, check_out;
   bool allow_no_checks = false;
   double max_memory_gb = 0;  ///< the solid model's estimated memory ceiling (0 = physical)
-  std::string export_case, format, export_out = "out", export_mesh = "default";
+  std::string export_case, export_out = "out", export_mesh = "default";
+  std::vector<std::string> formats;
   SweepCommand sweep;
 };
 
@@ -311,9 +263,12 @@ CLI::App* add_check_subcommand(CLI::App& app, CliArgs& a) {
 CLI::App* add_export_subcommand(CLI::App& app, CliArgs& a) {
   auto* exp = app.add_subcommand("export", "export a case's FE model");
   exp->add_option("case", a.export_case, "case file (.yaml)")->required()->check(CLI::ExistingFile);
-  exp->add_option("--format", a.format, "vtu | inp | msh")
+  exp->add_option("--format", a.formats,
+                  "vtu | inp | msh, or several separated by commas (vtu,inp,msh); the files of a "
+                  "format not asked are kept from the previous export")
       ->required()
-      ->check(CLI::IsMember({"vtu", "inp", "msh"}));
+      ->delimiter(',')
+      ->check(CLI::IsMember(kExportFormats));
   exp->add_option("--out", a.export_out, "output directory (writes <out>/<case>_export/)");
   exp->add_option("--mesh", a.export_mesh, "solid mesh level")->check(CLI::IsMember(kLevels));
   return exp;
@@ -413,7 +368,14 @@ int main(int argc, char** argv) {
       std::cerr << "error: --out: " << *err << "\n";
       return 2;
     }
-    return cmd_export(a.export_case, a.format, *parse_mesh_level(a.export_mesh), a.export_out,
+    for (std::size_t i = 0; i < a.formats.size(); ++i)
+      if (std::find(a.formats.begin(), a.formats.begin() + i, a.formats[i]) !=
+          a.formats.begin() + i) {
+        std::cerr << "error: --format: '" << a.formats[i]
+                  << "' is given twice; expected distinct formats among vtu, inp, msh\n";
+        return 2;
+      }
+    return run_export(a.export_case, a.formats, *parse_mesh_level(a.export_mesh), a.export_out,
                       max_memory);
   }
   return run_or_main_job(a, static_cast<bool>(*run), max_memory);

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -192,15 +193,73 @@ TEST(Cli, ExportWritesTheSolidDeckAndMeshAtomicallyAndRejectsAnUnknownFormat) {
   for (auto p = inp.find("*STEP"); p != std::string::npos; p = inp.find("*STEP", p + 1)) ++n_steps;
   EXPECT_EQ(n_steps, 6);
   EXPECT_NE(inp.find("C3D10"), std::string::npos);
+  const fs::path ex = d / "ex" / "zhang2018_2rpu_spr_home_export";
   ASSERT_EQ(run_stiffx("export " + c + " --format msh --mesh quick --out ex", d, &out), 0) << out;
-  const std::string msh = read_file(d / "ex" / "zhang2018_2rpu_spr_home_export" / "model.msh");
+  const std::string msh = read_file(ex / "model.msh");
   EXPECT_EQ(msh.rfind("$MeshFormat\n4.1 0 8", 0), 0u);
-  // The msh export replaced the inp export as a whole: no stale file, no temporary left.
-  EXPECT_FALSE(fs::exists(d / "ex" / "zhang2018_2rpu_spr_home_export" / "model.inp"));
+  // The msh export kept what the inp export wrote (another format's file), byte for byte, and
+  // left no temporary.
+  EXPECT_EQ(read_file(ex / "model.inp"), inp);
+  EXPECT_NE(out.find("kept 1 file of the other formats"), std::string::npos) << out;
   for (const auto& e : fs::directory_iterator(d / "ex"))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   EXPECT_EQ(run_stiffx("export " + c + " --format stl --out ex", d, &out), 2) << out;
   EXPECT_NE(out.find("--format"), std::string::npos) << out;
+  EXPECT_EQ(run_stiffx("export " + c + " --format inp,inp --out ex", d, &out), 2) << out;
+  EXPECT_NE(out.find("error: --format: 'inp' is given twice"), std::string::npos) << out;
+  fs::remove_all(d);
+}
+
+// Several formats in one export: the VTK files, the deck and the mesh from one solid build, in
+// one folder; a later export of one format replaces only that format's files.
+TEST(Cli, ExportWritesSeveralFormatsAtOnceAndAnotherExportReplacesOnlyItsOwnFiles) {
+  const fs::path d = scratch("export_multi");
+  std::string out;
+  const std::string c = "'" + kCases + "zhang2018_2rpu_spr_home.yaml'";
+  ASSERT_EQ(run_stiffx("export " + c + " --format msh,vtu,inp --mesh quick --out ex", d, &out), 0)
+      << out;
+  EXPECT_NE(out.find("(vtu,inp,msh)"), std::string::npos) << out;
+  const fs::path ex = d / "ex" / "zhang2018_2rpu_spr_home_export";
+  EXPECT_TRUE(fs::exists(ex / "model.inp"));
+  EXPECT_TRUE(fs::exists(ex / "model.msh"));
+  EXPECT_TRUE(fs::exists(ex / "zhang2018_2rpu_spr_home.pvd"));
+  const std::string pvd = read_file(ex / "zhang2018_2rpu_spr_home.pvd");
+  fs::remove(ex / "model.inp");
+  std::ofstream(ex / "model.msh") << "stale";
+  ASSERT_EQ(run_stiffx("export " + c + " --format msh --mesh quick --out ex", d, &out), 0) << out;
+  EXPECT_NE(read_file(ex / "model.msh"), "stale");                // its own file replaced
+  EXPECT_EQ(read_file(ex / "zhang2018_2rpu_spr_home.pvd"), pvd);  // the VTK files kept
+  EXPECT_FALSE(fs::exists(ex / "model.inp"));                     // nothing resurrected
+  fs::remove_all(d);
+}
+
+// The exported .msh opens in gmsh 4.8 without a warning or error (`gmsh -check` reads it and checks
+// coherence, duplicates and isolated nodes) and gmsh reads as many nodes and elements as the header
+// says: it was written by hand (crossval/solid_export.cpp), so gmsh is the independent reader.
+TEST(Cli, ExportedMshPassesGmshCheckWithoutAWarning) {
+  const fs::path d = scratch("export_gmsh");
+  std::string out;
+  const std::string c = "'" + kCases + "zhang2018_2rpu_spr_home.yaml'";
+  ASSERT_EQ(run_stiffx("export " + c + " --format msh --mesh quick --out ex", d, &out), 0) << out;
+  const fs::path msh = d / "ex" / "zhang2018_2rpu_spr_home_export" / "model.msh";
+  const std::string log = (d / "gmsh.log").string();
+  const int st = std::system(("gmsh -check '" + msh.string() + "' > '" + log + "' 2>&1").c_str());
+  const std::string text = read_file(log);
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << text;
+  EXPECT_EQ(text.find("Warning"), std::string::npos) << text;
+  EXPECT_EQ(text.find("Error"), std::string::npos) << text;
+  // The header's counts: "$Nodes\n<blocks> <nodes> ..." and "$Elements\n<blocks> <elements> ...".
+  const std::string m = read_file(msh);
+  const auto count_after = [&](const std::string& section) {
+    std::istringstream is(m.substr(m.find(section) + section.size()));
+    long blocks = 0, n = 0;
+    is >> blocks >> n;
+    return n;
+  };
+  EXPECT_NE(text.find(std::to_string(count_after("$Nodes\n")) + " nodes"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find(std::to_string(count_after("$Elements\n")) + " elements"), std::string::npos)
+      << text;
   fs::remove_all(d);
 }
 

@@ -1,0 +1,26 @@
+#pragma once
+/// \file
+/// `stiffx export CASE --format vtu[,inp][,msh] [--out DIR] [--mesh LEVEL]`: writes the case's FE
+/// model for other tools into `<out>/<case>_export/` (README, "Export"). Several formats may be
+/// asked at once; the files of a format not asked this time are kept from the previous export, so
+/// `--format vtu` then `--format inp` leaves both. The folder is swapped in whole (nothing
+/// partial).
+#include <string>
+#include <vector>
+
+#include "crossval/mesh_level.hpp"
+
+namespace stiffx::crossval {
+
+/// The formats `export` writes, in the order they are written.
+inline const std::vector<std::string> kExportFormats = {"vtu", "inp", "msh"};
+
+/// The format a file of an export folder belongs to ("vtu", "inp" or "msh"; "" for the folder's
+/// marker): model.inp is the CalculiX deck, model.msh the gmsh mesh, everything else is VTK.
+std::string export_format_of(const std::string& filename);
+
+/// Runs the export. \return the exit status (0 written, 1 the case or its model failed).
+int run_export(const std::string& file, const std::vector<std::string>& formats, MeshLevel mesh,
+               const std::string& out, double max_memory_bytes);
+
+}  // namespace stiffx::crossval
