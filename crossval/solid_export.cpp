@@ -9,19 +9,55 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "core/errors.hpp"
 #include "core/tet10_reference.hpp"
+#include "crossval/output/json_values.hpp"
+#include "crossval/sweep_digest.hpp"
 
 namespace stiffx::crossval {
 
 fem::CcxDeckInfo write_solid_ccx_deck(const SolidModel& sm, const std::string& path,
-                                      const std::string& heading) {
+                                      const std::string& heading, bool result_files) {
   fem::CcxDeckOptions o;
+  o.print_node = sm.reference_node;
+  o.result_files = result_files;
   // The rigid platform ties 6-DOF joint nodes, which *RIGID BODY cannot take; every rigid
   // coupling is written as *EQUATION rows in independent dofs (no chains).
   o.rigid_style = fem::CcxRigidStyle::equation;
   o.heading = heading;
   return fem::write_ccx_deck(sm.model, fem::unit_wrench_load_cases(sm.reference_node), path, o);
+}
+
+void write_solid_ccx_export(const std::string& case_name, const PoseRun& pose,
+                            const std::string& folder, bool result_files) {
+  STIFFX_CHECK(
+      pose.solid_model && pose.solid, Error,
+      "the CalculiX export needs the solid model of pose '" << pose.placement.pose_name << "'");
+  const SolidModel& sm = *pose.solid_model;
+  const fem::CcxDeckInfo info = write_solid_ccx_deck(
+      sm, folder + "/model.inp", "stiffx solid model of " + case_name + ", six unit wrenches",
+      result_files);
+  const ModelResult& mr = pose.model(ModelKind::solid);
+  nlohmann::json j;
+  j["format"] = kCcxSidecarFormat;
+  j["stiffx_version"] = stiffx_version();
+  j["stiffx_commit"] = stiffx_commit();
+  j["case"] = case_name;
+  j["pose"] = pose.placement.pose_name;
+  j["deck"] = "model.inp";
+  j["mesh"] = mr.mesh;
+  j["reference_node"] = info.ccx_node[sm.reference_node];
+  j["rotation_node"] = info.ccx_rot_node[sm.reference_node];
+  j["steps"] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
+  j["units"] = "SI: C blocks m/N, m/(N*m), rad/N, rad/(N*m); order [x y z thx thy thz]";
+  j["frame"] = "base";
+  j["C"] = matrix_json(pose.solid->C);
+  std::ofstream f(folder + "/model.stiffx.json", std::ios::binary | std::ios::trunc);
+  f << j.dump(2) << "\n";
+  f.close();
+  STIFFX_CHECK(f.good(), Error, "write failed: '" << folder << "/model.stiffx.json'");
 }
 
 void write_solid_msh(const SolidModel& sm, const std::vector<std::string>& limb_names,

@@ -23,12 +23,11 @@ bool has(const std::vector<std::string>& v, const std::string& x) {
 
 // Writes one format into the staging folder. \return the number of files written.
 int write_format(const std::string& format, const Case& c, const PoseRun& pose,
-                 const OutputDir& dir) {
+                 const OutputDir& dir, bool result_files) {
   if (format == "vtu") return write_vtk_outputs(c, pose, dir.staging());
   if (format == "inp") {
-    write_solid_ccx_deck(*pose.solid_model, dir.path("model.inp"),
-                         "stiffx solid model of " + c.name + ", six unit wrenches");
-    return 1;
+    write_solid_ccx_export(c.name, pose, dir.staging(), result_files);
+    return 2;  // model.inp and model.stiffx.json
   }
   std::vector<std::string> limbs;
   for (const auto& l : c.limbs) limbs.push_back(l.name);
@@ -59,13 +58,14 @@ int keep_other_formats(const fs::path& previous, const std::vector<std::string>&
 
 std::string export_format_of(const std::string& filename) {
   if (filename == kOutputMarker) return "";
-  if (filename == "model.inp") return "inp";
+  if (filename.rfind("model.", 0) == 0 && filename != "model.msh")
+    return "inp";  // model.inp, its sidecar model.stiffx.json, and what ccx writes beside them
   if (filename == "model.msh") return "msh";
   return "vtu";
 }
 
 int run_export(const std::string& file, const std::vector<std::string>& formats, MeshLevel mesh,
-               const std::string& out, double max_memory_bytes) {
+               const std::string& out, double max_memory_bytes, bool result_files) {
   try {
     const Case c = load_case(file);
     // Before the (solid) model is built: an output folder that cannot be written.
@@ -94,7 +94,7 @@ int run_export(const std::string& file, const std::vector<std::string>& formats,
     int n = 0;
     for (const std::string& f : kExportFormats) {
       if (!has(formats, f)) continue;
-      n += write_format(f, c, pose, dir);
+      n += write_format(f, c, pose, dir, result_files);
       written += (written.empty() ? "" : ",") + f;
     }
     const int kept = keep_other_formats(fs::path(out) / (c.name + "_export"), formats, dir);

@@ -16,11 +16,14 @@ namespace stiffx::crossval {
 inline const std::vector<std::string> kExportFormats = {"vtu", "inp", "msh"};
 
 /// The format a file of an export folder belongs to ("vtu", "inp" or "msh"; "" for the folder's
-/// marker): model.inp is the CalculiX deck, model.msh the gmsh mesh, everything else is VTK.
+/// marker): model.msh is the gmsh mesh; model.inp, its sidecar model.stiffx.json and every other
+/// model.* (what ccx writes beside the deck: .dat, .frd, .sta, .cvg) belong to the deck;
+/// everything else is VTK.
 std::string export_format_of(const std::string& filename);
 
-/// Runs the export. \return the exit status (0 written, 1 the case or its model failed).
+/// Runs the export; `result_files`: the deck also writes its results to the .frd (`--frd`).
+/// \return the exit status (0 written, 1 the case or its model failed).
 int run_export(const std::string& file, const std::vector<std::string>& formats, MeshLevel mesh,
-               const std::string& out, double max_memory_bytes);
+               const std::string& out, double max_memory_bytes, bool result_files);
 
 }  // namespace stiffx::crossval

@@ -8,6 +8,7 @@
 //   stiffx sweep CASE [--models ...] [--out DIR] [--shard i/N] [--max-memory GB] [--max-output GB]
 //                                        stiffness maps (sweep_command)
 //   stiffx sweep --merge PARTS... [--out DIR]
+//   stiffx compare-ccx DIR [--run] [--tolerance T]   ccx's C on an exported deck against stiffx's
 //   stiffx --version                     version and commit (cli_help)
 //
 // Every option and output path is checked before any computation (apps/cli_checks).
@@ -28,6 +29,7 @@
 #include "core/errors.hpp"
 #include "crossval/apps/cli_checks.hpp"
 #include "crossval/apps/cli_help.hpp"
+#include "crossval/apps/compare_ccx_command.hpp"
 #include "crossval/apps/export_command.hpp"
 #include "crossval/apps/paper_table.hpp"
 #include "crossval/apps/run_summary.hpp"
@@ -221,6 +223,7 @@ struct CliArgs {
   double max_memory_gb = 0;  ///< the solid model's estimated memory ceiling (0 = physical)
   std::string export_case, export_out = "out", export_mesh = "default";
   std::vector<std::string> formats;
+  bool export_frd = false;
   SweepCommand sweep;
 };
 
@@ -271,6 +274,9 @@ CLI::App* add_export_subcommand(CLI::App& app, CliArgs& a) {
       ->check(CLI::IsMember(kExportFormats));
   exp->add_option("--out", a.export_out, "output directory (writes <out>/<case>_export/)");
   exp->add_option("--mesh", a.export_mesh, "solid mesh level")->check(CLI::IsMember(kLevels));
+  exp->add_flag("--frd", a.export_frd,
+                "the deck also writes each step's displacements and stresses to model.frd "
+                "(*NODE FILE, *EL FILE)");
   return exp;
 }
 
@@ -334,6 +340,8 @@ int main(int argc, char** argv) {
   auto* check = add_check_subcommand(app, a);
   auto* exp = add_export_subcommand(app, a);
   auto* sweep = add_sweep_subcommand(app, a.sweep);
+  CompareCcxCommand compare_ccx;
+  auto* cmp = add_compare_ccx_subcommand(app, compare_ccx);
   for (auto* sub : {run, check, exp})
     sub->add_option("--max-memory", a.max_memory_gb,
                     "refuse a solid model whose estimated memory exceeds this many GB "
@@ -349,6 +357,7 @@ int main(int argc, char** argv) {
 
   install_output_signal_cleanup();
   if (*sweep) return run_sweep_command(a.sweep);
+  if (*cmp) return run_compare_ccx(compare_ccx.dir, compare_ccx.run, compare_ccx.tolerance);
   double max_memory = 0;
   if (const auto err = max_memory_bytes(a.max_memory_gb, max_memory)) {
     std::cerr << "error: --max-memory: " << *err << "\n";
@@ -376,7 +385,7 @@ int main(int argc, char** argv) {
         return 2;
       }
     return run_export(a.export_case, a.formats, *parse_mesh_level(a.export_mesh), a.export_out,
-                      max_memory);
+                      max_memory, a.export_frd);
   }
   return run_or_main_job(a, static_cast<bool>(*run), max_memory);
 }

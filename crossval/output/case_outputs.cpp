@@ -24,9 +24,8 @@ std::string write_case_outputs(const CaseRun& run, const std::string& out_dir) {
     write_vtk_outputs(c, pose, dir.staging(), prefix);
   }
   write_mode_shape_outputs(run.first(), dir.staging());
-  if (run.first().solid_model)
-    write_solid_ccx_deck(*run.first().solid_model, dir.path("model.inp"),
-                         "stiffx solid model of " + c.name + ", six unit wrenches");
+  if (run.first().solid_model && run.first().solid)
+    write_solid_ccx_export(c.name, run.first(), dir.staging());
   return dir.commit();
 }
 

@@ -91,8 +91,25 @@ struct DeckWriter {
     return rhs;
   }
 
+  /// The named sets of the printed reference node (CcxDeckOptions::print_node).
+  void reference_sets() {
+    const int n = options.print_node;
+    if (n < 0) return;
+    STIFFX_CHECK(n < static_cast<int>(model.nodes.size()) && info.ccx_rot_node[n] > 0, InputError,
+                 "CalculiX export: the printed node " << n << " is not a 6-DOF model node");
+    os << "** the reference node (its translations) and its rotation companion (translations =\n"
+       << "** rotations thx thy thz [rad]); the static steps print both\n"
+       << "*NSET, NSET=NREF\n"
+       << info.ccx_node[n] << "\n*NSET, NSET=NREFROT\n"
+       << info.ccx_rot_node[n] << "\n*NSET, NSET=NREFALL\nNREF, NREFROT\n";
+  }
+
   void nodes() {
     const int n_nodes = static_cast<int>(model.nodes.size());
+    os << "** nodes [m], base frame: model node n is ccx node n + 1; each 6-DOF node has a "
+          "rotation\n"
+       << "** companion node (numbered after the model nodes) whose translations are its "
+          "rotations\n";
     os << "*NODE, NSET=NALLMODEL\n";
     for (int n = 0; n < n_nodes; ++n) {
       const Vec3& x = model.nodes[n].x;
@@ -296,10 +313,15 @@ struct DeckWriter {
       info.n_steps = 1;
       return;
     }
+    const std::string print_set = options.print_node >= 0 ? "NREFALL" : "NALLMODEL";
+    int k = 0;
     for (const CcxLoadCase& lc : load_cases) {
+      os << "** step " << ++k << ": load case '" << lc.name << "'\n";
       os << "*STEP\n*STATIC\n*CLOAD, OP=NEW\n";  // OP=NEW: earlier steps' loads do not carry over
       cloads(lc);
-      os << "*NODE PRINT, NSET=NALLMODEL\nU\n*END STEP\n";
+      os << "*NODE PRINT, NSET=" << print_set << "\nU\n";
+      if (options.result_files) os << "*NODE FILE\nU\n*EL FILE\nS\n";
+      os << "*END STEP\n";
     }
     info.n_steps = static_cast<int>(load_cases.size());
     if (options.frequency_modes > 0) {
@@ -355,10 +377,14 @@ CcxDeckInfo write_ccx_deck(const Model& model, const std::vector<CcxLoadCase>& l
   // notation (≤ 19 characters) keep the geometry to 1e-13 relative.
   os << std::scientific << std::setprecision(12);
   os << "*HEADING\n" << options.heading << "\n";
+  os << "** written by stiffx (fem/io/ccx.cpp) for CalculiX 2.20; units SI: m, N, Pa, rad\n";
   DeckWriter w{model, options, dofs, set, info, os, next, 1, {}, {}};
   w.nodes();
+  w.reference_sets();
+  os << "** elements, materials and sections\n";
   w.solids();
   w.springs();
+  os << "** constraints: supports, rigid and distributing couplings, joint components\n";
   if (options.rigid_style == CcxRigidStyle::rigid_body) w.rigid_bodies();
   w.constraints();
   w.steps(load_cases);
@@ -480,6 +506,31 @@ std::vector<std::map<int, Vec3>> read_ccx_dat_displacements(const std::string& d
     steps.back()[id] = u;
   }
   return steps;
+}
+
+Mat6 ccx_reference_compliance(int ccx_node, int ccx_rot_node,
+                              const std::vector<std::map<int, Vec3>>& steps) {
+  STIFFX_CHECK(steps.size() == 6, InputError,
+               "ccx output has " << steps.size() << " displacement blocks; expected 6 (one per "
+                                 << "unit wrench Fx Fy Fz Mx My Mz)");
+  Mat6 C;
+  for (int k = 0; k < 6; ++k) {
+    for (const auto& [id, rows] : {std::pair{ccx_node, 0}, std::pair{ccx_rot_node, 3}}) {
+      const auto it = steps[k].find(id);
+      STIFFX_CHECK(it != steps[k].end(), InputError,
+                   "ccx output lacks node " << id << " in step " << k + 1);
+      C.block<3, 1>(rows, k) = it->second;
+    }
+  }
+  return C;
+}
+
+Mat6 ccx_reference_compliance(const CcxDeckInfo& info, int node,
+                              const std::vector<std::map<int, Vec3>>& steps) {
+  STIFFX_CHECK(
+      node >= 0 && node < static_cast<int>(info.ccx_node.size()) && info.ccx_rot_node[node] > 0,
+      InputError, "node " << node << " is not a 6-DOF node of the deck");
+  return ccx_reference_compliance(info.ccx_node[node], info.ccx_rot_node[node], steps);
 }
 
 MatX ccx_full_displacements(const DofMap& dofs, const CcxDeckInfo& info,

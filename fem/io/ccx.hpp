@@ -16,10 +16,12 @@
 ///  - connector springs → SPRING2 between the (rotation) nodes for a component along a base
 ///    axis; any other direction n gets an auxiliary node X (NSET NSPRINGAUX) with
 ///    *EQUATION u_X1 = n·(u_b − u_a) (or n·(θ_b − θ_a)), dofs 2–3 held, and a SPRING1 on dof 1.
-/// One *STEP (*STATIC) per load case with *CLOAD and *NODE PRINT,NSET=NALLMODEL U (every node);
+/// One *STEP (*STATIC) per load case with *CLOAD and *NODE PRINT,NSET=NALLMODEL U (every node, or
+/// NREFALL with CcxDeckOptions::print_node);
 /// or one *FREQUENCY step (CcxDeckOptions::frequency_modes), or one *BUCKLE step with the load
 /// case's *CLOAD (CcxDeckOptions::buckle_modes).
-/// Beams are not exported (InputError): the deck is the solid model's.
+/// Beams are not exported (InputError): the deck is the solid model's. `**` comment lines say
+/// what each part is (units, numbering, the load case of each step).
 #include <map>
 #include <string>
 #include <vector>
@@ -61,6 +63,14 @@ struct CcxDeckOptions {
   /// Accuracy of ccx's buckling eigensolver (second field of the *BUCKLE data line; ccx's
   /// default 0.01 is far too loose for a comparison).
   double buckle_accuracy = 1e-10;
+  /// ≥ 0: the model node whose displacements the static steps print (a 6-DOF reference node):
+  /// the deck names it *NSET NREF (the node) and NREFROT (its rotation companion, whose
+  /// translations are the rotations), and prints only NREFALL (both) instead of every node
+  /// (3.7 MB of .dat at Zhang's quick mesh otherwise). −1: every node (the cross-check tests).
+  int print_node = -1;
+  /// Also write the results of every static step to the .frd (*NODE FILE U, *EL FILE S) for
+  /// viewing in CalculiX GraphiX or ParaView's CalculiX reader.
+  bool result_files = false;
 };
 
 /// Node numbering of a written deck.
@@ -103,6 +113,17 @@ CcxRun run_ccx(const std::string& inp_path, int n_threads = 1);
 /// Displacements printed in a .dat file, one map (ccx node id → (vx, vy, vz)) per NODE PRINT
 /// block, i.e. per step. Throws InputError on malformed content.
 std::vector<std::map<int, Vec3>> read_ccx_dat_displacements(const std::string& dat_path);
+
+/// The 6×6 compliance printed for a reference node: column k = (translations of `node`; those of
+/// its rotation companion) in step k, for the six unit-wrench steps (unit_wrench_load_cases).
+/// Needs exactly six steps that print both nodes (CcxDeckOptions::print_node, or every node).
+/// Throws InputError naming the step and node otherwise.
+Mat6 ccx_reference_compliance(const CcxDeckInfo& info, int node,
+                              const std::vector<std::map<int, Vec3>>& steps);
+
+/// The same from the ccx node ids alone (a deck written earlier, whose ids its sidecar records).
+Mat6 ccx_reference_compliance(int ccx_node, int ccx_rot_node,
+                              const std::vector<std::map<int, Vec3>>& steps);
 
 /// Full dof vectors (n_full × n_steps, stiffx dof order) from ccx's step displacements: node
 /// translations from the node, rotations of 6-DOF nodes from their rotation node.

@@ -97,10 +97,10 @@ TEST(SolidDeck, CalculixOnTheWrittenDeckReproducesStiffxSolidComplianceOfStewart
   const fem::CcxRun run = fem::run_ccx(inp, 1);
   const auto steps = fem::read_ccx_dat_displacements(run.dat_path);
   ASSERT_EQ(steps.size(), 6u);
+  // The deck prints only the reference node and its rotation companion (NREFALL).
+  for (const auto& st : steps) EXPECT_EQ(st.size(), 2u);
   const fem::DofMap dofs = fem::build_dof_map(s.sm.model);
-  const MatX U = fem::ccx_full_displacements(dofs, info, steps);
-  const int r0 = dofs.first_dof[s.sm.reference_node];
-  Mat6 C_ccx = U.block(r0, 0, 6, 6);
+  const Mat6 C_ccx = fem::ccx_reference_compliance(info, s.sm.reference_node, steps);
   double worst = 0;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j) {

@@ -200,7 +200,8 @@ TEST(Cli, ExportWritesTheSolidDeckAndMeshAtomicallyAndRejectsAnUnknownFormat) {
   // The msh export kept what the inp export wrote (another format's file), byte for byte, and
   // left no temporary.
   EXPECT_EQ(read_file(ex / "model.inp"), inp);
-  EXPECT_NE(out.find("kept 1 file of the other formats"), std::string::npos) << out;
+  EXPECT_NE(out.find("kept 2 files of the other formats"), std::string::npos)
+      << out;  // deck, sidecar
   for (const auto& e : fs::directory_iterator(d / "ex"))
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   EXPECT_EQ(run_stiffx("export " + c + " --format stl --out ex", d, &out), 2) << out;
