@@ -233,8 +233,10 @@ CLI::App* add_run_subcommand(CLI::App& app, CliArgs& a) {
   auto* run = app.add_subcommand("run", "build and solve cases, write reports");
   run->add_option("cases", a.run_cases, "case files (.yaml)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", a.out_dir, "output directory (one folder per case)");
-  run->add_option("--models", a.models,
-                  "comma-separated subset of analytic,beam,solid,paper_method,paper_matrix");
+  std::string all_models;  // every model kind, from the one list (crossval/model_kind.hpp)
+  for (ModelKind k : kModelKinds)
+    all_models += (all_models.empty() ? "" : ",") + std::string(to_string(k));
+  run->add_option("--models", a.models, "comma-separated subset of " + all_models);
   run->add_option("--mesh", a.mesh, "mesh level")->check(CLI::IsMember(kLevels));
   run->add_option("--convergence", a.convergence_levels,
                   "solid mesh convergence levels (0 = none, else >= 3; the finest is --mesh)")
@@ -243,9 +245,8 @@ CLI::App* add_run_subcommand(CLI::App& app, CliArgs& a) {
                   "ratio of the target element sizes of successive convergence levels")
       ->check(CLI::Range(1.05, 3.0));
   run->add_option("--modes", a.modes,
-                  "natural modes per FE model (default: the case's modal.modes; 0 = none; at "
-                  "most " +
-                      std::to_string(kMaxModes) + ")")
+                  "natural modes per FE model (0 = none; at most " + std::to_string(kMaxModes) +
+                      ") (default: the case's modal.modes)")
       ->check(CLI::NonNegativeNumber);
   return run;
 }
