@@ -14,7 +14,9 @@ file(GLOB _heavy_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_heavy_t
 add_executable(crossval_heavy_tests ${_heavy_sources})
 target_link_libraries(crossval_heavy_tests PRIVATE stiffx::crossval GTest::gtest GTest::gtest_main)
 stiffx_target_defaults(crossval_heavy_tests)
-target_compile_definitions(crossval_heavy_tests PRIVATE STIFFX_SOURCE_DIR="${STIFFX_ROOT}")
+target_compile_definitions(crossval_heavy_tests PRIVATE STIFFX_SOURCE_DIR="${STIFFX_ROOT}"
+                                                    STIFFX_BIN="$<TARGET_FILE:stiffx>")
+add_dependencies(crossval_heavy_tests stiffx)
 gtest_discover_tests(crossval_heavy_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS heavy)
 add_dependencies(crossval_tests stiffx)
 target_compile_definitions(
