@@ -1,6 +1,8 @@
 // stiffx — cross-validate the 6×6 platform stiffness of parallel manipulators.
 //
-//   stiffx                               run every case in cases/ into out/, print a summary
+//   stiffx                               run every case in ./cases/ into out/, print a summary
+//                                        (outside a folder with cases/: the help, exit 2)
+//   stiffx all [--out DIR]               the same over the source tree's cases/, from anywhere
 //   stiffx run CASE... [--out DIR] [--models analytic,beam,solid] [--mesh quick|default|fine]
 //              [--convergence N] [--convergence-ratio R]
 //   stiffx check CASE... [--mesh LEVEL] [--junit FILE] [--out DIR]   exit 1 if a check fails
@@ -50,9 +52,9 @@ using namespace stiffx::crossval;
 
 namespace {
 
-std::vector<std::string> default_cases() {
-  fs::path dir = "cases";
-  if (!fs::is_directory(dir)) dir = fs::path(STIFFX_SOURCE_DIR) / "cases";
+/// The main job's cases: ./cases/*.yaml, or with `all` the source tree's cases/ (compiled in).
+std::vector<std::string> default_cases(bool source_tree) {
+  const fs::path dir = source_tree ? fs::path(STIFFX_SOURCE_DIR) / "cases" : fs::path("cases");
   std::vector<std::string> out;
   if (fs::is_directory(dir))
     for (const auto& e : fs::directory_iterator(dir))
@@ -315,8 +317,8 @@ std::optional<std::string> run_options_of(const CliArgs& a, double max_memory, R
 
 /// `stiffx run ...` or `stiffx` alone (the main job: every case into out/, then every case's
 /// sweeps, modest grids, docs/case-format.md). Everything is checked before the first case runs.
-int run_or_main_job(const CliArgs& a, bool run, double max_memory) {
-  const std::vector<std::string> cases = run ? a.run_cases : default_cases();
+int run_or_main_job(const CliArgs& a, bool run, bool all, double max_memory) {
+  const std::vector<std::string> cases = run ? a.run_cases : default_cases(all);
   RunOptions opt;
   if (const auto err = run_options_of(a, max_memory, opt)) {
     std::cerr << "error: " << *err << "\n";
@@ -341,6 +343,10 @@ int main(int argc, char** argv) {
   auto* check = add_check_subcommand(app, a);
   auto* exp = add_export_subcommand(app, a);
   auto* sweep = add_sweep_subcommand(app, a.sweep);
+  auto* all = app.add_subcommand(
+      "all", "the main job over the built-in cases (" STIFFX_SOURCE_DIR
+             "/cases) from any folder: every case, then their sweeps, into --out");
+  all->add_option("--out", a.out_dir, "output directory (one folder per case)");
   CompareCcxCommand compare_ccx;
   auto* cmp = add_compare_ccx_subcommand(app, compare_ccx);
   for (auto* sub : {run, check, exp})
@@ -388,5 +394,13 @@ int main(int argc, char** argv) {
     return run_export(a.export_case, a.formats, *parse_mesh_level(a.export_mesh), a.export_out,
                       max_memory, a.export_frd);
   }
-  return run_or_main_job(a, static_cast<bool>(*run), max_memory);
+  // `stiffx` alone is the main job only where ./cases/ is (the repository, as scripts/run.sh
+  // runs it): elsewhere it would write ./out from cases the user never named.
+  if (!*run && !*all && !fs::is_directory("cases")) {
+    std::cerr << app.help() << "\nerror: no cases/ folder here: give `stiffx run CASE...`, run "
+              << "`stiffx` in the repository, or `stiffx all` for the built-in cases ("
+              << STIFFX_SOURCE_DIR << "/cases)\n";
+    return 2;
+  }
+  return run_or_main_job(a, static_cast<bool>(*run), static_cast<bool>(*all), max_memory);
 }

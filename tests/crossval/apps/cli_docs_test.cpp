@@ -16,7 +16,8 @@ using stiffx::test::read_file;
 
 namespace {
 
-const std::vector<std::string> kSubcommands = {"run", "check", "export", "sweep", "compare-ccx"};
+const std::vector<std::string> kSubcommands = {"run",   "check",       "export",
+                                               "sweep", "compare-ccx", "all"};
 
 /// option → default ("" when --help shows none), from `stiffx <sub> --help`; --help itself left
 /// out.
@@ -65,7 +66,7 @@ TEST(CliDocs, EveryHelpOptionIsDocumentedWithItsDefaultAndNothingElseIs) {
   for (const std::string& sub : kSubcommands) {
     const auto help = help_options(sub);
     const auto docs = documented_options(doc, sub);
-    EXPECT_GE(help.size(), 2u) << sub << ": --help was not parsed";
+    EXPECT_GE(help.size(), 1u) << sub << ": --help was not parsed";
     for (const auto& [opt, def] : help) {
       const auto it = docs.find(opt);
       if (it == docs.end()) {

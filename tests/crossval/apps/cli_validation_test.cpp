@@ -178,3 +178,17 @@ TEST(CliValidation, ModesAModelCannotGiveFailTheCaseInsteadOfExitZero) {
   EXPECT_FALSE(fs::exists(d / "out" / "zhang2018_2rpu2spr_home"));
   fs::remove_all(d);
 }
+
+// `stiffx` alone outside a folder with cases/ prints the help and exits 2 (a bad command line),
+// writing nothing: it no longer runs the compiled-in cases into ./out from any folder.
+TEST(CliValidation, BareStiffxOutsideAFolderWithCasesPrintsHelpAndWritesNothing) {
+  const fs::path d = scratch_dir("val_bare");
+  std::string out;
+  EXPECT_EQ(run_stiffx("", d, &out), 2) << out;
+  EXPECT_NE(out.find("Subcommands:"), std::string::npos) << out;
+  EXPECT_NE(out.find("error: no cases/ folder here"), std::string::npos) << out;
+  EXPECT_NE(out.find("stiffx all"), std::string::npos) << out;
+  expect_nothing_computed(out);
+  EXPECT_FALSE(fs::exists(d / "out")) << "an output folder was written";
+  fs::remove_all(d);
+}
