@@ -342,3 +342,10 @@ compare:
     claim: "Gu 2020 Section 6: type I deforms less than type II in every direction except y, where the two are close (read here as a ratio between 0.8 and 1.25)."
     expect: {x: less, y: close, z: less, rx: less, ry: less, rz: less}
     close_band: [0.8, 1.25]
+    # Known contradictions of the claim, as measured (each FAILs if it vanishes):
+    known:
+      - dof: x
+        why: "type I's x deflection under the unit wrench at t1 is 12.3 times type II's by the exact and beam FE models and 6.19 times by the paper's method, on the case files' reconstructed geometry; the sweep check over the map under the platform's weight contradicts the claim too. Cause not established: the geometry read from the garbled OCR, or a load other than the unit wrench behind the paper's statement"
+      - dof: z
+        models: [paper_method]
+        why: "the paper's own method (its printed-method stiffness) gives type I a z deflection 1.04 times type II's, against 0.79 by the exact and beam FE models: its compliance model of the guideways, not the claim, sets the z ratio" 

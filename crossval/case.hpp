@@ -215,6 +215,16 @@ struct ComparisonSpec {
   std::string claim;                 ///< the claim in words (e.g. the paper's conclusion)
   std::array<Relation, 6> expect{};  ///< per dof x y z θx θy θz
   double close_low = 0.8, close_high = 1.25;  ///< band of `close` [-]
+  /// A known contradiction (`known:`): in this dof, by these models (empty: every model), the
+  /// measured relation is known not to be the claimed one. Such a row is KNOWN while it
+  /// disagrees and FAILs when it agrees (the contradiction vanished), like an expected deviation.
+  struct Known {
+    int dof = 0;                    ///< 0..5 = x y z θx θy θz
+    std::vector<ModelKind> models;  ///< empty: every model
+    std::string why;                ///< the measured contradiction and its cause
+    SourceRef src;
+  };
+  std::vector<Known> known;
   SourceRef src;
 };
 

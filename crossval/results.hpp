@@ -245,6 +245,11 @@ struct ComparisonRow {
   ComparisonSpec::Relation expect = ComparisonSpec::Relation::none;
   bool judged = false;  ///< false for Relation::none
   bool agrees = false;  ///< the ratio satisfies the expected relation
+  /// The case declares this row a known contradiction (ComparisonSpec::known; null if not).
+  const ComparisonSpec::Known* known = nullptr;
+  /// PASS: judged and agrees, not known; KNOWN: a known contradiction that still disagrees;
+  /// FAIL: judged and disagrees unknown, or a known contradiction that vanished.
+  bool passed() const { return !judged || (known ? !agrees : agrees); }
 };
 
 /// A comparison of two case runs.

@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "crossval/apps/paper_table.hpp"
+#include "crossval/output/comparison_json.hpp"
 #include "crossval/output/comparison_report.hpp"
 #include "crossval/output/format.hpp"
 #include "crossval/output/output_dir.hpp"
@@ -78,11 +79,21 @@ bool write_comparisons(const std::vector<Outcome>& outs, const std::string& out_
                   << " skipped: " << spec.other_file << " was not run in this invocation\n";
         continue;
       }
-      const std::string text = comparison_markdown(compare_cases(spec, *a.run, *b->run));
+      const ComparisonResult res = compare_cases(spec, *a.run, *b->run);
+      const std::string text = comparison_markdown(res);
       std::cout << "\n" << text;
+      // A claim that fails (a row outside its relation, or a known contradiction that vanished)
+      // fails the run as a failed check does.
+      if (comparison_tally(res).fail > 0) {
+        std::cerr << "comparison '" << spec.name << "' of " << a.name << ": "
+                  << comparison_tally(res).line() << "\n";
+        ok = false;
+      }
       if (out_dir.empty()) continue;
       try {
         write_file_atomic((fs::path(out_dir) / (spec.name + ".md")).string(), text);
+        write_file_atomic((fs::path(out_dir) / (spec.name + ".json")).string(),
+                          comparison_json(res).dump(2) + "\n");
       } catch (const stiffx::Error& e) {
         std::cerr << "error: " << e.what() << "\n";
         ok = false;

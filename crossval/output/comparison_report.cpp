@@ -41,19 +41,40 @@ std::string comparison_markdown(const ComparisonResult& r) {
      << r.case_a << ")| / |d(" << r.case_b << ")|. Base frame; m and rad.\n\n"
      << "Claim: " << s.claim << "\n\n";
   Table t;
-  t.head = {"dof", "model", r.case_a, r.case_b, "ratio", "expected", "agrees"};
-  int n_judged = 0, n_agree = 0;
-  for (const auto& row : r.rows) {
+  t.head = {"dof", "model", r.case_a, r.case_b, "ratio", "expected", "agrees", "verdict"};
+  for (const auto& row : r.rows)
     t.rows.push_back({kDofNames[row.dof], to_string(row.model), fmt(row.a), fmt(row.b),
                       fmt(row.ratio, 3), relation_text(s, row.expect),
-                      row.judged ? (row.agrees ? "yes" : "NO") : "—"});
-    n_judged += row.judged ? 1 : 0;
-    n_agree += row.judged && row.agrees ? 1 : 0;
+                      row.judged ? (row.agrees ? "yes" : "NO") : "—", comparison_verdict(row)});
+  os << t.md() << "\n";
+  if (!s.known.empty()) {
+    os << "Known contradictions (declared in the case file; KNOWN while the claim does not hold "
+          "there, FAIL once it does):\n\n";
+    for (const auto& k : s.known) {
+      std::string models;
+      for (ModelKind m : k.models)
+        models += (models.empty() ? "" : ", ") + std::string(to_string(m));
+      os << "- " << kDofNames[k.dof] << " (" << (models.empty() ? "every model" : models) << "; "
+         << k.src.file << ":" << k.src.line << "): " << k.why << "\n";
+    }
+    os << "\n";
   }
-  os << t.md() << "\n"
-     << n_agree << " of " << n_judged << " judged rows agree with the claim (declared in "
+  os << "Claim: " << comparison_tally(r).line() << " (rows judged against the relation declared in "
      << s.src.file << ":" << s.src.line << ").\n";
   return os.str();
+}
+
+std::string comparison_verdict(const ComparisonRow& row) {
+  if (!row.judged) return "—";
+  if (row.known) return row.agrees ? "FAIL: the known contradiction vanished" : "KNOWN";
+  return row.agrees ? "PASS" : "FAIL";
+}
+
+CheckTally comparison_tally(const ComparisonResult& r) {
+  CheckTally t;
+  for (const auto& row : r.rows)
+    if (row.judged) t.add(false, row.passed(), row.known != nullptr);
+  return t;
 }
 
 }  // namespace stiffx::crossval

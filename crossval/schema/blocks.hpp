@@ -121,6 +121,7 @@ CheckSpec parse_check(const Field& f, const Case& c);
 // compare.cpp
 const BlockDecl& comparison_block();
 const BlockDecl& comparison_expect_block();
+const BlockDecl& comparison_known_block();
 ComparisonSpec parse_comparison(const Field& f, const std::string& case_file);
 
 // variants.cpp

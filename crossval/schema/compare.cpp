@@ -25,7 +25,23 @@ const BlockDecl& comparison_block() {
        {"expect", ValueType::map, Need::required, "", "",
         "the relation per direction (block compare[].expect)"},
        {"close_band", ValueType::list, Need::optional, "-", "[low < 1, 1 < high <= 100]",
-        "the ratio band of close"}}};
+        "the ratio band of close"},
+       {"known", ValueType::list, Need::optional, "", "at most 36",
+        "known contradictions of the claim (block compare[].known[])"}}};
+  return b;
+}
+
+const BlockDecl& comparison_known_block() {
+  static const BlockDecl b{
+      "compare[].known[]",
+      "A direction in which the claim is known not to hold (KNOWN while it does not; FAIL once it "
+      "does).",
+      {{"dof", ValueType::choice, Need::required, "", "x, y, z, rx, ry, rz",
+        "the direction; its expect must not be none"},
+       {"models", ValueType::list, Need::optional, "", "model names",
+        "the models it holds for (default every model)"},
+       {"why", ValueType::string, Need::required, "", "",
+        "the measured contradiction and its cause"}}};
   return b;
 }
 
@@ -64,6 +80,28 @@ ComparisonSpec parse_comparison(const Field& f, const std::string& case_file) {
       c.expect[i] = R::none;
     else
       e[dof].fail("expected less, greater, close or none");
+  }
+  if (f.has("known")) {
+    const Field list = f["known"];
+    for (std::size_t k = 0; k < list.size(36, "known contradictions"); ++k) {
+      const Field e = list.at(k);
+      e.keys(comparison_known_block());
+      ComparisonSpec::Known kn;
+      kn.src = e.src();
+      const std::string dof = e["dof"].str();
+      kn.dof = -1;
+      for (int i = 0; i < 6; ++i)
+        if (comparison_expect_block().keys[static_cast<std::size_t>(i)].name == dof) kn.dof = i;
+      if (kn.dof < 0) e["dof"].fail("expected x, y, z, rx, ry or rz");
+      if (c.expect[static_cast<std::size_t>(kn.dof)] == ComparisonSpec::Relation::none)
+        e["dof"].fail("expect." + dof + " is none: there is no claim to contradict");
+      if (e.has("models")) {
+        const Field ms = e["models"];
+        for (std::size_t m = 0; m < ms.size(); ++m) kn.models.push_back(model_kind(ms.at(m)));
+      }
+      kn.why = e["why"].str();
+      c.known.push_back(kn);
+    }
   }
   if (f.has("close_band")) {
     const Field b = f["close_band"];

@@ -38,6 +38,7 @@ const std::vector<const BlockDecl*>& all_blocks() {
       &check_reference_block(),
       &comparison_block(),
       &comparison_expect_block(),
+      &comparison_known_block(),
       &variant_block(),
       &modal_block(),
       &modal_platform_block(),

@@ -1,5 +1,6 @@
 #include "crossval/stages/compare_cases.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace stiffx::crossval {
@@ -33,6 +34,10 @@ ComparisonResult compare_cases(const ComparisonSpec& spec, const CaseRun& a, con
                    : row.expect == R::close
                        ? row.ratio > spec.close_low && row.ratio < spec.close_high
                        : true;
+      for (const auto& k : spec.known)
+        if (k.dof == i &&
+            (k.models.empty() || std::find(k.models.begin(), k.models.end(), m) != k.models.end()))
+          row.known = &k;
       res.rows.push_back(row);
     }
   }
