@@ -10,6 +10,7 @@ PKGS=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev
   calculix-ccx chromium
+  slurm-wlm munge
   clang-format clang-tidy ccache clang libclang-rt-14-dev bc universal-ctags
 )
 missing=()

@@ -16,6 +16,7 @@
 #include "core/errors.hpp"
 #include "crossval/apps/cli_checks.hpp"
 #include "crossval/apps/sweep_limits.hpp"
+#include "crossval/apps/sweep_slurm.hpp"
 #include "crossval/case.hpp"
 #include "crossval/output/check_text.hpp"
 #include "crossval/output/format.hpp"
@@ -251,6 +252,13 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommand& cmd) {
       ->check(CLI::IsMember({"quick", "default", "fine"}))
       ->each([&cmd](const std::string&) { cmd.mesh_given = true; });
   s->add_option("--merge", cmd.merge, "join shard results (directories or sweep.json files)");
+  s->add_option("--slurm", cmd.slurm,
+                "N: submit the sweep as a Slurm array job of N shards (sbatch --array=0-(N-1), "
+                "parts in <out>/parts) and the merge into <out> as a job with "
+                "--dependency=afterok; the scripts go to <out>/slurm/ (rerun shard i: sbatch "
+                "--array=i <out>/slurm/shards.sbatch). Each shard runs --threads threads "
+                "(default 1 with --slurm) on as many CPUs");
+  s->add_option("--partition", cmd.partition, "the Slurm partition of --slurm's jobs");
   s->add_option("--max-memory", cmd.max_memory_gb,
                 "refuse a sweep (or a point's solid model) whose estimated memory exceeds this "
                 "many GB (default: 80 % of the machine's physical memory)");
@@ -392,6 +400,18 @@ std::optional<int> plan_sweep(const SweepCommand& cmd, SweepPlan& plan) {
   return std::nullopt;
 }
 
+}  // namespace
+
+std::optional<int> check_sweep_command(const SweepCommand& cmd, CheckedSweep& checked) {
+  SweepPlan plan;
+  if (const auto rc = plan_sweep(cmd, plan)) return rc;
+  checked.case_name = plan.c->name;
+  for (const SweepSpec* s : plan.chosen) checked.sweeps.push_back(s->name);
+  return std::nullopt;
+}
+
+namespace {
+
 // The main job's sweep command of one case file.
 SweepCommand case_sweep_command(const std::string& file, const std::string& out,
                                 double max_memory) {
@@ -414,6 +434,7 @@ bool has_sweeps(const std::string& file) {
 
 int run_sweep_command(const SweepCommand& cmd) {
   try {
+    if (cmd.slurm != 0 || !cmd.partition.empty()) return submit_slurm_sweep(cmd);
     if (!cmd.merge.empty()) {
       if (!cmd.case_file.empty() || !cmd.shard.empty() || !cmd.defines.empty() ||
           cmd.models_given || cmd.mesh_given) {

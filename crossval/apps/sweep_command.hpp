@@ -5,6 +5,8 @@
 ///   analytic,paper_method,beam[,solid]]
 ///                [--out DIR] [--shard i/N] [--threads N] [--mesh LEVEL]
 ///                [--max-memory GB] [--max-output GB]
+///   stiffx sweep CASE --slurm N [--partition P] [the options above but --shard]
+///                (a Slurm array job of N shards and a dependent merge: apps/sweep_slurm)
 ///   stiffx sweep --merge PART_DIR_OR_JSON... [--out DIR]
 #include <CLI/CLI.hpp>
 
@@ -29,6 +31,8 @@ struct SweepCommand {
   bool models_given = false;  ///< --models was given (an error with --merge)
   bool mesh_given = false;    ///< --mesh was given (an error with --merge)
   int threads = 0;
+  int slurm = 0;              ///< --slurm N (0: not given)
+  std::string partition;      ///< --partition (with --slurm)
   double max_memory_gb = 0;   ///< --max-memory (0: 80 % of the physical memory)
   double max_output_gb = -1;  ///< --max-output (negative: kDefaultMaxOutputGb)
 };
@@ -47,6 +51,17 @@ std::optional<int> check_case_sweeps(const std::vector<std::string>& case_files,
 /// 0 ok, 1 a check failed or a sweep could not be run.
 int run_case_sweeps(const std::vector<std::string>& case_files, const std::string& out,
                     double max_memory);
+
+/// What a sweep command would run, checked as run_sweep_command checks it before its first point
+/// (options, case, output folders, resources; nothing computed).
+struct CheckedSweep {
+  std::string case_name;            ///< the case's `name:`
+  std::vector<std::string> sweeps;  ///< the chosen sweeps' names, in the case's order
+};
+
+/// Checks `cmd` (not a merge) into `checked`, printing the refusal. \return its exit status when
+/// it is refused (2 a bad command line, 1 a case without sweeps or beyond the limits).
+std::optional<int> check_sweep_command(const SweepCommand& cmd, CheckedSweep& checked);
 
 /// Runs it: 0 ok, 1 a check failed or a sweep could not be run (or is refused by its resource
 /// estimate), 2 bad command line. Every option, the output directory (stale leftovers swept) and
