@@ -10,7 +10,7 @@
 #
 # Clients use it with SLURM_CONF=STATE_DIR/slurm.conf (start prints the line to export).
 # start fails with the daemons' logs when the node is not idle within SLURM_LOCAL_TIMEOUT seconds
-# (default 60); stop leaves nothing running that carries this STATE_DIR's SLURM_CONF.
+# (default 60); stop leaves nothing of this instance running (instance_pids).
 set -euo pipefail
 
 usage() {
@@ -26,7 +26,13 @@ timeout="${SLURM_LOCAL_TIMEOUT:-60}"
 daemons=(munged slurmctld slurmd)
 
 pid_of() { cat "$state/$1.pid" 2>/dev/null || true; }
-alive() { [ -n "$1" ] && kill -0 "$1" 2>/dev/null; }
+# A zombie is not alive: this sandbox's init may never reap the daemons once they exited.
+alive() {
+  [ -n "$1" ] && kill -0 "$1" 2>/dev/null || return 1
+  local st
+  st=$(sed 's/.*) //' "/proc/$1/stat" 2>/dev/null | cut -c1)
+  [ -n "$st" ] && [ "$st" != Z ]
+}
 
 print_logs() {
   for f in "$state"/log/*.log; do
@@ -65,6 +71,9 @@ write_conf() {
   [[ "$node_line" == NodeName=* ]] || fail "slurmd -C printed no node line: $node_line"
   mkdir -p "$state/log" "$state/spool" "$state/ctld" "$state/munge"
   chmod 700 "$state/munge"
+  # sched_interval and bf_interval of 1 s (defaults 60 and 30): a job that became eligible (its
+  # dependency met, a CPU freed) starts within a second instead of the next periodic pass
+  # (measured: a 4-task array and a dependent merge of `true` take 2.4 s instead of 9 s).
   cat >"$conf" <<EOF
 # Written by scripts/slurm-local.sh for a single-node cluster on $node (Slurm 22.05).
 ClusterName=stiffxlocal
@@ -81,8 +90,9 @@ TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
-SchedulerParameters=sched_min_interval=0
+SchedulerParameters=sched_min_interval=0,sched_interval=1,bf_interval=1
 MpiDefault=none
+MailProg=/bin/true
 ReturnToService=2
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
@@ -111,9 +121,9 @@ start() {
   done
   rm -rf "$state/log" "$state/spool" "$state/ctld" "$state/munge"
   write_conf
-  # Every daemon carries SLURM_CONF in its environment, and so does what it starts (slurmstepd):
-  # that is how stop finds what is left of this instance.
-  export SLURM_CONF="$conf"
+  # Every daemon carries STIFFX_SLURM_LOCAL, and so does what it starts (slurmstepd): that is
+  # how stop finds what is left of this instance (instance_pids).
+  export SLURM_CONF="$conf" STIFFX_SLURM_LOCAL="$state"
   dd if=/dev/urandom of="$state/munge/munge.key" bs=1024 count=1 status=none
   chmod 400 "$state/munge/munge.key"
   # Foreground mode (-F, -D) with & gives the daemons' own pids; setsid detaches them from the
@@ -147,17 +157,23 @@ start() {
     "export SLURM_CONF=$conf"
 }
 
-# Processes started under this instance (the daemons' children, job steps and the jobs' own
-# processes) carry its SLURM_CONF in their environment.
+# Processes of this instance: the daemons carry STIFFX_SLURM_LOCAL=STATE_DIR in their
+# environment; slurmstepd (started by slurmd with an environment of its own) and slurmscriptd
+# carry this SLURM_CONF and their name; a job's processes carry this SLURM_CONF and a
+# SLURM_JOB_ID. A client shell that merely exported SLURM_CONF is none of them. grep runs
+# without either variable, so that it does not find itself.
 instance_pids() {
-  local e p
-  for e in /proc/[0-9]*/environ; do
-    p=${e#/proc/}
+  local f p
+  for f in $(env -u SLURM_CONF -u STIFFX_SLURM_LOCAL grep -lszxF -e "STIFFX_SLURM_LOCAL=$state" \
+    -e "SLURM_CONF=$conf" /proc/[0-9]*/environ 2>/dev/null || true); do
+    p=${f#/proc/}
     p=${p%/environ}
     [ "$p" = $$ ] || [ "$p" = "$PPID" ] || [ "$p" = "$BASHPID" ] && continue
-    grep -qszxF "SLURM_CONF=$conf" "$e" && echo "$p"
+    if grep -qszxF "STIFFX_SLURM_LOCAL=$state" "$f" || grep -qsz '^SLURM_JOB_ID=' "$f" ||
+      grep -qsxE 'slurmstepd|slurmscriptd' "/proc/$p/comm"; then
+      echo "$p"
+    fi
   done
-  return 0
 }
 
 stop() {
@@ -169,12 +185,13 @@ stop() {
       t=$((t + 1))
     done
   fi
-  local d p t
+  # All three at once (each takes 1-2 s to shut down), then KILL what is left after 5 s.
+  local d p t=0 pids=()
   for d in slurmd slurmctld munged; do
     p=$(pid_of "$d")
-    alive "$p" || continue
-    kill -TERM "$p" 2>/dev/null || true
-    t=0
+    alive "$p" && kill -TERM "$p" 2>/dev/null && pids+=("$p")
+  done
+  for p in "${pids[@]}"; do
     while alive "$p" && [ "$t" -lt 50 ]; do
       sleep 0.1
       t=$((t + 1))

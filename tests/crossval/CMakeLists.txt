@@ -52,3 +52,28 @@ set_tests_properties(report_html_renders_in_headless_chromium PROPERTIES TIMEOUT
 # against the document, and the refusals of each block.
 file(GLOB _schema_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schema/*_test.cpp)
 stiffx_add_test(crossval_schema_tests SOURCES ${_schema_sources} LIBS stiffx::crossval)
+
+# The tests labelled `slurm` run on a live single-node Slurm (scripts/slurm-local.sh, packages
+# slurm-wlm and munge from scripts/setup.sh), started by the fixture slurm_cluster and stopped
+# after them by their daemons' pids. A cluster that cannot start fails the start test with the
+# daemons' logs, and ctest then reports the tests that need it as not run: a failure, never a
+# skip. Labelled `heavy` too: they run in the release pass only (the ASan pass excludes heavy).
+set(_slurm_state ${CMAKE_CURRENT_BINARY_DIR}/slurm_state)
+add_test(NAME slurm_cluster_start COMMAND bash ${STIFFX_ROOT}/scripts/slurm-local.sh start
+                                          ${_slurm_state})
+add_test(NAME slurm_cluster_stop COMMAND bash ${STIFFX_ROOT}/scripts/slurm-local.sh stop
+                                         ${_slurm_state})
+add_test(NAME slurm_sweep_array_merge_is_byte_identical_and_a_killed_shard_is_rerun_alone
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep.sh $<TARGET_FILE:stiffx>
+                 ${STIFFX_ROOT}/cases/zhang2018_2rpu2spr_home.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/slurm_sweep)
+set_tests_properties(slurm_cluster_start PROPERTIES FIXTURES_SETUP slurm_cluster TIMEOUT 120)
+set_tests_properties(slurm_cluster_stop PROPERTIES FIXTURES_CLEANUP slurm_cluster TIMEOUT 120)
+set_tests_properties(
+  slurm_sweep_array_merge_is_byte_identical_and_a_killed_shard_is_rerun_alone
+  PROPERTIES FIXTURES_REQUIRED slurm_cluster TIMEOUT 300 ENVIRONMENT
+             SLURM_CONF=${_slurm_state}/slurm.conf)
+set_tests_properties(
+  slurm_cluster_start slurm_cluster_stop
+  slurm_sweep_array_merge_is_byte_identical_and_a_killed_shard_is_rerun_alone
+  PROPERTIES LABELS "slurm;heavy" RESOURCE_LOCK slurm_cluster)
