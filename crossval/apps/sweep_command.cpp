@@ -257,8 +257,10 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommand& cmd) {
                 "parts in <out>/parts) and the merge into <out> as a job with "
                 "--dependency=afterok; the scripts go to <out>/slurm/ (rerun shard i: sbatch "
                 "--array=i <out>/slurm/shards.sbatch). Each shard runs --threads threads "
-                "(default 1 with --slurm) on as many CPUs");
-  s->add_option("--partition", cmd.partition, "the Slurm partition of --slurm's jobs");
+                "(default 1 with --slurm) on as many CPUs")
+      ->each([&cmd](const std::string&) { cmd.slurm_given = true; });
+  s->add_option("--partition", cmd.partition, "the Slurm partition of --slurm's jobs")
+      ->each([&cmd](const std::string&) { cmd.partition_given = true; });
   s->add_option("--max-memory", cmd.max_memory_gb,
                 "refuse a sweep (or a point's solid model) whose estimated memory exceeds this "
                 "many GB (default: 80 % of the machine's physical memory)");
@@ -434,7 +436,7 @@ bool has_sweeps(const std::string& file) {
 
 int run_sweep_command(const SweepCommand& cmd) {
   try {
-    if (cmd.slurm != 0 || !cmd.partition.empty()) return submit_slurm_sweep(cmd);
+    if (cmd.slurm_given || cmd.partition_given) return submit_slurm_sweep(cmd);
     if (!cmd.merge.empty()) {
       if (!cmd.case_file.empty() || !cmd.shard.empty() || !cmd.defines.empty() ||
           cmd.models_given || cmd.mesh_given) {

@@ -31,10 +31,12 @@ struct SweepCommand {
   bool models_given = false;  ///< --models was given (an error with --merge)
   bool mesh_given = false;    ///< --mesh was given (an error with --merge)
   int threads = 0;
-  int slurm = 0;              ///< --slurm N (0: not given)
-  std::string partition;      ///< --partition (with --slurm)
-  double max_memory_gb = 0;   ///< --max-memory (0: 80 % of the physical memory)
-  double max_output_gb = -1;  ///< --max-output (negative: kDefaultMaxOutputGb)
+  int slurm = 0;                 ///< --slurm N
+  std::string partition;         ///< --partition (with --slurm)
+  bool slurm_given = false;      ///< --slurm was given (any N: 0 is refused, not ignored)
+  bool partition_given = false;  ///< --partition was given (even empty)
+  double max_memory_gb = 0;      ///< --max-memory (0: 80 % of the physical memory)
+  double max_output_gb = -1;     ///< --max-output (negative: kDefaultMaxOutputGb)
 };
 
 /// Adds the `sweep` subcommand to `app`, parsing into `cmd`.

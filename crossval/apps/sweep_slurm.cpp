@@ -202,7 +202,9 @@ int submit_slurm_sweep(const SweepCommand& cmd) {
     std::cerr << "error: " << err << "\n";
     return 2;
   };
-  if (cmd.slurm == 0) return refuse("--partition: only with --slurm N");
+  if (!cmd.slurm_given) return refuse("--partition: only with --slurm N");
+  if (cmd.partition_given && cmd.partition.empty())
+    return refuse("--partition: expected a Slurm partition name, got ''");
   if (!cmd.merge.empty() || !cmd.shard.empty())
     return refuse("--slurm: submits the shards and their merge itself (no --shard or --merge)");
   SlurmSweep s;
