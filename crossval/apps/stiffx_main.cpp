@@ -7,6 +7,7 @@
 //   stiffx export CASE --format vtu|inp|msh [--out DIR] [--mesh LEVEL]
 //   stiffx sweep CASE [--models ...] [--out DIR] [--shard i/N] [--max-memory GB] [--max-output GB]
 //                                        stiffness maps (sweep_command)
+//   stiffx sweep CASE --slurm N [--partition P] [...]   a Slurm array job (sweep_slurm)
 //   stiffx sweep --merge PARTS... [--out DIR]
 //   stiffx --version                     version and commit (cli_help)
 //
