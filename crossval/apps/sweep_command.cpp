@@ -254,7 +254,7 @@ CLI::App* add_sweep_subcommand(CLI::App& app, SweepCommand& cmd) {
   s->add_option("--merge", cmd.merge, "join shard results (directories or sweep.json files)");
   s->add_option("--slurm", cmd.slurm,
                 "N: submit the sweep as a Slurm array job of N shards (sbatch --array=0-(N-1), "
-                "parts in <out>/parts) and the merge into <out> as a job with "
+                "parts in <out>/parts/<i>) and the merge into <out> as a job with "
                 "--dependency=afterok; the scripts go to <out>/slurm/ (rerun shard i: sbatch "
                 "--array=i <out>/slurm/shards.sbatch). Each shard runs --threads threads "
                 "(default 1 with --slurm) on as many CPUs")

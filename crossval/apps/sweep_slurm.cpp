@@ -157,8 +157,11 @@ std::string shards_script(const SlurmSweep& s) {
      << "# Rerun one shard: sbatch --array=i " << slurm_dir(s) << "/shards.sbatch\n"
      << "exec " << shell_quote(s.stiffx) << " sweep " << shell_quote(s.case_file);
   for (const std::string& a : s.shard_args) os << " " << shell_quote(a);
+  // Each shard its own --out folder: a shard removes the leftovers of dead runs from its --out
+  // (prepare_out_dir), which it tells by their pid on its own node; another node's live pid
+  // must never look dead to it.
   os << " --shard \"${SLURM_ARRAY_TASK_ID}/" << s.n_shards << "\" --out "
-     << shell_quote((fs::path(s.out) / "parts").string()) << "\n";
+     << shell_quote((fs::path(s.out) / "parts").string() + "/") << "\"${SLURM_ARRAY_TASK_ID}\"\n";
   return os.str();
 }
 
@@ -170,7 +173,7 @@ std::string merge_script(const SlurmSweep& s) {
      << "exec " << shell_quote(s.stiffx) << " sweep --merge";
   const std::string parts = (fs::path(s.out) / "parts").string() + "/";
   for (const std::string& prefix : s.part_prefix)
-    os << " " << shell_quote(parts + prefix) << "*"
+    os << " " << shell_quote(parts) << "*/" << shell_quote(prefix) << "*"
        << shell_quote("of" + std::to_string(s.n_shards));
   os << " --threads " << s.cpus_per_task << " --out " << shell_quote(s.out) << "\n";
   return os.str();
@@ -218,14 +221,15 @@ int submit_slurm_sweep(const SweepCommand& cmd) {
     return refuse(*err);
   CheckedSweep checked;
   if (const auto rc = check_sweep_command(cmd, checked)) return *rc;
-  std::vector<std::string> parts;
-  for (const std::string& name : checked.sweeps) {
+  for (const std::string& name : checked.sweeps)
     s.part_prefix.push_back(checked.case_name + "_sweep_" + name + "_part");
-    for (int i = 0; i < s.n_shards; ++i)
-      parts.push_back(s.part_prefix.back() + std::to_string(i) + "of" + std::to_string(s.n_shards));
+  for (int i = 0; i < s.n_shards; ++i) {
+    std::vector<std::string> parts;
+    for (const std::string& prefix : s.part_prefix)
+      parts.push_back(prefix + std::to_string(i) + "of" + std::to_string(s.n_shards));
+    const std::string dir = (fs::path(cmd.out) / "parts" / std::to_string(i)).string();
+    if (const auto err = check_output_folders(dir, parts)) return refuse("--out: " + *err);
   }
-  if (const auto err = check_output_folders((fs::path(cmd.out) / "parts").string(), parts))
-    return refuse("--out: " + *err);
   if (const auto err = check_output_folders(cmd.out, {"slurm"})) return refuse("--out: " + *err);
   s.stiffx = fs::canonical("/proc/self/exe").string();
   s.cpus_per_task = cmd.threads > 0 ? cmd.threads : 1;

@@ -3,12 +3,14 @@
 /// `stiffx sweep CASE --slurm N [--partition P]` (README, "Beyond one machine"): a sweep as a
 /// Slurm array job. stiffx writes two batch scripts into `<out>/slurm/` and submits them with
 /// sbatch: `shards.sbatch`, an array of N tasks, task i running `stiffx sweep CASE --shard i/N
-/// --out <out>/parts` with the command's options; and `merge.sbatch`, submitted with
-/// `--dependency=afterok:<array job>`, running `stiffx sweep --merge <out>/parts/..._part*ofN
-/// --out <out>`. A shard that fails leaves the merge pending (the dependency is never
-/// satisfied); `sbatch --array=i <out>/slurm/shards.sbatch` reruns shard i alone, and
-/// `sbatch --dependency=afterok:<its job> <out>/slurm/merge.sbatch` completes the sweep.
-/// Tested against a live single-node Slurm (tests/crossval/slurm/, scripts/slurm-local.sh).
+/// --out <out>/parts/i` with the command's options (a folder per shard: a shard removes dead
+/// runs' leftovers from its --out by their pid, which means nothing on another node); and
+/// `merge.sbatch`, submitted with `--dependency=afterok:<array job>`, running `stiffx sweep
+/// --merge <out>/parts/*/..._part*ofN --out <out>`. A shard that fails leaves the merge pending
+/// (the dependency is never satisfied); `sbatch --array=i <out>/slurm/shards.sbatch` reruns
+/// shard i alone, and `sbatch --dependency=afterok:<its job> <out>/slurm/merge.sbatch` completes
+/// the sweep. Tested against a live single-node Slurm (tests/crossval/slurm_sweep.sh,
+/// scripts/slurm-local.sh).
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,7 +21,7 @@ struct SweepCommand;
 
 /// `stiffx sweep CASE --slurm N ...`: checks the command as a sweep (check_sweep_command: the
 /// merged folders in --out, the whole sweep's resources, which the merge holds), the --slurm
-/// options (check_slurm_options), the part folders in `<out>/parts` and `<out>/slurm`, then
+/// options (check_slurm_options), the part folders in `<out>/parts/<i>` and `<out>/slurm`, then
 /// submits (submit_sweep_array). \return 0 submitted, 1 sbatch refused, 2 bad command line.
 int submit_slurm_sweep(const SweepCommand& cmd);
 

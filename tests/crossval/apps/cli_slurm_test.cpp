@@ -85,12 +85,12 @@ TEST(CliSlurm, SubmitsTheShardArrayThenTheMergeAfterItAndComputesNothing) {
            "#SBATCH --output=" + slurm + "/shard_%A_%a.log\n",
            " sweep '" + kSweepCase + "' '--sweep' 'fig4_alpha_beta' '--models' 'analytic,beam' " +
                "'--mesh' 'default' '--threads' '1' --shard \"${SLURM_ARRAY_TASK_ID}/4\" --out " +
-               "'out/parts'\n"})
+               "'out/parts/'\"${SLURM_ARRAY_TASK_ID}\"\n"})
     expect_has(shards, line);
   const std::string merge = read_file(d / "out" / "slurm" / "merge.sbatch");
   expect_has(merge, "#SBATCH --output=" + slurm + "/merge_%j.log\n");
   expect_has(merge,
-             " sweep --merge 'out/parts/zhang2018_2rpu2spr_home_sweep_fig4_alpha_beta_part'*"
+             " sweep --merge 'out/parts/'*/'zhang2018_2rpu2spr_home_sweep_fig4_alpha_beta_part'*"
              "'of4' --threads 1 --out 'out'\n");
   EXPECT_TRUE(fs::exists(d / "out" / "slurm" / ".stiffx-output"));  // a folder stiffx made
   fs::remove_all(d);
