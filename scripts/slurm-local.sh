@@ -113,12 +113,18 @@ EOF
 }
 
 start() {
+  # A previous instance of this STATE_DIR that was never stopped (an interrupted test run).
   for d in "${daemons[@]}"; do
-    alive "$(pid_of "$d")" && fail "$d already runs for $state (pid $(pid_of "$d")); stop it first"
+    if alive "$(pid_of "$d")"; then
+      echo "slurm-local: $d of an earlier start still runs (pid $(pid_of "$d")): stopping it"
+      stop
+      break
+    fi
   done
   for d in munged slurmctld slurmd; do
     command -v "$d" >/dev/null || fail "$d not found: install slurm-wlm and munge (scripts/setup.sh)"
   done
+  local t0=$(($(date +%s%N) / 1000000))
   rm -rf "$state/log" "$state/spool" "$state/ctld" "$state/munge"
   write_conf
   # Every daemon carries STIFFX_SLURM_LOCAL, and so does what it starts (slurmstepd): that is
@@ -153,8 +159,8 @@ start() {
     sleep 0.2
     t=$((t + 1))
   done
-  echo "slurm-local: node $(hostname -s) idle after $((t / 5)).$((t % 5 * 2)) s;" \
-    "export SLURM_CONF=$conf"
+  echo "slurm-local: node $(hostname -s) idle $(($(date +%s%N) / 1000000 - t0)) ms after the" \
+    "start; export SLURM_CONF=$conf"
 }
 
 # Processes of this instance: the daemons carry STIFFX_SLURM_LOCAL=STATE_DIR in their
