@@ -73,7 +73,8 @@ write_conf() {
   chmod 700 "$state/munge"
   # sched_interval and bf_interval of 1 s (defaults 60 and 30): a job that became eligible (its
   # dependency met, a CPU freed) starts within a second instead of the next periodic pass
-  # (measured: a 4-task array and a dependent merge of `true` take 2.4 s instead of 9 s).
+  # (measured 2026-12-18, load average about 6 from other builds: a 4-task array and a
+  # dependent merge of `true` took 2.4 s instead of 9 s).
   cat >"$conf" <<EOF
 # Written by scripts/slurm-local.sh for a single-node cluster on $node (Slurm 22.05).
 ClusterName=stiffxlocal

@@ -16,7 +16,7 @@ case_file="$2"
 work="$3"
 state="$(dirname "${SLURM_CONF:-/nonexistent/slurm.conf}")"
 folder=zhang2018_2rpu2spr_home_sweep_fig4_alpha_beta
-timeout=90 # seconds per wait: a job here takes about 3 s (the scheduler's pass), 2 CPUs
+timeout=90 # seconds per wait: a job starts within about 1 s here (scripts/slurm-local.sh)
 
 fail() {
   echo "FAIL: $*"
