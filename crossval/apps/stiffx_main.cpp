@@ -9,6 +9,7 @@
 //   stiffx export CASE --format vtu[,inp][,msh] [--out DIR] [--mesh LEVEL]   (export_command)
 //   stiffx sweep CASE [--models ...] [--out DIR] [--shard i/N] [--max-memory GB] [--max-output GB]
 //                                        stiffness maps (sweep_command)
+//   stiffx sweep CASE --slurm N [--partition P] [...]   a Slurm array job (sweep_slurm)
 //   stiffx sweep --merge PARTS... [--out DIR]
 //   stiffx compare-ccx DIR [--run] [--tolerance T]   ccx's C on an exported deck against stiffx's
 //   stiffx --version                     version and commit (cli_help)
