@@ -4,6 +4,8 @@
 // `--merge` sees the parts an earlier line wrote), with `stiffx` on PATH and `cases/` linked to
 // the repository's. The expected exit status is 0, or N where the line's comment says "→ exit N".
 // A placeholder (CASE, DIR, PARTS) in a shown command fails: a reader cannot run it as written.
+// Blocks fenced ```sh slurm need a running Slurm: the test labelled `slurm`
+// (tests/crossval/slurm_sweep.sh) runs those commands, so they are left to it here.
 // Label `heavy`: a few minutes of runs and sweeps, run in the release pass only.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -31,7 +33,7 @@ std::vector<Shown> shown_commands(const fs::path& doc) {
   std::ifstream in(doc);
   std::vector<Shown> out;
   std::string line;
-  bool fenced = false;
+  bool fenced = false, slurm = false;
   int n = 0;
   const std::regex runnable(R"(^(build/release/crossval/stiffx|stiffx|parallel stiffx)( |$))");
   const std::regex expected_exit(R"(→ exit ([0-9]+))");
@@ -39,9 +41,10 @@ std::vector<Shown> shown_commands(const fs::path& doc) {
     ++n;
     if (line.rfind("```", 0) == 0) {
       fenced = !fenced;
+      slurm = fenced && line.find("slurm") != std::string::npos;
       continue;
     }
-    if (!fenced || !std::regex_search(line, runnable)) continue;
+    if (!fenced || slurm || !std::regex_search(line, runnable)) continue;
     Shown s;
     s.line = n;
     const auto hash = line.find("  #");
