@@ -35,10 +35,34 @@ if(STIFFX_FUZZ)
   return()
 endif()
 
+# The Python module (python/, `import stiffx`) is built when pybind11 is found (Debian's
+# pybind11-dev and python3-pybind11, scripts/setup.sh). Its libraries are linked into a shared
+# object, so every static library is then compiled position-independent.
+option(STIFFX_PYTHON "Build the Python module stiffx when pybind11 is found" ON)
+if(STIFFX_PYTHON)
+  # Debian's interpreter: numpy, scipy, pytest and pybind11 are Debian's packages for it, not for
+  # another python3 that may come first on PATH (pyenv).
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  else()
+    message(STATUS "pybind11 not found: the Python module stiffx is not built")
+  endif()
+endif()
+
 # Modules in dependency order. fem/ and analytic/ depend on core/ only; they meet in crossval/.
 foreach(module core fem meshes analytic crossval)
   add_subdirectory(${module})
 endforeach()
+if(pybind11_FOUND)
+  add_subdirectory(python)
+endif()
 
 if(STIFFX_BUILD_TESTS)
   enable_testing()

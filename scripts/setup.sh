@@ -9,6 +9,7 @@ PKGS=(
   libvtk9-dev zlib1g-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev
+  pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest
   calculix-ccx chromium
   clang-format clang-tidy ccache clang libclang-rt-14-dev bc universal-ctags
 )

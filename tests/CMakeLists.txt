@@ -19,5 +19,10 @@ endforeach()
 # The include graph against docs/architecture.md (needs nothing but the source tree).
 add_subdirectory(architecture)
 
+# The Python module's pytest files (tests/python/), when the module is built.
+if(TARGET stiffx_python)
+  add_subdirectory(python)
+endif()
+
 # The bad-input corpus: every file refused with its expected file:line:field (tests/bad_inputs/).
 add_subdirectory(bad_inputs)

@@ -76,22 +76,15 @@ double dimensionless_condition(const Case& c, const Mat6& K) {
   return lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
 }
 
-// A worker's solver workspaces (one per FE model topology) and the sweep's shared cache of
-// condensed segments.
-struct Workspaces {
-  fem::PlatformStiffnessData beam, condensed;
-  SuperElementCache* cache = nullptr;
-};
+}  // namespace
 
-SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const SweepOptions& o,
-                          const RunOptions& ro, Workspaces& ws) {
-  const SweepPointSpec& ps = s.points.at(static_cast<std::size_t>(index));
-  const Case& c = ps.design >= 0 ? *s.design_cases.at(static_cast<std::size_t>(ps.design)) : base;
+SweepPoint evaluate_sweep_pose(const Case& c, const PoseSpec& spec, int index,
+                               const SweepOptions& o, const RunOptions& ro, SweepWorkspaces& ws) {
   SweepPoint p;
   p.index = index;
   PoseRun pose;
   try {
-    pose = place_pose(c, *ps.pose, index, ro);
+    pose = place_pose(c, spec, index, ro);
   } catch (const Error& e) {
     p.status = std::string("unreachable: ") + e.what();
     for (ModelKind m : kModelKinds)
@@ -133,8 +126,24 @@ SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const
     });
   for (ModelKind m : kModelKinds)
     if (o.models[index_of(m)]) p.model(m) = value_of(pose.model(m));
-  if (s.singularity_condition > 0 && pose.analytic && pose.model(ModelKind::analytic).available()) {
-    p.condition = dimensionless_condition(c, pose.analytic->K);
+  return p;
+}
+
+RunOptions sweep_run_options(const SweepOptions& o) {
+  return run_options(o);
+}
+
+namespace {
+
+SweepPoint evaluate_point(const Case& base, const SweepSpec& s, int index, const SweepOptions& o,
+                          const RunOptions& ro, SweepWorkspaces& ws) {
+  const SweepPointSpec& ps = s.points.at(static_cast<std::size_t>(index));
+  const Case& c = ps.design >= 0 ? *s.design_cases.at(static_cast<std::size_t>(ps.design)) : base;
+  SweepPoint p = evaluate_sweep_pose(c, *ps.pose, index, o, ro, ws);
+  const SweepModelValue& exact = p.model(ModelKind::analytic);
+  if (s.singularity_condition > 0 && p.placed && o.models[index_of(ModelKind::analytic)] &&
+      exact.available()) {
+    p.condition = dimensionless_condition(c, exact.K);
     if (!(p.condition <= s.singularity_condition)) {
       p.near_singular = true;
       std::ostringstream os;
@@ -183,7 +192,7 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
   SuperElementCache& cache = opt.condensed_cache ? *opt.condensed_cache : own_cache;
   auto worker = [&](int t) {
     try {
-      Workspaces ws;
+      SweepWorkspaces ws;
       ws.cache = &cache;
       for (std::size_t k = next++; k < mine.size(); k = next++) {
         r.points[k] = evaluate_point(c, s, mine[k], opt, ro, ws);

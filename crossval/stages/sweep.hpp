@@ -9,6 +9,7 @@
 
 #include "crossval/results.hpp"
 #include "crossval/sweep_results.hpp"
+#include "fem/platform_stiffness.hpp"
 
 namespace stiffx::crossval {
 
@@ -43,6 +44,26 @@ struct SweepOptions {
   /// thread, serialized. May be empty. The library never prints.
   std::function<void(int, int)> progress;
 };
+
+/// A worker's solver workspaces, kept from pose to pose (one per FE model topology: CHOLMOD's
+/// symbolic analysis is reused while the pattern is unchanged), and the cache of condensed
+/// segments the workers share. One per thread.
+struct SweepWorkspaces {
+  fem::PlatformStiffnessData beam, condensed;
+  SuperElementCache* cache = nullptr;  ///< needed for solid_condensed only
+};
+
+/// The run options of a sweep's stages (models and mesh level from `o`; no attribution, no
+/// convergence study, no kept solid model).
+RunOptions sweep_run_options(const SweepOptions& o);
+
+/// One pose through a sweep point's stages (place_pose, then each model of o.models that
+/// run_sweep evaluates, with the workspaces of `ws` as o.reuse_workspace says): the point's
+/// pose, load and per-model K, C and status; a pose the mechanism cannot take, or a singular
+/// model, is recorded with its reason. `ro` is sweep_run_options(o). The per-pose path of
+/// run_sweep and of the Python module's `Case.stiffness` (python/). No singularity condition.
+SweepPoint evaluate_sweep_pose(const Case& c, const PoseSpec& pose, int index,
+                               const SweepOptions& o, const RunOptions& ro, SweepWorkspaces& ws);
 
 /// Evaluates the points of sweep `s` of case `c` (this shard's), and, when the run holds every
 /// point, its checks.

@@ -181,7 +181,8 @@ TEST(Architecture, CommentsCiteNoDocumentOutsideTheRepository) {
   // "DESIGN §n" pointed at a file that is not in this repository; comments cite
   // docs/architecture.md instead.
   const std::regex outside(R"(DESIGN(\.md)?\s*§)");
-  for (const char* dir : {"core", "fem", "meshes", "analytic", "crossval", "tests", "bench"})
+  for (const char* dir :
+       {"core", "fem", "meshes", "analytic", "crossval", "python", "tests", "bench"})
     for (const auto& f : sources(kRoot / dir)) {
       if (f.filename() == "layering_test.cpp") continue;
       const std::string text = read(f);
