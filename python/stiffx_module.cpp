@@ -322,9 +322,12 @@ py::dict sweep(const PyCase& pc, const std::string& name, const std::vector<std:
   const auto n = static_cast<py::ssize_t>(r.points.size());
   py::array_t<double> x({n, py::ssize_t{6}});
   py::array_t<bool> placed(n);
-  py::list status;
+  py::list status, poses;
   for (py::ssize_t i = 0; i < n; ++i) {
     const SweepPoint& p = r.points[static_cast<std::size_t>(i)];
+    // The coordinates the point gives, as given (the solved ones may differ by an ulp), so
+    // that Case.stiffness(poses[i]) evaluates the very same pose.
+    poses.append(py::cast(s.points.at(static_cast<std::size_t>(p.index)).pose->given));
     for (int k = 0; k < 6; ++k) x.mutable_at(i, k) = p.coordinates[k];
     placed.mutable_at(i) = p.placed;
     status.append(p.status);
@@ -333,6 +336,7 @@ py::dict sweep(const PyCase& pc, const std::string& name, const std::vector<std:
   out["coordinates"] = x;
   out["placed"] = placed;
   out["status"] = status;
+  out["poses"] = poses;
   out["seconds"] = r.seconds;  // wall time of run_sweep alone (the C++ evaluation)
   out["n_threads"] = r.n_threads;
   for (ModelKind m : kModelKinds)

@@ -5,7 +5,7 @@ Description: the Zhang 2018 2RPU-2SPR case over a 40 x 25 grid of alpha, beta in
 at z = 853 mm (1,000 poses). For each of the analytic and beam models:
   1. C++: the case's sweep over that grid by run_sweep on one thread (stiffx_bench_sweep's path:
      the sweep stage, the solver workspace kept from pose to pose), timed by run_sweep itself;
-  2. Python: a loop of case.stiffness({"alpha": a, "beta": b}, model) over the same poses (the
+  2. Python: a loop of case.stiffness(pose, model) over the same poses (dicts of alpha, beta, z; the
      same per-pose path, crossval/stages/sweep.hpp evaluate_sweep_pose, and its kept workspace),
      timed around the loop;
 and checks that both give the same K at every pose, bit for bit. Then two Python threads, each
@@ -44,7 +44,7 @@ def grid_case():
 
 def python_loop(case, poses, model, mesh):
     t = time.perf_counter()
-    K = [case.stiffness({"alpha": a, "beta": b}, model=model, mesh=mesh) for a, b in poses]
+    K = [case.stiffness(pose, model=model, mesh=mesh) for pose in poses]
     return time.perf_counter() - t, np.array(K)
 
 
@@ -61,14 +61,14 @@ def main():
             s = case.sweep("bench", models=[model], mesh=mesh, threads=1)
             n = len(s["status"])
             best_cpp = max(best_cpp, n / s["seconds"])
-            poses = s["coordinates"][:, 3:5]  # alpha, beta exactly as the sweep gave them
+            poses = s["poses"]  # each point's given coordinates (dicts), as the sweep has them
             seconds, K = python_loop(case, poses, model, mesh)
             best_py = max(best_py, n / seconds)
             same = np.array_equal(K, s[model]["K"])
         print(f"{model:10} {n:6d} {best_cpp:12.0f} {best_py:15.0f} {best_py / best_cpp:6.3f}  {same}")
     # Two threads, two cases: the GIL is released in each solve, so the loops overlap.
     cases = [grid_case(), grid_case()]
-    poses = case.sweep("bench", models=["analytic"], mesh=mesh, threads=1)["coordinates"][:, 3:5]
+    poses = case.sweep("bench", models=["analytic"], mesh=mesh, threads=1)["poses"]
     best_serial, best_par = float("inf"), float("inf")
     for _ in range(repeats):
         t = time.perf_counter()

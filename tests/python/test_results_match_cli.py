@@ -47,3 +47,26 @@ def test_models_not_requested_have_no_matrix_and_say_so(python_runs):
     r = python_runs[CASES[0].name]
     assert "solid" not in r.K
     assert r.status["solid"] == r.json["models"]["solid"]["status"]
+
+
+@pytest.mark.parametrize("case", [f.name for f in CASES])
+def test_result_json_is_results_json(case, cli_results, python_runs):
+    # results.json holds no wall time, so two runs of one case write the same document.
+    assert python_runs[case].json == cli_results[case]
+
+
+def test_modes_are_the_frequencies_of_results_json(tmp_path):
+    import json
+    import subprocess
+    from conftest import stiffx_bin
+    f = next(f for f in CASES if "2rpu2spr" in f.name)  # a case with a modal: block
+    subprocess.run([stiffx_bin(), "run", str(f), "--models", "analytic,beam", "--mesh", "quick",
+                    "--convergence", "0", "--modes", "3", "--out", str(tmp_path)], check=True,
+                   capture_output=True)
+    ref = json.loads(next(tmp_path.glob("*/results.json")).read_text())
+    r = stiffx.load_case(str(f)).run(models=MODELS, mesh="quick", convergence=0, modes=3)
+    for model in MODELS:
+        modes = ref["models"][model]["modes"]
+        assert len(r.modes[model]) == len(modes) and len(modes) >= 3
+        assert np.array_equal(r.modes[model], [m["frequency_hz"] for m in modes])
+        assert np.array_equal(r.mode_twists[model], [m["platform_twist"] for m in modes])

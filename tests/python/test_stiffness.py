@@ -62,13 +62,14 @@ def zhang_with_grid(n_alpha, n_beta):
 
 @pytest.mark.parametrize("model", MODELS)
 def test_stiffness_over_a_sweeps_poses_equals_the_sweep_bit_for_bit(model):
-    c = zhang_with_grid(3, 2)
+    c = zhang_with_grid(4, 3)
     s = c.sweep("small", models=[model], mesh="quick", threads=1)
     K = s[model]["K"]
-    assert K.shape == (6, 6, 6)
+    assert K.shape == (12, 6, 6)
     assert s[model]["ok"].all() and s["placed"].all()
-    for i, (a, b) in enumerate(s["coordinates"][:, 3:5]):
-        assert np.array_equal(c.stiffness({"alpha": a, "beta": b}, model=model, mesh="quick"), K[i])
+    assert len(s["poses"]) == 12
+    for i, pose in enumerate(s["poses"]):  # each point's given coordinates, as the sweep has them
+        assert np.array_equal(c.stiffness(pose, model=model, mesh="quick"), K[i])
 
 
 def test_sweep_returns_indices_by_name_and_one_row_per_point():
