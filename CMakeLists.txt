@@ -39,7 +39,9 @@ endif()
 # pybind11-dev and python3-pybind11, scripts/setup.sh). Its libraries are linked into a shared
 # object, so every static library is then compiled position-independent.
 option(STIFFX_PYTHON "Build the Python module stiffx when pybind11 is found" ON)
-if(STIFFX_PYTHON)
+# Not under the sanitizers: an ASan-instrumented module cannot be imported into an uninstrumented
+# interpreter (the ASan runtime must be loaded first), so the asan preset leaves it out.
+if(STIFFX_PYTHON AND NOT STIFFX_SANITIZE)
   # Debian's interpreter: numpy, scipy, pytest and pybind11 are Debian's packages for it, not for
   # another python3 that may come first on PATH (pyenv).
   if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)

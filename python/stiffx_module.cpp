@@ -62,8 +62,12 @@ py::handle g_error, g_case_error;
 }
 
 /// Runs f() without the GIL and raises its stiffx error, if any, with the GIL held again.
-/// Safe where f touches no Python object: the callers pass only C++ values (the immutable Case,
-/// kept alive by the caller's shared_ptr, and options and workspaces the caller owns).
+/// Why that is safe: f touches no Python object. The callers pass only C++ values: the
+/// immutable crossval::Case (kept alive by a shared_ptr copy the caller holds for the call),
+/// options, and workspaces that belong to one PyCase and are locked by its mutex. A case run is a
+/// value with no hidden state (docs/architecture.md, "Data flow"); gmsh's global state is
+/// serialized by meshes/gmsh_mesher.cpp. So other Python threads, and other solves, may run
+/// meanwhile.
 template <class F>
 auto without_gil(const Case* c, F&& f) -> decltype(f()) {
   std::exception_ptr err;
