@@ -24,6 +24,7 @@
 #include "crossval/condensed_builder.hpp"
 #include "crossval/output/results_json.hpp"
 #include "crossval/run.hpp"
+#include "crossval/schema/limits.hpp"
 #include "crossval/schema/sweep_design.hpp"
 #include "crossval/stages/sweep.hpp"
 
@@ -202,6 +203,10 @@ PyResult run(const PyCase& pc, const std::vector<std::string>& models, const std
     throw py::value_error("convergence: need 0 or 3 to 6 levels, got " +
                           std::to_string(convergence));
   opt.convergence_levels = convergence;
+  if (modes < -1 || modes > schema::kMaxModes)  // as `stiffx run --modes` (apps/cli_checks.cpp)
+    throw py::value_error("modes: expected -1 (the case's modal.modes), 0 or at most " +
+                          std::to_string(schema::kMaxModes) + " natural modes, found " +
+                          std::to_string(modes));
   opt.modes = modes;
   const std::shared_ptr<const Case> c = pc.c;
   const CaseRun run = without_gil(c.get(), [&] { return run_case(*c, opt); });

@@ -53,3 +53,13 @@ def test_case_error_is_a_stiffx_error_and_a_runtime_error():
 def test_missing_file_raises_case_error(tmp_path):
     with pytest.raises(stiffx.CaseError):
         stiffx.load_case(str(tmp_path / "none.yaml"))
+
+
+@pytest.mark.parametrize("options", [dict(models=["analytic", "bem"]), dict(models=[]),
+                                     dict(models=["beam", "beam"]), dict(mesh="coarse"),
+                                     dict(convergence=2), dict(modes=101)])
+def test_bad_run_options_are_refused_before_any_model_runs(options):
+    # The command line's refusals (apps/cli_checks.cpp) as ValueError: none reaches the library.
+    case = stiffx.load_case(str(BAD_INPUTS.parent.parent / "cases" / "stewart_6sps.yaml"))
+    with pytest.raises(ValueError):
+        case.run(**options)
