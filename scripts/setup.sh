@@ -10,7 +10,7 @@ PKGS=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev
   pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest
-  calculix-ccx chromium
+  calculix-ccx chromium libxml2-utils
   clang-format clang-tidy ccache clang libclang-rt-14-dev bc universal-ctags
 )
 missing=()
