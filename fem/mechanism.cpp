@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -227,45 +228,16 @@ BodyLines body_lines(const RigidSystem& sys, const std::vector<std::vector<Vec3>
   return lines;
 }
 
-// One chain's spin about its line (ω = d through p0): if A leaves it free, suppress it at the
-// first joint from the chain to the rest whose rotation about d is free.
-void suppress_chain_spin(const Model& model, const MechanismOptions& options, const MatX& A,
-                         double a_scale, const std::vector<bool>& in, const Vec3& d, const Vec3& p0,
-                         RigidSystem& sys, MechanismReport& report) {
-  const BodyPartition& bodies = sys.bodies;
-  // Spin of the whole chain about the line: ω = d, v(centroid) = ω × (centroid − p0).
-  VecX t = VecX::Zero(sys.n_total);
-  for (int k = 0; k < bodies.n_bodies; ++k)
-    if (in[k]) {
-      t.segment<3>(sys.col0[k]) = d.cross(sys.centroid[k] - p0);
-      t.segment<3>(sys.col0[k] + 3) = sys.L * d;
-    }
-  if (A.rows() > 0 && (A * t).norm() > options.tolerance * a_scale * t.norm()) return;
-  for (std::size_t j = 0; j < model.connectors.size(); ++j) {
-    const Connector& c = model.connectors[j];
-    const int ka = bodies.body_of_node[c.node_a], kb = bodies.body_of_node[c.node_b];
-    if (in[ka] == in[kb] || !rotation_is_free(c, d)) continue;
-    IdleModeSuppression s;
-    s.connector = static_cast<int>(j);
-    s.body = in[ka] ? ka : kb;
-    s.axis = d;
-    std::ostringstream os;
-    os << body_name(model, bodies, s.body) << " spins about its axis (" << d.transpose()
-       << ") through its joints; suppressed at joint '" << c.name << "'";
-    s.description = os.str();
-    report.idle.push_back(s);
-    Vec6 row = Vec6::Zero();
-    row.tail<3>() = d;
-    sys.rows.push_back(sys.relative_row(row, c.node_a, c.node_b));
-    break;
-  }
-}
+// A chain of bodies whose joint points all lie on one line: its candidate idle spin.
+struct SpinChain {
+  std::vector<bool> in;  // per body
+  Vec3 d, p0;            // the line: unit direction and a point on it
+};
 
-// Idle modes: a chain of bodies whose joint points all lie on one line (a leg between two
-// spherical joints, possibly split by a prismatic joint) spinning about that line. Each is
-// suppressed by one extra row; A and Z are recomputed when any was.
-void suppress_idle_modes(const Model& model, const MechanismOptions& options, double a_scale,
-                         RigidSystem& sys, MatX& A, MatX& Z, MechanismReport& report) {
+// Idle-mode candidates: chains of bodies whose joint points all lie on one line (a leg between
+// two spherical joints, possibly split by a prismatic joint), the platform's excepted.
+std::vector<SpinChain> spin_chains(const Model& model, const MechanismOptions& options,
+                                   const RigidSystem& sys) {
   const BodyPartition& bodies = sys.bodies;
   const double tol_len = 1e-9 * sys.L;
   const BodyLines lines = body_lines(sys, joint_points(model, bodies, tol_len), tol_len);
@@ -280,6 +252,7 @@ void suppress_idle_modes(const Model& model, const MechanismOptions& options, do
     if (ka != kb && lines.candidate[ka] && lines.candidate[kb] && same_line(ka, kb))
       chains.unite(ka, kb);
   }
+  std::vector<SpinChain> out;
   for (int root = 0; root < bodies.n_bodies; ++root) {
     if (!lines.candidate[root] || chains.find(root) != root) continue;
     std::vector<bool> in(bodies.n_bodies, false);
@@ -288,8 +261,62 @@ void suppress_idle_modes(const Model& model, const MechanismOptions& options, do
         options.reference_node < static_cast<int>(model.nodes.size()) &&
         in[bodies.body_of_node[options.reference_node]])
       continue;
-    suppress_chain_spin(model, options, A, a_scale, in, lines.d[root], lines.p[root], sys, report);
+    out.push_back({std::move(in), lines.d[root], lines.p[root]});
   }
+  return out;
+}
+
+// The chain's spin about its line: ω = d, v(centroid) = ω × (centroid − p0).
+VecX chain_spin(const RigidSystem& sys, const SpinChain& ch) {
+  VecX t = VecX::Zero(sys.n_total);
+  for (int k = 0; k < sys.bodies.n_bodies; ++k)
+    if (ch.in[k]) {
+      t.segment<3>(sys.col0[k]) = ch.d.cross(sys.centroid[k] - ch.p0);
+      t.segment<3>(sys.col0[k] + 3) = sys.L * ch.d;
+    }
+  return t;
+}
+
+// The suppression of a free chain spin: at the first joint from the chain to the rest whose
+// rotation about d is free (none: the spin stays, a mechanism).
+bool idle_suppression(const Model& model, const BodyPartition& bodies, const SpinChain& ch,
+                      IdleModeSuppression& s) {
+  for (std::size_t j = 0; j < model.connectors.size(); ++j) {
+    const Connector& c = model.connectors[j];
+    const int ka = bodies.body_of_node[c.node_a], kb = bodies.body_of_node[c.node_b];
+    if (ch.in[ka] == ch.in[kb] || !rotation_is_free(c, ch.d)) continue;
+    s.connector = static_cast<int>(j);
+    s.body = ch.in[ka] ? ka : kb;
+    s.axis = ch.d;
+    std::ostringstream os;
+    os << body_name(model, bodies, s.body) << " spins about its axis (" << ch.d.transpose()
+       << ") through its joints; suppressed at joint '" << c.name << "'";
+    s.description = os.str();
+    return true;
+  }
+  return false;
+}
+
+// One chain's spin: if A leaves it free, suppress it (one extra row of the system).
+void suppress_chain_spin(const Model& model, const MechanismOptions& options, const MatX& A,
+                         double a_scale, const SpinChain& ch, RigidSystem& sys,
+                         MechanismReport& report) {
+  const VecX t = chain_spin(sys, ch);
+  if (A.rows() > 0 && (A * t).norm() > options.tolerance * a_scale * t.norm()) return;
+  IdleModeSuppression s;
+  if (!idle_suppression(model, sys.bodies, ch, s)) return;
+  const Connector& c = model.connectors[static_cast<std::size_t>(s.connector)];
+  report.idle.push_back(s);
+  Vec6 row = Vec6::Zero();
+  row.tail<3>() = ch.d;
+  sys.rows.push_back(sys.relative_row(row, c.node_a, c.node_b));
+}
+
+// Idle modes, each suppressed by one extra row; A and Z are recomputed when any was.
+void suppress_idle_modes(const Model& model, const MechanismOptions& options, double a_scale,
+                         RigidSystem& sys, MatX& A, MatX& Z, MechanismReport& report) {
+  for (const SpinChain& ch : spin_chains(model, options, sys))
+    suppress_chain_spin(model, options, A, a_scale, ch, sys, report);
   if (!report.idle.empty()) {
     A = sys.matrix();
     Z = null_space(A, sys.n_total, options.tolerance, nullptr);
@@ -372,12 +399,149 @@ std::string mechanism_description(const Model& model, const RigidSystem& sys, co
   return os.str();
 }
 
+// A row of the rigid-body system in sparse form: the blocks of the (at most two) bodies it
+// touches, each 1 × n_cols of its body (the rest of the row is zero).
+struct SparseRow {
+  int k[2] = {-1, -1};
+  Eigen::Matrix<double, 1, 6> v[2] = {Eigen::Matrix<double, 1, 6>::Zero(),
+                                      Eigen::Matrix<double, 1, 6>::Zero()};
+};
+
+// The rows of add_constraint_rows (and later suppressions), sparse: no dense row is formed.
+class SparseRigidRows {
+ public:
+  explicit SparseRigidRows(const RigidSystem& sys) : sys_(sys) {}
+
+  void add_relative(const Vec6& s, int node_a, int node_b) {
+    const int ka = sys_.bodies.body_of_node[node_a], kb = sys_.bodies.body_of_node[node_b];
+    SparseRow r;
+    r.k[0] = kb;
+    r.v[0] = s.transpose() * motion(node_b);
+    if (ka == kb) {
+      r.v[0] -= s.transpose() * motion(node_a);
+    } else {
+      r.k[1] = ka;
+      r.v[1] = -(s.transpose() * motion(node_a));
+    }
+    rows_.push_back(r);
+  }
+  void add_node(const Vec6& s, int node) {
+    SparseRow r;
+    r.k[0] = sys_.bodies.body_of_node[node];
+    r.v[0] = s.transpose() * motion(node);
+    rows_.push_back(r);
+  }
+  /// max(1, max |A_ij|): the scale of the idle-spin test.
+  double scale() const {
+    double m = 0;
+    for (const SparseRow& r : rows_)
+      for (int b = 0; b < 2 && r.k[b] >= 0; ++b)
+        m = std::max(m, r.v[b].head(sys_.n_cols[r.k[b]]).cwiseAbs().maxCoeff());
+    return m;
+  }
+  /// ‖A t‖.
+  double residual(const VecX& t) const {
+    double sum = 0;
+    for (const SparseRow& r : rows_) {
+      double x = 0;
+      for (int b = 0; b < 2 && r.k[b] >= 0; ++b) {
+        const int n = sys_.n_cols[r.k[b]];
+        x += r.v[b].head(n).dot(t.segment(sys_.col0[r.k[b]], n));
+      }
+      sum += x * x;
+    }
+    return std::sqrt(sum);
+  }
+  /// AᵀA, accumulated block by block.
+  MatX gram() const {
+    MatX G = MatX::Zero(sys_.n_total, sys_.n_total);
+    for (const SparseRow& r : rows_)
+      for (int p = 0; p < 2 && r.k[p] >= 0; ++p)
+        for (int q = 0; q < 2 && r.k[q] >= 0; ++q) {
+          const int np = sys_.n_cols[r.k[p]], nq = sys_.n_cols[r.k[q]];
+          G.block(sys_.col0[r.k[p]], sys_.col0[r.k[q]], np, nq).noalias() +=
+              r.v[p].head(np).transpose() * r.v[q].head(nq);
+        }
+    return G;
+  }
+
+ private:
+  // Scaled motion (u, L θ) of node n in terms of its body's columns (6 × 6, the first
+  // n_cols of its body used), as RigidSystem::node_motion.
+  Mat6 motion(int n) const {
+    const int k = sys_.bodies.body_of_node[n];
+    Mat6 N = Mat6::Zero();
+    N.block<3, 3>(0, 0).setIdentity();
+    if (sys_.n_cols[k] == 6) {
+      N.block<3, 3>(0, 3) = -skew(sys_.model.nodes[n].x - sys_.centroid[k]) / sys_.L;
+      N.block<3, 3>(3, 3).setIdentity();
+    }
+    return N;
+  }
+  const RigidSystem& sys_;
+  std::vector<SparseRow> rows_;
+};
+
+// The rank certificate (fem/mechanism.hpp): true when the pose is settled without the SVD, its
+// idle modes in `report`; false when the SVD must decide.
+bool certify_full_rank(const Model& model, const MechanismOptions& options, const RigidSystem& sys,
+                       MechanismReport& report) {
+  // m: the certified σ_min / σ_max. 1e4 above the SVD's tolerance, and m² at least 100 times
+  // the bound n² ε on the round-off of the Gram matrix and its Cholesky factor (relative to
+  // trace(AᵀA)).
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double m = std::max(1e4 * options.tolerance, 10.0 * sys.n_total * std::sqrt(eps));
+  if (!(m < 0.1) || sys.n_total == 0) return false;
+  SparseRigidRows rows(sys);
+  for (const Connector& c : model.connectors) {
+    const Mat6 S = rotate6(c.R_base_joint).transpose();
+    for (int i = 0; i < 6; ++i)
+      if (c.components[i].kind != JointComponent::Kind::free)
+        rows.add_relative(S.row(i).transpose(), c.node_a, c.node_b);
+  }
+  for (const Support& s : model.supports)
+    for (int i = 0; i < model.nodes[s.node].n_dofs; ++i)
+      if (s.fixed[i]) rows.add_node(Vec6::Unit(i), s.node);
+  const double a_max = rows.scale(), a_scale = std::max(1.0, a_max);
+  std::vector<IdleModeSuppression> idle;
+  if (options.suppress_idle_modes) {
+    for (const SpinChain& ch : spin_chains(model, options, sys)) {
+      const VecX t = chain_spin(sys, ch);
+      // The SVD path's test, with 1e3 to spare either way (else the SVD decides).
+      const double ratio = rows.residual(t) / (options.tolerance * a_scale * t.norm());
+      if (!(ratio <= 1e-3 || ratio > 1e3)) return false;
+      if (ratio > 1e3) continue;
+      IdleModeSuppression s;
+      if (!idle_suppression(model, sys.bodies, ch, s)) return false;  // a mechanism
+      idle.push_back(s);
+    }
+    // A free spin is a zero singular value of A only if ‖A t‖ ≤ tol σ_max ‖t‖: a_scale ≤ σ_max
+    // needs an entry of A of at least 1 (a support row has them).
+    if (!idle.empty() && a_max < 1.0) return false;
+    for (const IdleModeSuppression& s : idle) {
+      const Connector& c = model.connectors[static_cast<std::size_t>(s.connector)];
+      Vec6 row = Vec6::Zero();
+      row.tail<3>() = s.axis;
+      rows.add_relative(row, c.node_a, c.node_b);
+    }
+  }
+  MatX G = rows.gram();
+  const double mu = m * m * G.trace();
+  G.diagonal().array() -= mu;
+  if (Eigen::LLT<MatX>(G).info() != Eigen::Success) return false;
+  report.idle = std::move(idle);
+  report.n_zero_modes = static_cast<int>(report.idle.size());
+  report.certified = true;
+  return true;
+}
+
 }  // namespace
 
 MechanismReport diagnose_mechanisms(const Model& model, const MechanismOptions& options) {
   MechanismReport report;
   report.bodies = compute_bodies(model);
   RigidSystem sys(model, report.bodies);
+  if (options.rank_certificate && certify_full_rank(model, options, sys, report)) return report;
   add_constraint_rows(model, sys);
   MatX A = sys.matrix();
   MatX Z = null_space(A, sys.n_total, options.tolerance, &report.singular_values);

@@ -10,6 +10,15 @@
 /// spins it about the line through its two joint points is an *idle mode* (a spherical–spherical
 /// leg spinning): it is suppressed by making that rotation of one of its joints rigid, and
 /// reported. Anything else is a mechanism and throws SingularStiffness.
+///
+/// A pose far from every singularity is settled without the SVD (a sweep evaluates thousands):
+/// the idle spins are found by their residual ‖A t‖ alone, and a Cholesky factorization of
+/// AᵀA − μI, with μ = m² trace(AᵀA) and m = 1e4 · tolerance, succeeding proves σ_min(A) > m
+/// σ_max(A) for the system with the suppressions (trace(AᵀA) ≥ σ_max², and m² is 1e4 above the Gram
+/// matrix's round-off). That is the SVD's own verdict with 1e4 to spare, so the report (idle
+/// modes, zero-mode count) is the SVD's. Anything less certain (the Cholesky fails, or a spin's
+/// residual lies within 1e3 of the tolerance) takes the SVD, whose report and error message are
+/// those of the full diagnosis.
 #include <string>
 #include <vector>
 
@@ -33,7 +42,10 @@ struct MechanismReport {
   BodyPartition bodies;
   int n_zero_modes = 0;                   ///< zero-energy modes before suppression
   std::vector<IdleModeSuppression> idle;  ///< idle modes found and how each is suppressed
-  std::vector<double> singular_values;    ///< of the scaled rigid-body system, descending
+  /// Of the scaled rigid-body system, descending; empty when the rank certificate settled the
+  /// diagnosis (`certified`).
+  std::vector<double> singular_values;
+  bool certified = false;  ///< settled by the rank certificate, without the SVD
 };
 
 /// Options of the diagnosis.
@@ -46,6 +58,9 @@ struct MechanismOptions {
   /// turning about the line through two of its joints is a real mechanism). −1 = none;
   /// compute_platform_stiffness sets it.
   int reference_node = -1;
+  /// Settle a pose far from any singularity by the rank certificate (no SVD; see the file
+  /// comment). false: always the SVD.
+  bool rank_certificate = true;
 };
 
 /// Diagnoses the model. Returns the idle modes to suppress (pass them to
