@@ -11,13 +11,16 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "crossval/beam_builder.hpp"
 #include "crossval/case.hpp"
+#include "crossval/mesh_level.hpp"
 #include "crossval/output/sweep_csv.hpp"
 #include "crossval/output/sweep_json.hpp"
 #include "crossval/output/sweep_vts.hpp"
 #include "crossval/run.hpp"
 #include "crossval/stages/sweep.hpp"
 #include "crossval/sweep_part.hpp"
+#include "fem/platform_stiffness.hpp"
 #include "tests/crossval/test_files.hpp"
 
 using stiffx::test::read_file;
@@ -396,4 +399,104 @@ TEST(Sweep, PointsAboveTheSingularityConditionAreReportedAndStillEvaluated) {
     EXPECT_EQ(back.points[i].near_singular, r.points[i].near_singular);
     EXPECT_EQ(back.points[i].condition, r.points[i].condition);
   }
+}
+
+namespace {
+// The Stewart case with 100 mm cylinders, swept through z = 0, where the platform lies in the
+// base plane and every leg is horizontal: exactly singular (no leg resists z, θx or θy), the
+// coordinates being exact there. z = ±10 mm is near that singularity (dimensionless condition
+// 1.5e3–1.6e3 measured), z = ±20 mm further (3.7e2–4.0e2); the limit 1e3 lies between.
+Case stewart_through_the_flat_singularity() {
+  std::string text = read_file(kCases + "stewart_6sps.yaml");
+  for (std::size_t at = text.find("length: 400}"); at != std::string::npos;
+       at = text.find("length: 400}", at))
+    text.replace(at, 12, "length: 100}");
+  text +=
+      "\nsweep:\n  - name: flat\n    grid: {z: [-20, 20, 5], gamma: [-10, 10, 3]}\n"
+      "    fixed: {x: 0, y: 0}\n    singularity_condition: 1000\n";
+  return load_case_from_string(text, kCases + "stewart_6sps.yaml");
+}
+
+// The beam model at point i in a fresh workspace, by the full diagnosis (the SVD at every pose)
+// or with the rank certificate: K, or the sweep's status text of a singular model, and whether
+// the certificate settled the diagnosis.
+struct BeamAtPoint {
+  Mat6 K = Mat6::Zero();
+  std::string status = "ok";
+  bool certified = false;
+};
+BeamAtPoint beam_at(const Case& c, const SweepSpec& s, std::size_t i, bool rank_certificate) {
+  const Placement pl = solve_pose(c, *s.points[i].pose);
+  BeamOptions bo;
+  bo.elements_per_segment = beam_elements_per_segment(c.mesh, MeshLevel::standard);
+  const BeamModel bm = build_beam_model(c, pl, bo);
+  fem::PlatformStiffnessOptions so;
+  so.twist_path = false;
+  so.mechanism.rank_certificate = rank_certificate;
+  fem::PlatformStiffnessData data;
+  BeamAtPoint out;
+  try {
+    fem::compute_platform_stiffness(bm.model, bm.reference_node, so, data);
+  } catch (const SingularStiffness& e) {
+    out.status = std::string("singular here: ") + e.what();
+    return out;
+  }
+  out.K = data.K;
+  out.certified = data.mechanisms.certified;
+  return out;
+}
+}  // namespace
+
+TEST(Sweep, SingularPoseInsideTheGridIsReportedWithItsFreeTwistAsByTheFullDiagnosis) {
+  // The sweep settles most poses by the rank certificate (fem/mechanism.hpp) instead of the SVD.
+  // Every point must still be what the full diagnosis says: bit for bit the same K where the
+  // model is sound, and at the singular poses the same SingularStiffness text, naming the free
+  // motions, the joints and the twist of the body that moves most.
+  const Case c = stewart_through_the_flat_singularity();
+  const SweepSpec& s = c.sweeps.at(0);
+  const SweepRun r = run_sweep(c, s, three_models(1));
+  ASSERT_EQ(r.points.size(), 15u);
+  int n_singular = 0, n_near = 0;
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    const SweepPoint& p = r.points[i];
+    const double z = p.coordinates(2);
+    const BeamAtPoint full = beam_at(c, s, i, false), fast = beam_at(c, s, i, true);
+    const Mat6& K = full.K;
+    const std::string& status = full.status;
+    EXPECT_FALSE(full.certified);
+    EXPECT_EQ(fast.status, full.status) << i;
+    // Far from the singularity the certificate settles the pose (no SVD); next to it, the SVD.
+    if (std::abs(z) > 0.015) {
+      EXPECT_TRUE(fast.certified) << i;
+    }
+    if (z == 0) {
+      EXPECT_FALSE(fast.certified) << i;
+    }
+    EXPECT_TRUE((fast.K.array() == K.array()).all()) << i;
+    const ModelStatus& beam = p.model(ModelKind::beam).status;
+    if (z == 0) {
+      ++n_singular;
+      EXPECT_FALSE(p.model(ModelKind::beam).available()) << i;
+      EXPECT_EQ(beam.text(), status) << i;
+      EXPECT_EQ(status.rfind("singular here: mechanism: 3 unrestrained zero-energy motion(s) "
+                             "(after suppressing 6 idle mode(s))",
+                             0),
+                0u)
+          << status;
+      EXPECT_NE(status.find("; twist of body "), std::string::npos) << status;
+      EXPECT_NE(status.find("ω·L = ("), std::string::npos) << status;
+      EXPECT_FALSE(p.model(ModelKind::analytic).available()) << i;  // singular there too
+      continue;
+    }
+    ASSERT_EQ(status, "ok") << i;
+    ASSERT_TRUE(p.model(ModelKind::beam).available()) << i << " " << beam.text();
+    EXPECT_TRUE((p.model(ModelKind::beam).K.array() == K.array()).all()) << i;  // bit for bit
+    EXPECT_EQ(p.near_singular, std::abs(z) < 0.015) << i << " condition " << p.condition;
+    if (p.near_singular) {
+      ++n_near;
+      EXPECT_EQ(p.status.rfind("near a singularity: condition number ", 0), 0u) << p.status;
+    }
+  }
+  EXPECT_EQ(n_singular, 3);
+  EXPECT_EQ(n_near, 6);
 }
