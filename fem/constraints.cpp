@@ -69,6 +69,7 @@ void ConstraintSet::resolve_into(int dof, double scale, std::vector<MpcTerm>& ou
 
 std::vector<MpcTerm> ConstraintSet::resolve(int dof) const {
   STIFFX_CHECK(dof >= 0 && dof < n_full_, InputError, "resolve: dof " << dof << " out of range");
+  if (slave_of_[dof] < 0) return {{dof, 1.0}};  // independent (what the recursion returns)
   std::vector<MpcTerm> out;
   std::vector<int> stack;
   resolve_into(dof, 1.0, out, stack);

@@ -528,7 +528,7 @@ bool certify_full_rank(const Model& model, const MechanismOptions& options, cons
   MatX G = rows.gram();
   const double mu = m * m * G.trace();
   G.diagonal().array() -= mu;
-  if (Eigen::LLT<MatX>(G).info() != Eigen::Success) return false;
+  if (Eigen::LLT<Eigen::Ref<MatX>>(G).info() != Eigen::Success) return false;  // in place
   report.idle = std::move(idle);
   report.n_zero_modes = static_cast<int>(report.idle.size());
   report.certified = true;

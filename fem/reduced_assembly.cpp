@@ -8,6 +8,7 @@
 
 #include "core/errors.hpp"
 #include "fem/assembly.hpp"
+#include "fem/element/connector_spring.hpp"
 #include "fem/huge_pages.hpp"
 #include "fem/solid_assembly.hpp"
 
@@ -256,11 +257,53 @@ void colour_elements(int n_el, ReducedPattern& P) {
   for (int g = 0; g < n_el; ++g) P.by_group[fill[group[g]]++] = g;
 }
 
+// Everything the pattern depends on (ReducedPattern::key): the dofs per node, each element's
+// nodes (a connector's only when it has a spring: else it has no dofs), and T's pattern.
+std::vector<std::int64_t> pattern_key(const Model& model, const DofMap& dofs, const Reduction& r) {
+  std::vector<std::int64_t> key;
+  key.reserve(dofs.n_node_dofs.size() + 3 * model.beams.size() + 3 * model.connectors.size() +
+              11 * model.solids.size() + r.reduced_of_full.size() + 2 * r.T.nonZeros() + 16);
+  auto mark = [&](std::size_t n) { key.push_back(-1 - static_cast<std::int64_t>(n)); };
+  mark(dofs.n_node_dofs.size());
+  key.insert(key.end(), dofs.n_node_dofs.begin(), dofs.n_node_dofs.end());
+  mark(model.beams.size());
+  for (const BeamElement& b : model.beams) key.insert(key.end(), {b.node_a, b.node_b});
+  mark(model.connectors.size());
+  for (const Connector& c : model.connectors)
+    if (has_spring(c))
+      key.insert(key.end(), {c.node_a, c.node_b});
+    else
+      key.push_back(-1);
+  mark(model.superelements.size());
+  for (const SuperElement& s : model.superelements) {
+    mark(s.nodes.size());
+    key.insert(key.end(), s.nodes.begin(), s.nodes.end());
+  }
+  mark(model.solids.size());
+  for (const SolidElement& s : model.solids) {
+    key.push_back(static_cast<std::int64_t>(s.type));
+    key.insert(key.end(), s.nodes.begin(), s.nodes.begin() + n_solid_nodes(s.type));
+  }
+  mark(r.reduced_of_full.size());
+  key.insert(key.end(), r.reduced_of_full.begin(), r.reduced_of_full.end());
+  mark(static_cast<std::size_t>(r.T.nonZeros()));
+  key.insert(key.end(), r.T.outerIndexPtr(), r.T.outerIndexPtr() + r.T.outerSize() + 1);
+  key.insert(key.end(), r.T.innerIndexPtr(), r.T.innerIndexPtr() + r.T.nonZeros());
+  return key;
+}
+
 }  // namespace
 
 void build_reduced_pattern(const Model& model, const DofMap& dofs, const Reduction& reduction,
                            ReducedPattern& P, int n_threads) {
   const auto t0 = Clock::now();
+  std::vector<std::int64_t> key = pattern_key(model, dofs, reduction);
+  P.reused = !P.red_ptr.empty() && key == P.key;
+  if (P.reused) {
+    P.seconds = since(t0);
+    return;
+  }
+  P.key.swap(key);
   const ElementSource src(model, dofs);
   const RowT Tr = reduction.T;
   const int n_el = src.size();

@@ -38,10 +38,16 @@ struct ReducedPattern {
   UpperMatrix K;  ///< the pattern, values zero until assemble_reduced_values
   int n_beams = 0, n_connectors = 0, n_superelements = 0, n_solids = 0;
   double seconds = 0;  ///< wall time of build_reduced_pattern
+  /// What the pattern was built from: every element's nodes, the dofs per node, and the
+  /// pattern of T (its values not). build_reduced_pattern keeps a pattern whose key is the same
+  /// (a pose sweep: the same topology and slave choice at every pose).
+  std::vector<std::int64_t> key;
+  bool reused = false;  ///< the last build_reduced_pattern kept the pattern
 };
 
-/// Builds the pattern of Tᵀ K T for `model` under `reduction`. Uses `n_threads` threads (0: one
-/// below 4000 elements, else the hardware concurrency, at most 8).
+/// Builds the pattern of Tᵀ K T for `model` under `reduction`, or keeps `pattern` when it was
+/// built from the same element nodes, dofs per node and pattern of T (ReducedPattern::key). Uses
+/// `n_threads` threads (0: one below 4000 elements, else the hardware concurrency, at most 8).
 void build_reduced_pattern(const Model& model, const DofMap& dofs, const Reduction& reduction,
                            ReducedPattern& pattern, int n_threads = 0);
 

@@ -13,6 +13,7 @@
 //      run; with the largest deviation of the condensed K from the full solid K on that grid;
 // and checks that the 2-thread maps equal the 1-thread maps bit for bit.
 // Sample run:   stiffx_bench_sweep [N=41] [REPEATS=3] [MESH=quick] [M=3]
+//               STIFFX_BENCH_BEAM_ONLY=1 stiffx_bench_sweep 41   (stages 2, 3 and the breakdown)
 // Expected result: a table of poses/s and the ratios; the best of REPEATS runs of each is taken.
 // Take figures only on a quiet machine: the load average is printed before and after.
 #include <cstdio>
@@ -151,8 +152,10 @@ int main(int argc, char** argv) {
   std::printf("stiffx_bench_sweep: Zhang 2018 2RPU-2SPR, %d x %d grid (%zu poses), best of %d\n", n,
               n, c.sweeps[0].points.size(), repeats);
   std::printf("load average before: %s\n", loadavg().c_str());
+  const bool beam_only = std::getenv("STIFFX_BENCH_BEAM_ONLY") != nullptr;
   const double analytic =
-      rate(c, only({ModelKind::analytic, ModelKind::paper_method}, 1, true), repeats);
+      beam_only ? 0.0
+                : rate(c, only({ModelKind::analytic, ModelKind::paper_method}, 1, true), repeats);
   const double fresh = rate(c, only({ModelKind::beam}, 1, false), repeats);
   SweepRun serial, parallel;
   const double reuse = rate(c, only({ModelKind::beam}, 1, true), repeats, &serial);
@@ -167,7 +170,7 @@ int main(int argc, char** argv) {
   std::printf("ratio reuse / fresh (1 thread): %.3f\n", reuse / fresh);
   std::printf("ratio 2 threads / 1 thread (reuse): %.3f\n", two / reuse);
   std::printf("2-thread map equals 1-thread map bit for bit: %s\n", identical ? "yes" : "NO");
-  identical = bench_condensed(c, small, *level) && identical;
+  if (!beam_only) identical = bench_condensed(c, small, *level) && identical;
   // Where a beam pose's time goes (the home pose, one workspace, 200 solves).
   {
     const Placement pl = solve_pose(c, c.poses[0]);
@@ -180,6 +183,7 @@ int main(int argc, char** argv) {
     }
     fem::PlatformStiffnessTimings acc;
     double build = 0, place = 0;
+    int n_certified = 0, n_pattern_kept = 0;
     const int reps = 200;
     for (int i = 0; i < reps; ++i) {
       const double t0 = wall_seconds();
@@ -200,6 +204,8 @@ int main(int argc, char** argv) {
       acc.solve += t.solve;
       acc.twist_path += t.twist_path;
       acc.total += t.total;
+      n_certified += d.mechanisms.certified ? 1 : 0;
+      n_pattern_kept += d.assembly.reused ? 1 : 0;
     }
     (void)pl;
     const double k = 1e3 / reps;
@@ -210,6 +216,9 @@ int main(int argc, char** argv) {
         d.n_full_dofs, d.n_reduced_dofs, place * k, build * k, acc.diagnose * k,
         acc.constraints * k, acc.pattern * k, acc.assemble * k, acc.analyze * k, acc.factorize * k,
         acc.solve * k, acc.twist_path * k, acc.total * k);
+    std::printf(
+        "of %d solves: %d diagnosed by the rank certificate (no SVD), %d kept the pattern\n", reps,
+        n_certified, n_pattern_kept);
   }
   std::printf("load average after: %s\n", loadavg().c_str());
   return identical ? 0 : 1;

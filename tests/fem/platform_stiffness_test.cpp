@@ -280,5 +280,61 @@ TEST(PoseSweep, SamePatternReusesTheSymbolicAnalysis) {
   EXPECT_GT(data.solver_stats.flops, 0);
 }
 
+// The diagnosis of `m` with and without the rank certificate: the same report (bodies, zero
+// modes, each idle mode's joint, body, axis bit for bit and text), or the same SingularStiffness
+// text. Returns whether the certificate settled it.
+bool certificate_agrees_with_the_svd(const Model& m, int reference_node) {
+  MechanismOptions with, without;
+  with.reference_node = without.reference_node = reference_node;
+  without.rank_certificate = false;
+  std::string thrown_with, thrown_without;
+  MechanismReport a, b;
+  try {
+    a = diagnose_mechanisms(m, with);
+  } catch (const SingularStiffness& e) {
+    thrown_with = e.what();
+  }
+  try {
+    b = diagnose_mechanisms(m, without);
+  } catch (const SingularStiffness& e) {
+    thrown_without = e.what();
+  }
+  EXPECT_EQ(thrown_with, thrown_without);
+  EXPECT_FALSE(b.certified);
+  EXPECT_FALSE(b.singular_values.empty() && thrown_without.empty());
+  EXPECT_EQ(a.bodies.body_of_node, b.bodies.body_of_node);
+  EXPECT_EQ(a.n_zero_modes, b.n_zero_modes);
+  EXPECT_EQ(a.idle.size(), b.idle.size());
+  for (std::size_t i = 0; i < std::min(a.idle.size(), b.idle.size()); ++i) {
+    EXPECT_EQ(a.idle[i].connector, b.idle[i].connector);
+    EXPECT_EQ(a.idle[i].body, b.idle[i].body);
+    EXPECT_TRUE((a.idle[i].axis.array() == b.idle[i].axis.array()).all()) << i;
+    EXPECT_EQ(a.idle[i].description, b.idle[i].description);
+  }
+  return a.certified;
+}
+
+TEST(Mechanism, RankCertificateGivesTheSvdReportFarFromSingularitiesAndLeavesTheRestToIt) {
+  const Section s = Section::circle(0.03, kSteel.nu);
+  // Legs inclined ~60°: settled without the SVD, its six idle spins found by their residuals.
+  const auto regular = examples::gough_stewart(0.5, 0.3, 0.6, kSteel, s, 5e7, 2);
+  EXPECT_TRUE(certificate_agrees_with_the_svd(regular.model, regular.reference_node));
+  // Platform 1 µm above the base plane: legs ~3e-6 rad from horizontal, σ_min/σ_max of the rigid
+  // system ~1e-6, below the certified 1.25e-5 but above the SVD's 1e-9: the SVD decides (six
+  // idle spins, no mechanism), as before.
+  const auto near = examples::gough_stewart(0.5, 0.3, 1e-6, kSteel, s, 5e7, 2);
+  EXPECT_FALSE(certificate_agrees_with_the_svd(near.model, near.reference_node));
+  EXPECT_EQ(diagnose_mechanisms(near.model).idle.size(), 6u);
+  // In the base plane: a mechanism (z, θx, θy free), the same message either way.
+  const auto flat = examples::gough_stewart(0.5, 0.3, 0.0, kSteel, s, 5e7, 2);
+  EXPECT_FALSE(certificate_agrees_with_the_svd(flat.model, flat.reference_node));
+  EXPECT_THROW(diagnose_mechanisms(flat.model), SingularStiffness);
+  // A free actuator: a mechanism of one joint, left to the SVD.
+  auto free_leg = examples::gough_stewart(0.5, 0.3, 0.6, kSteel, s, 5e7, 1);
+  for (Connector& c : free_leg.model.connectors)
+    if (c.name == "P3") c.components[2] = JointComponent::free();
+  EXPECT_FALSE(certificate_agrees_with_the_svd(free_leg.model, free_leg.reference_node));
+}
+
 }  // namespace
 }  // namespace stiffx::fem
