@@ -4,6 +4,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -117,13 +118,33 @@ GetThreads openblas_get_threads() {
   return f;
 }
 
-/// Sets the BLAS thread count for its lifetime (no-op without OpenBLAS or for n <= 0).
+// The count OpenBLAS had before a small factorization left it on one thread (0: none).
+std::atomic<int>& pending_restore() {
+  static std::atomic<int> n{0};
+  return n;
+}
+
+/// The BLAS thread count for CHOLMOD's calls, for its lifetime: n = 1 for a small factorization
+/// (and its solves), else (n <= 0) the count as it is. With `leave`, a small call leaves
+/// OpenBLAS on one thread (CholmodSolver::Options::leave_blas_single_threaded) and a large one
+/// restores the count it had. A no-op without OpenBLAS.
 class BlasThreads {
  public:
-  explicit BlasThreads(int n) {
-    if (n <= 0 || openblas_set_threads() == nullptr || openblas_get_threads() == nullptr) return;
-    saved_ = openblas_get_threads()();
-    if (saved_ != n) openblas_set_threads()(n);
+  BlasThreads(int n, bool leave) {
+    if (openblas_set_threads() == nullptr || openblas_get_threads() == nullptr) return;
+    const int current = openblas_get_threads()();
+    if (n != 1) {
+      if (current == 1 && pending_restore() > 1)
+        openblas_set_threads()(pending_restore().exchange(0));
+      return;
+    }
+    if (current == 1) return;
+    if (leave) {
+      pending_restore() = current;
+    } else {
+      saved_ = current;
+    }
+    openblas_set_threads()(1);
   }
   ~BlasThreads() {
     if (saved_ > 0) openblas_set_threads()(saved_);
@@ -294,7 +315,8 @@ void CholmodSolver::factorize(const UpperMatrix& U) {
   const auto t0 = std::chrono::steady_clock::now();
   cholmod_sparse view = view_of(U);
   // Small factorizations run their BLAS on one thread (see CholmodSolver::Options).
-  const BlasThreads blas(s.stats.flops < s.options.single_thread_below_flops ? 1 : 0);
+  const BlasThreads blas(s.stats.flops < s.options.single_thread_below_flops ? 1 : 0,
+                         s.options.leave_blas_single_threaded);
   const int ok = cholmod_l_factorize(&view, s.L, &s.common);
   s.stats.factorize_seconds = seconds_since(t0);
   s.stats.n_factorize++;
@@ -325,7 +347,8 @@ MatX CholmodSolver::solve(const MatX& B) {
   // The solve of a factorization that ran on one BLAS thread runs on one too: with the default
   // threads its triangular solves changed the RBE3 attribution's K at 2e-13 between 1 and 2
   // threads, and a one-thread factorization is small enough that one thread costs nothing.
-  const BlasThreads blas(s.stats.flops < s.options.single_thread_below_flops ? 1 : 0);
+  const BlasThreads blas(s.stats.flops < s.options.single_thread_below_flops ? 1 : 0,
+                         s.options.leave_blas_single_threaded);
   cholmod_dense* x = cholmod_l_solve(CHOLMOD_A, s.L, &b, &s.common);
   STIFFX_CHECK(x != nullptr, SolverError,
                "CHOLMOD solve failed (status " << s.common.status << ")");
@@ -333,6 +356,12 @@ MatX CholmodSolver::solve(const MatX& B) {
   cholmod_l_free_dense(&x, &s.common);
   s.stats.solve_seconds = seconds_since(t0);
   return X;
+}
+
+void restore_blas_threads() {
+  if (openblas_set_threads() == nullptr || openblas_get_threads() == nullptr) return;
+  const int n = pending_restore().exchange(0);
+  if (n > 1 && openblas_get_threads()() == 1) openblas_set_threads()(n);
 }
 
 void CholmodSolver::release() {

@@ -44,6 +44,10 @@ struct Inertia {
 /// \throws SolverError if CHOLMOD fails for another reason (out of memory).
 Inertia ldl_inertia(const UpperMatrix& U);
 
+/// Restores the OpenBLAS thread count that a small factorization with
+/// Options::leave_blas_single_threaded left at one (a no-op if none did).
+void restore_blas_threads();
+
 /// Owns a CHOLMOD workspace and one factor. Movable, not copyable.
 class CholmodSolver {
  public:
@@ -90,6 +94,11 @@ class CholmodSolver {
     /// than the small supernodes gain; at ≥ 2.9e5 dofs (≥ 4.6e11 flops) two threads win. 0:
     /// always the BLAS default.
     double single_thread_below_flops = 2e11;
+    /// A factorization below single_thread_below_flops (and its solves) leaves OpenBLAS on one
+    /// thread instead of restoring its count after each call, until a larger one or
+    /// restore_blas_threads(): switching costs more than a small factorization (bench/sweep:
+    /// 0.42 against 0.16 ms for a 188-dof beam pose). For a sweep of small models.
+    bool leave_blas_single_threaded = false;
   };
   /// Sets the options (kept across analyze/factorize calls).
   void set_options(const Options& options);

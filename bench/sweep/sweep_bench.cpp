@@ -175,9 +175,12 @@ int main(int argc, char** argv) {
   {
     const Placement pl = solve_pose(c, c.poses[0]);
     fem::PlatformStiffnessData d;
-    if (std::getenv("STIFFX_BENCH_NO_BLAS_SWITCH")) {
+    {
+      // As a sweep's workspace: OpenBLAS left on one thread between the small factorizations
+      // (STIFFX_BENCH_NO_BLAS_SWITCH: the BLAS default for every call instead).
       fem::CholmodSolver::Options so;
-      so.single_thread_below_flops = 0;
+      so.leave_blas_single_threaded = true;
+      if (std::getenv("STIFFX_BENCH_NO_BLAS_SWITCH")) so.single_thread_below_flops = 0;
       d.solver.set_options(so);
       d.solver_inner.set_options(so);
     }
@@ -219,6 +222,7 @@ int main(int argc, char** argv) {
     std::printf(
         "of %d solves: %d diagnosed by the rank certificate (no SVD), %d kept the pattern\n", reps,
         n_certified, n_pattern_kept);
+    fem::restore_blas_threads();
   }
   std::printf("load average after: %s\n", loadavg().c_str());
   return identical ? 0 : 1;

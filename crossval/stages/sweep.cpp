@@ -185,6 +185,14 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
     try {
       Workspaces ws;
       ws.cache = &cache;
+      // A sweep factors thousands of small models: OpenBLAS stays on one thread for them
+      // instead of switching twice per pose (restored below).
+      for (fem::PlatformStiffnessData* d : {&ws.beam, &ws.condensed}) {
+        fem::CholmodSolver::Options so;
+        so.leave_blas_single_threaded = true;
+        d->solver.set_options(so);
+        d->solver_inner.set_options(so);
+      }
       for (std::size_t k = next++; k < mine.size(); k = next++) {
         r.points[k] = evaluate_point(c, s, mine[k], opt, ro, ws);
         const int d = ++done;
@@ -205,6 +213,7 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
     for (int t = 0; t < n_threads; ++t) pool.emplace_back(worker, t);
     for (auto& th : pool) th.join();
   }
+  fem::restore_blas_threads();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
   r.seconds = wall_seconds() - t0;

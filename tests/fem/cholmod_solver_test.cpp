@@ -2,6 +2,7 @@
 // reuse, and the positive-definiteness check.
 #include "fem/cholmod_solver.hpp"
 
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include "core/errors.hpp"
@@ -68,6 +69,37 @@ TEST(CholmodSolver, IndefiniteMatrixThrowsSolverError) {
   CholmodSolver s;
   EXPECT_THROW(s.factorize(A), SolverError);
   EXPECT_THROW(s.solve(MatX::Ones(A.rows(), 1)), SolverError);  // no factor to solve with
+}
+
+TEST(CholmodSolver, SmallFactorizationLeavesOpenBlasOnOneThreadOnlyWhenAskedUntilRestored) {
+  // OpenBLAS's own thread count, read as the solver sets it (dlsym: skipped with another BLAS).
+  auto get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  auto set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (get == nullptr || set == nullptr) GTEST_SKIP() << "the BLAS is not OpenBLAS";
+  const int before = get();
+  set(2);  // what a 2-core machine starts with; the test needs a count above one
+  const SparseMatrix A = grid_matrix(10, 0.1, 1.0);  // ~1e4 flops: far below 2e11
+  const MatX B = MatX::Ones(A.rows(), 1);
+  CholmodSolver plain, leaving;
+  plain.factorize(A);
+  plain.solve(B);
+  EXPECT_EQ(get(), 2);  // restored after each call
+  CholmodSolver::Options o;
+  o.leave_blas_single_threaded = true;
+  leaving.set_options(o);
+  leaving.factorize(A);
+  EXPECT_EQ(get(), 1);  // left on one thread
+  const MatX X = leaving.solve(B);
+  EXPECT_EQ(get(), 1);
+  plain.factorize(A);  // a small factorization of a plain solver keeps it there too
+  EXPECT_EQ(get(), 1);
+  restore_blas_threads();
+  EXPECT_EQ(get(), 2);
+  restore_blas_threads();  // nothing left to restore
+  EXPECT_EQ(get(), 2);
+  // The same numbers either way: both ran their BLAS on one thread.
+  EXPECT_TRUE((X.array() == plain.solve(B).array()).all());
+  set(before);
 }
 
 }  // namespace
