@@ -163,6 +163,15 @@ void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose,
   pose.beam = std::move(r);
 }
 
+fem::PlatformStiffnessData sweep_workspace() {
+  fem::PlatformStiffnessData data;
+  fem::CholmodSolver::Options so;
+  so.leave_blas_single_threaded = true;
+  data.solver.set_options(so);
+  data.solver_inner.set_options(so);
+  return data;
+}
+
 void compute_solid_model(const Case& c, const RunOptions& opt, PoseRun& pose) {
   ModelResult& m = pose.model(ModelKind::solid);
   try {

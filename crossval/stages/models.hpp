@@ -30,6 +30,11 @@ void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose);
 void compute_beam_model(const Case& c, const RunOptions& opt, PoseRun& pose,
                         fem::PlatformStiffnessData& workspace, bool twist_path = true);
 
+/// A workspace for the overload above in a sweep of small models: its factorizations leave
+/// OpenBLAS on one thread instead of switching it twice per pose
+/// (fem::CholmodSolver::Options::leave_blas_single_threaded); fem::restore_blas_threads() after.
+fem::PlatformStiffnessData sweep_workspace();
+
 /// The solid FE model at the pose: fills pose.model(solid), pose.solid_model and pose.solid.
 /// A failure to mesh or solve (stiffx::Error) leaves the model unavailable with the reason in
 /// its status; the run goes on.

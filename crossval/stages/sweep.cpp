@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <limits>
@@ -76,10 +75,10 @@ double dimensionless_condition(const Case& c, const Mat6& K) {
   return lo > 0 ? hi / lo : std::numeric_limits<double>::infinity();
 }
 
-// A worker's solver workspaces (one per FE model topology) and the sweep's shared cache of
-// condensed segments.
+// A worker's solver workspaces (one per FE model topology; OpenBLAS left on one thread, which
+// run_sweep restores) and the sweep's shared cache of condensed segments.
 struct Workspaces {
-  fem::PlatformStiffnessData beam, condensed;
+  fem::PlatformStiffnessData beam = sweep_workspace(), condensed = sweep_workspace();
   SuperElementCache* cache = nullptr;
 };
 
@@ -185,14 +184,6 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
     try {
       Workspaces ws;
       ws.cache = &cache;
-      // A sweep factors thousands of small models: OpenBLAS stays on one thread for them
-      // instead of switching twice per pose (restored below).
-      for (fem::PlatformStiffnessData* d : {&ws.beam, &ws.condensed}) {
-        fem::CholmodSolver::Options so;
-        so.leave_blas_single_threaded = true;
-        d->solver.set_options(so);
-        d->solver_inner.set_options(so);
-      }
       for (std::size_t k = next++; k < mine.size(); k = next++) {
         r.points[k] = evaluate_point(c, s, mine[k], opt, ro, ws);
         const int d = ++done;
