@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <limits>
@@ -22,11 +21,7 @@
 
 namespace stiffx::crossval {
 
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-RunOptions run_options(const SweepOptions& o) {
+RunOptions sweep_run_options(const SweepOptions& o) {
   RunOptions ro;
   ro.models = o.models;
   ro.mesh_level = o.mesh_level;
@@ -37,6 +32,10 @@ RunOptions run_options(const SweepOptions& o) {
   ro.max_solid_memory_bytes = o.max_solid_memory_bytes;
   return ro;
 }
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 SweepModelValue value_of(const ModelResult& m) {
   SweepModelValue v;
@@ -99,15 +98,13 @@ SweepPoint evaluate_sweep_pose(const Case& c, const PoseSpec& spec, int index,
     guarded(pose, ModelKind::analytic, [&] { compute_analytic_model(c, ro, pose); });
   if (ro.wants(ModelKind::paper_method))
     guarded(pose, ModelKind::paper_method, [&] { compute_paper_method_model(c, ro, pose); });
+  std::optional<fem::PlatformStiffnessData> fresh;  // a workspace of this pose's own, unless reused
+  const auto workspace = [&](fem::PlatformStiffnessData& kept) -> fem::PlatformStiffnessData& {
+    return o.reuse_workspace ? kept : fresh.emplace();
+  };
   if (ro.wants(ModelKind::beam))
-    guarded(pose, ModelKind::beam, [&] {
-      if (o.reuse_workspace) {
-        compute_beam_model(c, ro, pose, ws.beam, o.twist_path_check);
-      } else {
-        fem::PlatformStiffnessData fresh;
-        compute_beam_model(c, ro, pose, fresh, o.twist_path_check);
-      }
-    });
+    guarded(pose, ModelKind::beam,
+            [&] { compute_beam_model(c, ro, pose, workspace(ws.beam), o.twist_path_check); });
   if (ro.wants(ModelKind::solid)) {
     // gmsh keeps global state and is not thread-safe: one solid model (mesh and solve) at a
     // time; its CHOLMOD factorization uses the BLAS threads instead.
@@ -117,20 +114,12 @@ SweepPoint evaluate_sweep_pose(const Case& c, const PoseSpec& spec, int index,
   }
   if (ro.wants(ModelKind::solid_condensed))
     guarded(pose, ModelKind::solid_condensed, [&] {
-      if (o.reuse_workspace) {
-        compute_solid_condensed_model(c, ro, pose, *ws.cache, ws.condensed, o.twist_path_check);
-      } else {
-        fem::PlatformStiffnessData fresh;
-        compute_solid_condensed_model(c, ro, pose, *ws.cache, fresh, o.twist_path_check);
-      }
+      compute_solid_condensed_model(c, ro, pose, *ws.cache, workspace(ws.condensed),
+                                    o.twist_path_check);
     });
   for (ModelKind m : kModelKinds)
     if (o.models[index_of(m)]) p.model(m) = value_of(pose.model(m));
   return p;
-}
-
-RunOptions sweep_run_options(const SweepOptions& o) {
-  return run_options(o);
 }
 
 namespace {
@@ -178,7 +167,7 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   n_threads = std::max(1, std::min<int>(n_threads, static_cast<int>(mine.size())));
   r.n_threads = n_threads;
-  const RunOptions ro = run_options(opt);
+  const RunOptions ro = sweep_run_options(opt);
   // Each point is written to its own slot by whichever worker takes it: the order of the results
   // does not depend on the threads, and each point's numbers depend only on the point (a reused
   // symbolic analysis is the one a fresh workspace would compute for the same pattern).
@@ -192,7 +181,8 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
   SuperElementCache& cache = opt.condensed_cache ? *opt.condensed_cache : own_cache;
   auto worker = [&](int t) {
     try {
-      SweepWorkspaces ws;
+      // OpenBLAS left on one thread between the small factorizations (run_sweep restores it).
+      SweepWorkspaces ws{sweep_workspace(), sweep_workspace()};
       ws.cache = &cache;
       for (std::size_t k = next++; k < mine.size(); k = next++) {
         r.points[k] = evaluate_point(c, s, mine[k], opt, ro, ws);
@@ -214,6 +204,7 @@ SweepRun run_sweep(const Case& c, const SweepSpec& s, const SweepOptions& opt) {
     for (int t = 0; t < n_threads; ++t) pool.emplace_back(worker, t);
     for (auto& th : pool) th.join();
   }
+  fem::restore_blas_threads();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
   r.seconds = wall_seconds() - t0;
