@@ -137,6 +137,57 @@ bool bench_condensed(const Case& c, const Case& small, MeshLevel level) {
 
 }  // namespace
 
+// Where a beam pose's time goes (the home pose, one workspace, 200 solves), printed per stage.
+void print_beam_breakdown(const Case& c) {
+  fem::PlatformStiffnessData d;
+  {
+    // As a sweep's workspace: OpenBLAS left on one thread between the small factorizations
+    // (STIFFX_BENCH_NO_BLAS_SWITCH: the BLAS default for every call instead).
+    fem::CholmodSolver::Options so;
+    so.leave_blas_single_threaded = true;
+    if (std::getenv("STIFFX_BENCH_NO_BLAS_SWITCH")) so.single_thread_below_flops = 0;
+    d.solver.set_options(so);
+    d.solver_inner.set_options(so);
+  }
+  fem::PlatformStiffnessTimings acc;
+  double build = 0, place = 0;
+  int n_certified = 0, n_pattern_kept = 0;
+  const int reps = 200;
+  for (int i = 0; i < reps; ++i) {
+    const double t0 = wall_seconds();
+    const Placement p2 = solve_pose(c, c.poses[0]);
+    const double t1 = wall_seconds();
+    const BeamModel bm = build_beam_model(c, p2);
+    const double t2 = wall_seconds();
+    solve_beam(bm, d);
+    place += t1 - t0;
+    build += t2 - t1;
+    const auto& t = d.seconds;
+    acc.diagnose += t.diagnose;
+    acc.constraints += t.constraints;
+    acc.pattern += t.pattern;
+    acc.assemble += t.assemble;
+    acc.analyze += t.analyze;
+    acc.factorize += t.factorize;
+    acc.solve += t.solve;
+    acc.twist_path += t.twist_path;
+    acc.total += t.total;
+    n_certified += d.mechanisms.certified ? 1 : 0;
+    n_pattern_kept += d.assembly.reused ? 1 : 0;
+  }
+  const double k = 1e3 / reps;
+  std::printf(
+      "beam pose breakdown [ms] (%d full, %d reduced dofs): pose solve %.3f, build "
+      "%.3f, mechanism diagnosis %.3f, constraints %.3f, pattern %.3f, assemble %.3f, "
+      "analyze %.3f, factorize %.3f, solve %.3f, twist path %.3f, platform total %.3f\n",
+      d.n_full_dofs, d.n_reduced_dofs, place * k, build * k, acc.diagnose * k, acc.constraints * k,
+      acc.pattern * k, acc.assemble * k, acc.analyze * k, acc.factorize * k, acc.solve * k,
+      acc.twist_path * k, acc.total * k);
+  std::printf("of %d solves: %d diagnosed by the rank certificate (no SVD), %d kept the pattern\n",
+              reps, n_certified, n_pattern_kept);
+  fem::restore_blas_threads();
+}
+
 int main(int argc, char** argv) {
   const int n = argc > 1 ? std::atoi(argv[1]) : 41;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
@@ -171,59 +222,7 @@ int main(int argc, char** argv) {
   std::printf("ratio 2 threads / 1 thread (reuse): %.3f\n", two / reuse);
   std::printf("2-thread map equals 1-thread map bit for bit: %s\n", identical ? "yes" : "NO");
   if (!beam_only) identical = bench_condensed(c, small, *level) && identical;
-  // Where a beam pose's time goes (the home pose, one workspace, 200 solves).
-  {
-    const Placement pl = solve_pose(c, c.poses[0]);
-    fem::PlatformStiffnessData d;
-    {
-      // As a sweep's workspace: OpenBLAS left on one thread between the small factorizations
-      // (STIFFX_BENCH_NO_BLAS_SWITCH: the BLAS default for every call instead).
-      fem::CholmodSolver::Options so;
-      so.leave_blas_single_threaded = true;
-      if (std::getenv("STIFFX_BENCH_NO_BLAS_SWITCH")) so.single_thread_below_flops = 0;
-      d.solver.set_options(so);
-      d.solver_inner.set_options(so);
-    }
-    fem::PlatformStiffnessTimings acc;
-    double build = 0, place = 0;
-    int n_certified = 0, n_pattern_kept = 0;
-    const int reps = 200;
-    for (int i = 0; i < reps; ++i) {
-      const double t0 = wall_seconds();
-      const Placement p2 = solve_pose(c, c.poses[0]);
-      const double t1 = wall_seconds();
-      const BeamModel bm = build_beam_model(c, p2);
-      const double t2 = wall_seconds();
-      solve_beam(bm, d);
-      place += t1 - t0;
-      build += t2 - t1;
-      const auto& t = d.seconds;
-      acc.diagnose += t.diagnose;
-      acc.constraints += t.constraints;
-      acc.pattern += t.pattern;
-      acc.assemble += t.assemble;
-      acc.analyze += t.analyze;
-      acc.factorize += t.factorize;
-      acc.solve += t.solve;
-      acc.twist_path += t.twist_path;
-      acc.total += t.total;
-      n_certified += d.mechanisms.certified ? 1 : 0;
-      n_pattern_kept += d.assembly.reused ? 1 : 0;
-    }
-    (void)pl;
-    const double k = 1e3 / reps;
-    std::printf(
-        "beam pose breakdown [ms] (%d full, %d reduced dofs): pose solve %.3f, build "
-        "%.3f, mechanism diagnosis %.3f, constraints %.3f, pattern %.3f, assemble %.3f, "
-        "analyze %.3f, factorize %.3f, solve %.3f, twist path %.3f, platform total %.3f\n",
-        d.n_full_dofs, d.n_reduced_dofs, place * k, build * k, acc.diagnose * k,
-        acc.constraints * k, acc.pattern * k, acc.assemble * k, acc.analyze * k, acc.factorize * k,
-        acc.solve * k, acc.twist_path * k, acc.total * k);
-    std::printf(
-        "of %d solves: %d diagnosed by the rank certificate (no SVD), %d kept the pattern\n", reps,
-        n_certified, n_pattern_kept);
-    fem::restore_blas_threads();
-  }
+  print_beam_breakdown(c);
   std::printf("load average after: %s\n", loadavg().c_str());
   return identical ? 0 : 1;
 }

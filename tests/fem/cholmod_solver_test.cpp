@@ -72,10 +72,11 @@ TEST(CholmodSolver, IndefiniteMatrixThrowsSolverError) {
 }
 
 TEST(CholmodSolver, SmallFactorizationLeavesOpenBlasOnOneThreadOnlyWhenAskedUntilRestored) {
-  // OpenBLAS's own thread count, read as the solver sets it (dlsym: skipped with another BLAS).
+  // OpenBLAS's own thread count, read as the solver sets it (dlsym). stiffx runs on OpenBLAS
+  // (scripts/setup.sh selects it): another BLAS is a failure here, not a skip.
   auto get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
   auto set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-  if (get == nullptr || set == nullptr) GTEST_SKIP() << "the BLAS is not OpenBLAS";
+  ASSERT_TRUE(get != nullptr && set != nullptr) << "the BLAS is not OpenBLAS (scripts/setup.sh)";
   const int before = get();
   set(2);  // what a 2-core machine starts with; the test needs a count above one
   const SparseMatrix A = grid_matrix(10, 0.1, 1.0);  // ~1e4 flops: far below 2e11
