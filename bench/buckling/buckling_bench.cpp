@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <string>
 
+#include "bench/bench_support.hpp"
 #include "core/constants.hpp"
 #include "fem/buckling.hpp"
 #include "fem/io/ccx.hpp"
@@ -22,23 +23,11 @@
 #include "structured_column.hpp"
 
 using namespace stiffx;
-using Clock = std::chrono::steady_clock;
+using stiffx::bench::arg;
+using stiffx::bench::Clock;
+using stiffx::bench::flag;
+using stiffx::bench::since;
 
-namespace {
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-std::string arg(int argc, char** argv, const std::string& name, const std::string& def) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (argv[i] == name) return argv[i + 1];
-  return def;
-}
-bool flag(int argc, char** argv, const std::string& name) {
-  for (int i = 1; i < argc; ++i)
-    if (argv[i] == name) return true;
-  return false;
-}
-}  // namespace
 
 int main(int argc, char** argv) try {
   const int nx = std::stoi(arg(argc, argv, "--nx", "8"));

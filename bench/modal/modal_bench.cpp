@@ -18,6 +18,7 @@
 #include <fstream>
 #include <string>
 
+#include "bench/bench_support.hpp"
 #include "core/errors.hpp"
 #include "fem/face_coupling.hpp"
 #include "fem/io/ccx.hpp"
@@ -28,37 +29,12 @@
 #include <nlohmann/json.hpp>
 
 using namespace stiffx;
-using Clock = std::chrono::steady_clock;
+using stiffx::bench::arg;
+using stiffx::bench::Clock;
+using stiffx::bench::flag;
+using stiffx::bench::since;
+using stiffx::bench::vm_hwm_mib;
 
-namespace {
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-std::string arg(int argc, char** argv, const std::string& name, const std::string& def) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (argv[i] == name) return argv[i + 1];
-  return def;
-}
-bool flag(int argc, char** argv, const std::string& name) {
-  for (int i = 1; i < argc; ++i)
-    if (argv[i] == name) return true;
-  return false;
-}
-double vm_hwm_mib() {
-  std::ifstream in("/proc/self/status");
-  std::string key;
-  while (in >> key) {
-    if (key == "VmHWM:") {
-      double kb;
-      in >> kb;
-      return kb / 1024.0;
-    }
-    std::string rest;
-    std::getline(in, rest);
-  }
-  return 0;
-}
-}  // namespace
 
 int main(int argc, char** argv) try {
   if (argc < 2) {
