@@ -98,7 +98,7 @@ TEST(Modal, ZhangHomeStageGivesPlatformModesPairedWithTheAnalyticOnes) {
   ASSERT_TRUE(be.available) << be.status;
   ASSERT_EQ(be.modes.size(), 10u);
   // Total mass: platform + four steel rods of the case (ρ A Σ l), exact in the FE mass.
-  EXPECT_GT(be.total_mass, 75.76);
+  EXPECT_GT(be.total_mass, c.modal.platform_mass);
   for (const ModeResult& m : be.modes) EXPECT_LT(m.residual, 1e-10);
   // The first mode is a platform mode and pairs with the first analytic mode (MAC > 0.9).
   EXPECT_TRUE(be.modes[0].platform_mode);
@@ -291,7 +291,9 @@ TEST(Modal,
   ASSERT_TRUE(pm.rayleigh.available) << pm.rayleigh.status;
   // Four uniform steel rods, each pinned at its base joint: m_leg/3 each. The FE rigid-body mass
   // less the platform's is the legs' mass (an independent sum over the elements).
-  EXPECT_NEAR(pm.rayleigh.added_mass_kg, (be.total_mass - 75.76) / 3, 1e-9 * be.total_mass);
+  // The platform's mass is the case's own (modal.platform_mass), not a number typed in here.
+  EXPECT_NEAR(pm.rayleigh.added_mass_kg, (be.total_mass - c.modal.platform_mass) / 3,
+              1e-9 * be.total_mass);
   for (int j = 0; j < 3; ++j) {
     int i = -1;
     for (std::size_t k = 0; k < be.modes.size(); ++k)
