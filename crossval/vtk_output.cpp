@@ -129,33 +129,39 @@ fem::VtkFieldValue platform_twist_field(const fem::DofMap& dofs, int reference_n
   return f;
 }
 
-fem::VtuContent beam_vtu_content(const Placement& pl, const BeamModel& bm) {
-  fem::VtuContent out;
+namespace {
+
+// The `limb` cell array of the beams or solids (−1 where a cell has none) and the part name of
+// each cell, from the cells' limb indices.
+void add_limb_cells(const Placement& pl, fem::VtkArray::Location where,
+                    const std::vector<int>& limbs, std::vector<std::string>& parts,
+                    fem::VtuContent& out) {
   fem::VtkArray limb;
   limb.name = "limb";
-  limb.location = fem::VtkArray::Location::beams;
+  limb.location = where;
   limb.fill = -1.0;
-  for (std::size_t e = 0; e < bm.model.beams.size(); ++e) {
-    const int l = e < bm.beam_limb.size() ? bm.beam_limb[e] : -1;
+  for (int l : limbs) {
     limb.values.push_back(l);
-    out.beam_parts.push_back(limb_name(pl, l));
+    parts.push_back(limb_name(pl, l));
   }
   out.arrays.push_back(limb);
+}
+
+}  // namespace
+
+fem::VtuContent beam_vtu_content(const Placement& pl, const BeamModel& bm) {
+  fem::VtuContent out;
+  std::vector<int> limbs(bm.model.beams.size(), -1);
+  for (std::size_t e = 0; e < limbs.size() && e < bm.beam_limb.size(); ++e)
+    limbs[e] = bm.beam_limb[e];
+  add_limb_cells(pl, fem::VtkArray::Location::beams, limbs, out.beam_parts, out);
   add_connectors_and_platform(pl, bm.reference_node, bm.connector_joints, out);
   return out;
 }
 
 fem::VtuContent solid_vtu_content(const Placement& pl, const SolidModel& sm) {
   fem::VtuContent out;
-  fem::VtkArray limb;
-  limb.name = "limb";
-  limb.location = fem::VtkArray::Location::solids;
-  limb.fill = -1.0;
-  for (int l : sm.solid_limb) {
-    limb.values.push_back(l);
-    out.solid_parts.push_back(limb_name(pl, l));
-  }
-  out.arrays.push_back(limb);
+  add_limb_cells(pl, fem::VtkArray::Location::solids, sm.solid_limb, out.solid_parts, out);
   add_connectors_and_platform(pl, sm.reference_node, sm.connector_joints, out);
   return out;
 }
